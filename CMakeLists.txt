@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.18)
+project(git-meshlog VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBGIT2 REQUIRED IMPORTED_TARGET libgit2)
+find_package(assimp REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(OpenMesh REQUIRED)
+find_package(fmt REQUIRED)
+find_package(Catch2 REQUIRED)
+
+# Everything under src/ but the entry point is one library, so tests and benchmarks link the
+# same code the tool runs.
+file(GLOB_RECURSE MESHLOG_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(REMOVE_ITEM MESHLOG_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
+add_library(meshlog STATIC ${MESHLOG_SOURCES})
+target_include_directories(meshlog PUBLIC src)
+target_compile_options(meshlog PRIVATE -Wall -Wextra)
+target_compile_definitions(meshlog PUBLIC MESHLOG_VERSION="${PROJECT_VERSION}")
+target_link_libraries(meshlog PUBLIC PkgConfig::LIBGIT2 assimp::assimp Eigen3::Eigen
+                      OpenMeshCore fmt::fmt)
+
+add_executable(git-meshlog src/cli/main.cpp)
+target_link_libraries(git-meshlog PRIVATE meshlog)
+target_compile_options(git-meshlog PRIVATE -Wall -Wextra)
+
+# The fixture generator: keyframe sequences with known, injected edits and their truth.
+file(GLOB MESHLOG_FIXTURE_SOURCES CONFIGURE_DEPENDS fixtures/*.cpp)
+list(REMOVE_ITEM MESHLOG_FIXTURE_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/main.cpp)
+add_library(meshlog_fixtures STATIC ${MESHLOG_FIXTURE_SOURCES})
+target_include_directories(meshlog_fixtures PUBLIC fixtures)
+target_link_libraries(meshlog_fixtures PUBLIC meshlog)
+add_executable(meshlog-fixtures fixtures/main.cpp)
+target_link_libraries(meshlog-fixtures PRIVATE meshlog_fixtures)
+
+# Benchmarks: each bench/*.cpp is one program that prints its numbers.
+file(GLOB MESHLOG_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cpp)
+foreach(src ${MESHLOG_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(bench-${name} ${src})
+  target_link_libraries(bench-${name} PRIVATE meshlog_fixtures)
+endforeach()
+
+enable_testing()
+file(GLOB_RECURSE MESHLOG_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)
+add_executable(meshlog_tests ${MESHLOG_TEST_SOURCES})
+target_include_directories(meshlog_tests PRIVATE tests)
+target_link_libraries(meshlog_tests PRIVATE meshlog_fixtures Catch2::Catch2)
+target_compile_definitions(meshlog_tests PRIVATE
+  MESHLOG_BINARY="$<TARGET_FILE:git-meshlog>"
+  MESHLOG_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  MESHLOG_SHARED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared")
+add_dependencies(meshlog_tests git-meshlog)
+include(Catch)
+catch_discover_tests(meshlog_tests)
+
+install(TARGETS git-meshlog RUNTIME DESTINATION bin)
+
+# The man page: man/git-meshlog.1.scd -> git-meshlog.1 with scdoc (Debian's scdoc package).
+find_program(SCDOC scdoc)
+if(SCDOC)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/git-meshlog.1
+    COMMAND ${SCDOC} < ${CMAKE_CURRENT_SOURCE_DIR}/man/git-meshlog.1.scd
+            > ${CMAKE_CURRENT_BINARY_DIR}/git-meshlog.1
+    DEPENDS man/git-meshlog.1.scd VERBATIM)
+  add_custom_target(man ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/git-meshlog.1)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/git-meshlog.1 DESTINATION share/man/man1)
+endif()

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs the build and test dependencies of git-meshlog from Debian's archive.
+# Idempotent: packages already present are left alone and apt-get is not called.
+set -euo pipefail
+packages=(build-essential cmake git libgit2-dev libassimp-dev libeigen3-dev libopenmesh-dev
+          libfmt-dev catch2 scdoc)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then exit 0; fi
+if [ "$(id -u)" -ne 0 ]; then SUDO=sudo; else SUDO=; fi
+echo "installing: ${missing[*]}" >&2
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

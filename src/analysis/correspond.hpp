@@ -1,0 +1,28 @@
+// correspond: the correspondence flow of §4.1 over a sequence of keyframes.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "analysis/keyframe.hpp"
+#include "analysis/options.hpp"
+
+namespace meshlog {
+
+struct Link {
+  int32_t frame = -1;      // -1: no predecessor (the part starts here)
+  int32_t component = -1;
+  bool ok() const { return frame >= 0; }
+};
+
+struct Correspondence {
+  // pred[j][c]: the component in an earlier frame that component c of frame j continues: frame
+  // j-1, or an earlier one when the part was hidden and came back (frame skipping). Each
+  // component is the predecessor of at most one component.
+  std::vector<std::vector<Link>> pred;
+};
+
+// frames: the readable keyframes, oldest first.
+Correspondence correspond(const std::vector<Keyframe>& frames, const AnalysisOptions& options = {});
+
+}  // namespace meshlog
