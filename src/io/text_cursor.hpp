@@ -1,0 +1,134 @@
+// text_cursor: a forward-only scanner over text model files (OBJ, ASCII STL, ASCII PLY, OFF) that
+// parses numbers with std::from_chars, so no iostreams, no locale and no copies of the input.
+#pragma once
+
+#include <charconv>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <system_error>
+
+namespace meshlog {
+
+// Whitespace inside a line. '\r' counts here so CRLF files read like LF files.
+inline bool is_blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// A position in `text` plus the 1-based number of the line it is on (for error messages).
+// Invariant: begin <= p <= end.
+struct TextCursor {
+  const char* p;
+  const char* end;
+  size_t line = 1;
+
+  explicit TextCursor(std::string_view text) : p(text.data()), end(text.data() + text.size()) {}
+
+  bool at_end() const { return p == end; }
+  size_t offset_from(const char* begin) const { return static_cast<size_t>(p - begin); }
+
+  void skip_blanks() {
+    while (p != end && is_blank(*p)) ++p;
+  }
+
+  // True when only blanks remain before the end of the line (or of the text).
+  bool at_eol() {
+    skip_blanks();
+    return p == end || *p == '\n';
+  }
+
+  // Moves past the next '\n' (or to the end), counting the line.
+  void next_line() {
+    while (p != end && *p != '\n') ++p;
+    if (p != end) {
+      ++p;
+      ++line;
+    }
+  }
+
+  // Skips blanks and newlines, counting lines; `comment`, when not '\0', starts a comment that runs
+  // to the end of its line.
+  void skip_space(char comment = '\0') {
+    while (p != end) {
+      char c = *p;
+      if (c == '\n') {
+        ++line;
+        ++p;
+      } else if (is_blank(c)) {
+        ++p;
+      } else if (comment != '\0' && c == comment) {
+        while (p != end && *p != '\n') ++p;
+      } else {
+        break;
+      }
+    }
+  }
+
+  // The next run of non-blank characters on this line (empty at the end of a line).
+  std::string_view word() {
+    skip_blanks();
+    const char* start = p;
+    while (p != end && *p != '\n' && !is_blank(*p)) ++p;
+    return {start, static_cast<size_t>(p - start)};
+  }
+
+  // The rest of this line with surrounding blanks removed; leaves the cursor on the '\n'.
+  std::string_view rest_of_line() {
+    skip_blanks();
+    const char* start = p;
+    while (p != end && *p != '\n') ++p;
+    const char* stop = p;
+    while (stop != start && is_blank(stop[-1])) --stop;
+    return {start, static_cast<size_t>(stop - start)};
+  }
+
+  // Parses a decimal number at the cursor (after blanks on this line). A leading '+' is accepted
+  // because from_chars refuses it and some exporters write it. The number must end at a blank, a
+  // newline, the end of the text or one of `stops` (OBJ's '/'). Non-finite values parse; callers
+  // decide whether to accept them.
+  bool number(double& out, std::string_view stops = {}) {
+    skip_blanks();
+    const char* q = p;
+    if (q != end && *q == '+') ++q;
+    auto [next, ec] = std::from_chars(q, end, out, std::chars_format::general);
+    if (ec != std::errc() || !ends_token(next, stops)) return false;
+    p = next;
+    return true;
+  }
+
+  // Parses a decimal integer (optionally signed) at the cursor, as `number` does.
+  bool integer(int64_t& out, std::string_view stops = {}) {
+    skip_blanks();
+    const char* q = p;
+    if (q != end && *q == '+') ++q;
+    auto [next, ec] = std::from_chars(q, end, out);
+    if (ec != std::errc() || !ends_token(next, stops)) return false;
+    p = next;
+    return true;
+  }
+
+ private:
+  bool ends_token(const char* q, std::string_view stops) const {
+    return q == end || is_blank(*q) || *q == '\n' || stops.find(*q) != std::string_view::npos;
+  }
+};
+
+// ASCII case-insensitive equality, for keywords some exporters write in upper case.
+inline bool equals_nocase(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  if (a == b) return true;  // the common, lower-case spelling
+  for (size_t i = 0; i < a.size(); ++i) {
+    char x = a[i], y = b[i];
+    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
+    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
+    if (x != y) return false;
+  }
+  return true;
+}
+
+inline bool all_finite(double x, double y, double z) {
+  return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
+}
+
+}  // namespace meshlog

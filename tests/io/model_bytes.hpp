@@ -1,0 +1,132 @@
+// Builders for the model files the io tests read: every fixture is written by code from a shape
+// whose truth is known, so a test can compare what a reader returns with what was written.
+#pragma once
+
+#include <fmt/format.h>
+
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "io/mesh.hpp"
+
+namespace meshlog::test {
+
+// An axis-aligned box from (0,0,0) to (1,2,3): distinct extents so swapped axes would show.
+// Quads are wound outwards; corner i has x = i&1, y = 2*(i>>1&1), z = 3*(i>>2).
+struct Cube {
+  std::vector<Vec3> corners;
+  std::vector<std::array<uint32_t, 4>> quads;
+};
+
+inline Cube box_cube() {
+  Cube c;
+  for (uint32_t i = 0; i < 8; ++i)
+    c.corners.emplace_back(i & 1, 2.0 * (i >> 1 & 1), 3.0 * (i >> 2));
+  c.quads = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  return c;
+}
+
+// The triangles a reader must make of the cube's quads by fanning from each quad's first corner.
+inline std::vector<std::array<uint32_t, 3>> fan_triangles(const Cube& c) {
+  std::vector<std::array<uint32_t, 3>> t;
+  for (const auto& q : c.quads) {
+    t.push_back({q[0], q[1], q[2]});
+    t.push_back({q[0], q[2], q[3]});
+  }
+  return t;
+}
+
+inline std::vector<std::array<Vec3, 3>> cube_facets(const Cube& c) {
+  std::vector<std::array<Vec3, 3>> facets;
+  for (const auto& t : fan_triangles(c)) {
+    facets.push_back({c.corners[t[0]], c.corners[t[1]], c.corners[t[2]]});
+  }
+  return facets;
+}
+
+// Appends `v` in little- or big-endian byte order.
+template <typename T>
+void put(std::string& out, T v, bool big_endian = false) {
+  char bytes[sizeof(T)];
+  std::memcpy(bytes, &v, sizeof(T));
+  if (big_endian == (std::endian::native == std::endian::little)) {
+    for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(bytes[i], bytes[sizeof(T) - 1 - i]);
+  }
+  out.append(bytes, sizeof(T));
+}
+
+// A binary STL: `header` is padded to 80 bytes; the facet count written is `count_override`
+// when given (to fake a mismatch), else the true count.
+inline std::string binary_stl(const std::vector<std::array<Vec3, 3>>& facets,
+                              std::string header = "binary stl from meshlog tests",
+                              int64_t count_override = -1) {
+  header.resize(80, ' ');
+  std::string out = header;
+  put<uint32_t>(out, count_override >= 0 ? static_cast<uint32_t>(count_override)
+                                         : static_cast<uint32_t>(facets.size()));
+  for (const auto& f : facets) {
+    for (int k = 0; k < 3; ++k) put<float>(out, 0.0f);  // normal
+    for (const Vec3& v : f) {
+      for (int k = 0; k < 3; ++k) put<float>(out, static_cast<float>(v[k]));
+    }
+    put<uint16_t>(out, 0);
+  }
+  return out;
+}
+
+inline std::string ascii_stl_solid(const std::string& name,
+                                   const std::vector<std::array<Vec3, 3>>& facets) {
+  std::string out = "solid " + name + "\n";
+  for (const auto& f : facets) {
+    out += "  facet normal 0 0 1\n    outer loop\n";
+    for (const Vec3& v : f) out += fmt::format("      vertex {} {} {}\n", v.x(), v.y(), v.z());
+    out += "    endloop\n  endfacet\n";
+  }
+  out += "endsolid " + name + "\n";
+  return out;
+}
+
+inline std::string cube_obj(const Cube& c) {
+  std::string out = "# box cube\n";
+  for (const Vec3& v : c.corners) out += fmt::format("v {} {} {}\n", v.x(), v.y(), v.z());
+  for (const auto& q : c.quads) {
+    out += fmt::format("f {} {} {} {}\n", q[0] + 1, q[1] + 1, q[2] + 1, q[3] + 1);
+  }
+  return out;
+}
+
+inline std::string cube_off(const Cube& c) {
+  std::string out = fmt::format("OFF\n# box cube\n{} {} 0\n", c.corners.size(), c.quads.size());
+  for (const Vec3& v : c.corners) out += fmt::format("{} {} {}\n", v.x(), v.y(), v.z());
+  for (const auto& q : c.quads) out += fmt::format("4 {} {} {} {}\n", q[0], q[1], q[2], q[3]);
+  return out;
+}
+
+inline std::string base64(std::string_view bytes) {
+  static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    uint32_t n = uint8_t(bytes[i]) << 16 | uint8_t(bytes[i + 1]) << 8 | uint8_t(bytes[i + 2]);
+    for (int s = 18; s >= 0; s -= 6) out += alphabet[n >> s & 63];
+  }
+  if (i + 1 == bytes.size()) {
+    uint32_t n = uint8_t(bytes[i]) << 16;
+    out += alphabet[n >> 18 & 63];
+    out += alphabet[n >> 12 & 63];
+    out += "==";
+  } else if (i + 2 == bytes.size()) {
+    uint32_t n = uint8_t(bytes[i]) << 16 | uint8_t(bytes[i + 1]) << 8;
+    out += alphabet[n >> 18 & 63];
+    out += alphabet[n >> 12 & 63];
+    out += alphabet[n >> 6 & 63];
+    out += '=';
+  }
+  return out;
+}
+
+}  // namespace meshlog::test
