@@ -1,0 +1,120 @@
+// Based on: 3D Timeline (Doboš, Mitra, Steed 2014), §4 "Segmentation" and §4.1 "PCA-aligned
+// bounding boxes", "Part-based hierarchy" and the self-similarity groups of eq. 2 (Fig. 4 (1)).
+#include "analysis/make_keyframe.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "analysis/connected_components.hpp"
+#include "analysis/part_hierarchy.hpp"
+#include "analysis/pca_box.hpp"
+#include "analysis/self_similarity_groups.hpp"
+#include "analysis/weld_positions.hpp"
+
+namespace meshlog {
+
+Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options) {
+  Keyframe frame;
+  frame.names = mesh.names;
+  if (mesh.triangles.empty() || mesh.positions.empty()) return frame;
+
+  const Weld weld = weld_positions(mesh.positions);
+  std::vector<std::array<uint32_t, 3>> triangles(mesh.triangles.size());
+  constexpr uint32_t kOutOfRange = std::numeric_limits<uint32_t>::max();
+  for (size_t f = 0; f < triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t v = mesh.triangles[f][k];
+      // An index past the positions makes the triangle degenerate, not a crash.
+      triangles[f][k] = v < weld.remap.size() ? weld.remap[v] : kOutOfRange;
+    }
+  const Components parts = connected_components(weld.positions, triangles);
+  const uint32_t count = parts.count;
+  if (count == 0) return frame;
+
+  // Bucket triangles by component (counting sort keeps file order within a part), then give each
+  // part its own compact vertex numbering: a welded vertex belongs to exactly one part.
+  std::vector<uint32_t> start(count + 1, 0);
+  for (int32_t c : parts.triangle_component)
+    if (c >= 0) ++start[c + 1];
+  for (uint32_t c = 0; c < count; ++c) start[c + 1] += start[c];
+  std::vector<uint32_t> order(start[count]);
+  {
+    std::vector<uint32_t> next(start.begin(), start.end() - 1);
+    for (size_t f = 0; f < triangles.size(); ++f)
+      if (parts.triangle_component[f] >= 0)
+        order[next[parts.triangle_component[f]]++] = static_cast<uint32_t>(f);
+  }
+
+  const bool named = !mesh.names.empty() && mesh.triangle_names.size() == mesh.triangles.size();
+  std::vector<uint32_t> local(weld.positions.size(), kOutOfRange);
+  std::vector<uint32_t> name_count(named ? mesh.names.size() : 0, 0);
+  std::vector<Vec3> points;
+  std::vector<std::array<uint32_t, 3>> part_triangles;
+  frame.bbox_min = Vec3::Constant(std::numeric_limits<double>::infinity());
+  frame.bbox_max = -frame.bbox_min;
+  frame.components.resize(count);
+  for (uint32_t c = 0; c < count; ++c) {
+    points.clear();
+    part_triangles.clear();
+    for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
+      std::array<uint32_t, 3> t = triangles[order[i]];
+      for (uint32_t& v : t) {
+        if (local[v] == kOutOfRange) {
+          local[v] = static_cast<uint32_t>(points.size());
+          points.push_back(weld.positions[v]);
+        }
+        v = local[v];
+      }
+      part_triangles.push_back(t);
+    }
+    const PcaBox box = pca_box(points, part_triangles);
+    Component& part = frame.components[c];
+    part.polygons = start[c + 1] - start[c];
+    part.area = box.area;
+    part.centroid = box.centroid;
+    part.axes = box.axes;
+    part.extents = box.extents;
+    part.box_center = box.box_center;
+    part.volume = box.volume;
+    for (const Vec3& p : points) {
+      frame.bbox_min = frame.bbox_min.cwiseMin(p);
+      frame.bbox_max = frame.bbox_max.cwiseMax(p);
+    }
+    if (named) {
+      // The name with most triangles; ties go to the lowest name index.
+      for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
+        const uint32_t name = mesh.triangle_names[order[i]];
+        if (name < name_count.size()) ++name_count[name];
+      }
+      uint32_t best = 0;
+      for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
+        const uint32_t name = mesh.triangle_names[order[i]];
+        if (name >= name_count.size()) continue;
+        if (part.name < 0 || name_count[name] > best ||
+            (name_count[name] == best && static_cast<int32_t>(name) < part.name)) {
+          best = name_count[name];
+          part.name = static_cast<int32_t>(name);
+        }
+      }
+      for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
+        const uint32_t name = mesh.triangle_names[order[i]];
+        if (name < name_count.size()) name_count[name] = 0;
+      }
+    }
+    frame.polygons += part.polygons;
+  }
+  frame.scale = (frame.bbox_max - frame.bbox_min).norm();
+
+  const double tolerance = options.epsilon * frame.scale;
+  const std::vector<int32_t> parents = part_hierarchy(frame.components, tolerance);
+  const Groups groups = self_similarity_groups(frame.components, tolerance);
+  for (uint32_t c = 0; c < count; ++c) {
+    frame.components[c].parent = parents[c];
+    frame.components[c].group = groups.group[c];
+  }
+  frame.groups = groups.count;
+  return frame;
+}
+
+}  // namespace meshlog

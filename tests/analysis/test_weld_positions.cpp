@@ -1,0 +1,57 @@
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "analysis/weld_positions.hpp"
+#include "support/mesh_builders.hpp"
+
+using namespace meshlog;
+
+TEST_CASE("weld_positions: a soup cube welds back to its 8 corners", "[analysis]") {
+  // An STL cube stores 3 fresh vertices per triangle: 36 positions for 8 distinct corners.
+  const Mesh cube = test::soup(test::unit_cube());
+  REQUIRE(cube.positions.size() == 36);
+  const Weld weld = weld_positions(cube.positions);
+  CHECK(weld.positions.size() == 8);
+  REQUIRE(weld.remap.size() == 36);
+  for (size_t i = 0; i < cube.positions.size(); ++i) {
+    REQUIRE(weld.remap[i] < weld.positions.size());
+    CHECK(weld.positions[weld.remap[i]] == cube.positions[i]);
+  }
+  // First occurrence order: the first position keeps index 0.
+  CHECK(weld.remap[0] == 0);
+}
+
+TEST_CASE("weld_positions: -0.0 and 0.0 are the same position", "[analysis]") {
+  const std::vector<Vec3> points = {{0.0, 1, 2}, {-0.0, 1, 2}, {0.0, -0.0, 0.0}, {-0.0, 0.0, -0.0}};
+  const Weld weld = weld_positions(points);
+  CHECK(weld.positions.size() == 2);
+  CHECK(weld.remap[0] == weld.remap[1]);
+  CHECK(weld.remap[2] == weld.remap[3]);
+  CHECK(weld.remap[0] != weld.remap[2]);
+}
+
+TEST_CASE("weld_positions: near-equal positions stay apart", "[analysis]") {
+  // Welding is exact on purpose: one ulp apart is a different point.
+  const std::vector<Vec3> points = {{1, 1, 1}, {std::nextafter(1.0, 2.0), 1, 1}, {1, 1, 1}};
+  const Weld weld = weld_positions(points);
+  CHECK(weld.positions.size() == 2);
+  CHECK(weld.remap == std::vector<uint32_t>{0, 1, 0});
+}
+
+TEST_CASE("weld_positions: no positions give an empty weld", "[analysis]") {
+  const Weld weld = weld_positions(std::vector<Vec3>{});
+  CHECK(weld.positions.empty());
+  CHECK(weld.remap.empty());
+}
+
+TEST_CASE("weld_positions: many distinct positions all survive", "[analysis]") {
+  // A grid of 101 x 101 distinct points, then the same again: the table must grow past its
+  // initial size and still map each copy to its first occurrence.
+  std::vector<Vec3> points;
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i <= 100; ++i)
+      for (int j = 0; j <= 100; ++j) points.emplace_back(i * 0.1, j * 0.1, 0);
+  const Weld weld = weld_positions(points);
+  CHECK(weld.positions.size() == 101 * 101);
+  for (size_t i = 0; i < 101 * 101; ++i) CHECK(weld.remap[i + 101 * 101] == weld.remap[i]);
+}
