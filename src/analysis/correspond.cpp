@@ -1,0 +1,580 @@
+// Based on: Doboš, Mitra, Steed 2014, "3D Timeline", §4.1 "Correspondence estimation" (eqs. 2–4)
+// and "Correspondence propagation": greedy one-to-one assignment from frame i to frame i-1, the
+// group majority vote of Fig. 4 step 3, frame skipping, pairs processed from the last to the
+// first. Ours on top of it: an aligned mode that tells mirror-symmetric twins apart, a spatial
+// index instead of the full affinity matrix, and a cheap path for unchanged parts.
+#include "analysis/correspond.hpp"
+
+#include <algorithm>
+#include <map>
+#include <array>
+#include <cassert>
+#include <cmath>
+#include <span>
+#include <tuple>
+
+#include "analysis/frames_aligned.hpp"
+#include "util/kd_tree.hpp"
+
+namespace meshlog {
+
+namespace {
+
+// Candidates per part and direction. Both frames query each other, so a part whose best match
+// is crowded out of one side's list still meets it from the other side; leftovers get another
+// round on a fresh index.
+constexpr uint32_t kNearest = 8;
+constexpr int kMaxRounds = 8;
+// Coincident candidates looked at when a hidden part rejoins its flow.
+constexpr uint32_t kTwinLimit = 32;
+// Acceptance threshold of a pair, as fractions (see acceptance()): a part may move by a quarter
+// of the model size, and its box diagonal may change by 60% of the larger one (a 2.5× resize),
+// before it stops being the same part. The shape allowance grows with the part's own size, so a
+// large part may be resized a lot while a small part far away is never taken for another one.
+constexpr double kMoveAllowance = 0.25;
+constexpr double kResizeAllowance = 0.6;
+
+double safe_scale(double scale) {
+  return std::isfinite(scale) && scale > 0 ? scale : 0;
+}
+
+bool finite(const Component& c) {
+  return c.extents.allFinite() && c.centroid.allFinite();
+}
+
+Vec3 parent_centroid(const Keyframe& frame, uint32_t c) {
+  const int32_t p = frame.components[c].parent;
+  // Roots (and broken parent indices) measure from the origin, as the paper's roots do.
+  if (p < 0 || static_cast<size_t>(p) >= frame.components.size() || static_cast<uint32_t>(p) == c) {
+    return Vec3::Zero();
+  }
+  return frame.components[static_cast<uint32_t>(p)].centroid;
+}
+
+// v̄ - v̄_P of every component of a frame, computed once per frame pair.
+std::vector<Vec3> offsets_to_parent(const Keyframe& frame) {
+  std::vector<Vec3> offsets(frame.components.size());
+  for (uint32_t c = 0; c < offsets.size(); ++c) {
+    offsets[c] = frame.components[c].centroid - parent_centroid(frame, c);
+  }
+  return offsets;
+}
+
+// The two frames being matched: `cur` is frame i, `prev` frame i-1.
+struct FramePair {
+  const Keyframe& cur;
+  const Keyframe& prev;
+  double scale;  // the larger frame scale, so errors are relative; 1 when both frames are points
+  bool aligned;  // frames_aligned(): absolute positions are comparable
+  double alpha;  // eq. 4 weight, clamped to [0, 1]
+  double epsilon;
+  std::vector<Vec3> cur_offset;   // offsets_to_parent(cur)
+  std::vector<Vec3> prev_offset;  // offsets_to_parent(prev)
+
+  const std::vector<Vec3>& offsets(const Keyframe& frame) const {
+    return &frame == &cur ? cur_offset : prev_offset;
+  }
+};
+
+// S of eq. 4, divided by the pair's scale. E_S is eq. 2. E_L in aligned mode is the mean of the
+// offset-to-parent error ||(v̄ - v̄_P) - (v̄' - v̄'_P)|| and the absolute error ||v̄ - v̄'||: both
+// are vectors, so a twin on the other side of the table is far, unlike with eq. 3. The mean
+// (rather than the max) forgives a part whose parent moved or changed while it stayed put, and
+// a part carried along with its moved parent, at half the cost instead of the full distance.
+// Otherwise E_L is the paper's eq. 3, which survives a rotation of the whole model.
+double affinity(const FramePair& pair, uint32_t c, uint32_t p) {
+  const Component& a = pair.cur.components[c];
+  const Component& b = pair.prev.components[p];
+  const Vec3& ra = pair.cur_offset[c];
+  const Vec3& rb = pair.prev_offset[p];
+  const double location = pair.aligned ? 0.5 * ((ra - rb).norm() + (a.centroid - b.centroid).norm())
+                                       : std::abs(ra.norm() - rb.norm());
+  return (pair.alpha * (a.extents - b.extents).norm() + (1 - pair.alpha) * location) / pair.scale;
+}
+
+// The largest S at which (c, p) may still be the same part.
+double acceptance(const FramePair& pair, uint32_t c, uint32_t p) {
+  const double size =
+      std::max(pair.cur.components[c].extents.norm(), pair.prev.components[p].extents.norm()) /
+      pair.scale;
+  return (1 - pair.alpha) * kMoveAllowance + pair.alpha * kResizeAllowance * size;
+}
+
+// A radius around c's point that holds every partner it could accept. With a = |e_c| / scale:
+// E_S >= |e_p| - |e_c| bounds the partner's size, which bounds acceptance() by
+// L + R/(1-R) (L + alpha a) with L the move and R the resize allowance; the kd distance is at
+// most S (scalar mode) or 2 S (aligned mode: E_L >= half the absolute error).
+double search_radius(const FramePair& pair, const Component& c) {
+  const double move = (1 - pair.alpha) * kMoveAllowance;
+  const double bound = move + kResizeAllowance / (1 - kResizeAllowance) *
+                                  (move + pair.alpha * c.extents.norm() / pair.scale);
+  return 2 * bound;
+}
+
+// The index point of a part: [alpha e, (1-alpha) v̄] in aligned mode, [alpha e,
+// (1-alpha) ||v̄ - v̄_P||] otherwise, all over the scale, so Euclidean distance tracks S.
+constexpr uint32_t point_dimension(bool aligned) {
+  return aligned ? 6 : 4;
+}
+
+// One index point, without a heap allocation per query.
+struct Point {
+  std::array<double, 6> values;
+  uint32_t size;
+  operator std::span<const double>() const { return {values.data(), size}; }
+};
+
+Point point_of(const FramePair& pair, const Keyframe& frame, uint32_t c) {
+  const Component& part = frame.components[c];
+  const double w = pair.alpha / pair.scale;
+  const double l = (1 - pair.alpha) / pair.scale;
+  if (pair.aligned) {
+    return {{w * part.extents.x(), w * part.extents.y(), w * part.extents.z(),
+             l * part.centroid.x(), l * part.centroid.y(), l * part.centroid.z()},
+            6};
+  }
+  return {{w * part.extents.x(), w * part.extents.y(), w * part.extents.z(),
+           l * pair.offsets(frame)[c].norm(), 0, 0},
+          4};
+}
+
+KdTree index_of(const FramePair& pair, const Keyframe& frame, std::span<const uint32_t> parts) {
+  std::vector<double> coordinates;
+  coordinates.reserve(parts.size() * point_dimension(pair.aligned));
+  for (uint32_t c : parts) {
+    const Point point = point_of(pair, frame, c);
+    coordinates.insert(coordinates.end(), point.values.begin(), point.values.begin() + point.size);
+  }
+  return KdTree(std::move(coordinates), point_dimension(pair.aligned));
+}
+
+// The current assignment of one frame pair, both ways.
+struct Assignment {
+  std::vector<int32_t> prev_of;  // [cur component] -> prev component or -1
+  std::vector<int32_t> cur_of;   // [prev component] -> cur component or -1
+  std::vector<uint8_t> fixed;    // [cur component] matched as unchanged: exempt from the vote
+
+  void link(uint32_t c, uint32_t p) {
+    prev_of[c] = static_cast<int32_t>(p);
+    cur_of[p] = static_cast<int32_t>(c);
+  }
+};
+
+struct Candidate {
+  double s;
+  uint32_t cur;
+  uint32_t prev;
+  auto operator<=>(const Candidate&) const = default;
+};
+
+// Beyond the paper: a pair that both moved and changed its proportions is two parts, one deleted
+// and one added, not one edited part. Proportions are what a uniform resize, a refinement or a
+// move keep: the box's aspect (extents over their norm) and how much of its box the surface fills
+// (area over the squared box diagonal). The paper's S alone accepts any such pair within its
+// threshold, so a part deleted while another is added nearby read as "moved, resized, refined".
+// A part that stays in place may change its proportions freely (a stretch, a remodel).
+constexpr double kStayedPut = 0.01;      // of the model size: below this the part did not move
+constexpr double kSameAspect = 0.1;      // norm of the difference of the unit extent vectors
+constexpr double kSameFill = 0.15;       // |log| of the ratio of the area fill factors
+
+bool same_proportions(const Component& a, const Component& b) {
+  const double na = a.extents.norm(), nb = b.extents.norm();
+  if (!(na > 0) || !(nb > 0)) return na == nb;
+  if ((a.extents / na - b.extents / nb).norm() > kSameAspect) return false;
+  if (!(a.area > 0) || !(b.area > 0)) return a.area == b.area;
+  return std::abs(std::log(a.area / (na * na)) - std::log(b.area / (nb * nb))) <= kSameFill;
+}
+
+bool plausible_edit(const FramePair& pair, uint32_t c, uint32_t p) {
+  const Component& a = pair.cur.components[c];
+  const Component& b = pair.prev.components[p];
+  const double moved =
+      pair.aligned ? (a.centroid - b.centroid).norm()
+                   : std::abs(pair.cur_offset[c].norm() - pair.prev_offset[p].norm());
+  return moved <= kStayedPut * pair.scale || same_proportions(a, b);
+}
+
+void add_candidate(const FramePair& pair, uint32_t c, uint32_t p, std::vector<Candidate>& out) {
+  const double s = affinity(pair, c, p);
+  if (std::isfinite(s) && s <= acceptance(pair, c, p) && plausible_edit(pair, c, p))
+    out.push_back({s, c, p});
+}
+
+// Greedy one-to-one assignment (§4.1): lowest S first, ties by component indices so the result
+// does not depend on the order candidates were found in. Returns how many pairs were taken.
+uint32_t assign_greedily(std::vector<Candidate>& candidates, Assignment& assignment) {
+  std::sort(candidates.begin(), candidates.end());
+  uint32_t taken = 0;
+  for (const Candidate& candidate : candidates) {
+    if (assignment.prev_of[candidate.cur] >= 0 || assignment.cur_of[candidate.prev] >= 0) continue;
+    assignment.link(candidate.cur, candidate.prev);
+    ++taken;
+  }
+  return taken;
+}
+
+// Unchanged parts, the bulk of a real history, are paired before any search: the same box and
+// centroid to the bit and the same polygon count. Equal descriptors pair in index order, which
+// is as good as any order for parts nobody can tell apart.
+using ExactKey = std::array<double, 7>;
+
+// Box, centroid and polygon count to the bit: equal keys are an unchanged part.
+ExactKey exact_key(const Component& part) {
+  // + 0.0 turns -0.0 into 0.0, which compares equal but should also sort equal.
+  return {part.extents.x() + 0.0, part.extents.y() + 0.0, part.extents.z() + 0.0,
+          part.centroid.x() + 0.0, part.centroid.y() + 0.0, part.centroid.z() + 0.0,
+          static_cast<double>(part.polygons)};
+}
+
+void match_identical(const FramePair& pair, Assignment& assignment) {
+  using Key = std::tuple<ExactKey, uint32_t>;
+  auto keys_of = [](const Keyframe& frame) {
+    std::vector<Key> keys;
+    keys.reserve(frame.components.size());
+    for (uint32_t c = 0; c < frame.components.size(); ++c) {
+      const Component& part = frame.components[c];
+      if (!finite(part)) continue;
+      keys.push_back({exact_key(part), c});
+    }
+    std::sort(keys.begin(), keys.end());
+    return keys;
+  };
+  const std::vector<Key> cur = keys_of(pair.cur);
+  const std::vector<Key> prev = keys_of(pair.prev);
+  size_t i = 0, j = 0;
+  while (i < cur.size() && j < prev.size()) {
+    const auto& [a, c] = cur[i];
+    const auto& [b, p] = prev[j];
+    if (a < b) {
+      ++i;
+    } else if (b < a) {
+      ++j;
+    } else {
+      assignment.link(c, p);
+      assignment.fixed[c] = 1;
+      ++i;
+      ++j;
+    }
+  }
+}
+
+std::vector<uint32_t> unmatched(const std::vector<int32_t>& partner_of) {
+  std::vector<uint32_t> parts;
+  for (uint32_t c = 0; c < partner_of.size(); ++c) {
+    if (partner_of[c] < 0) parts.push_back(c);
+  }
+  return parts;
+}
+
+// Nearly unchanged parts (export round-off): the only partner within epsilon in the index, and
+// the same the other way round, with the same polygon count. `cur`, `prev`: the free parts the
+// indexes were built over.
+void match_unique_twins(const FramePair& pair, std::span<const uint32_t> cur,
+                        std::span<const uint32_t> prev, const KdTree& cur_index,
+                        const KdTree& prev_index, Assignment& assignment) {
+  for (uint32_t c : cur) {
+    if (!finite(pair.cur.components[c])) continue;
+    const std::vector<Neighbor> there =
+        prev_index.within(point_of(pair, pair.cur, c), pair.epsilon, 2);
+    if (there.size() != 1) continue;
+    const uint32_t p = prev[there[0].index];
+    if (pair.prev.components[p].polygons != pair.cur.components[c].polygons) continue;
+    const std::vector<Neighbor> back =
+        cur_index.within(point_of(pair, pair.prev, p), pair.epsilon, 2);
+    if (back.size() != 1 || cur[back[0].index] != c) continue;
+    assignment.link(c, p);
+    assignment.fixed[c] = 1;
+  }
+}
+
+// The search-based greedy assignment of everything still free, in rounds: each round indexes
+// the free parts of both frames afresh, so parts whose candidate lists were used up by others
+// meet the remaining ones. Stops when a round takes nothing. The first round's indexes also
+// serve match_unique_twins.
+void match_nearest(const FramePair& pair, Assignment& assignment) {
+  for (int round = 0; round < kMaxRounds; ++round) {
+    const std::vector<uint32_t> cur = unmatched(assignment.prev_of);
+    const std::vector<uint32_t> prev = unmatched(assignment.cur_of);
+    if (cur.empty() || prev.empty()) return;
+    const KdTree cur_index = index_of(pair, pair.cur, cur);
+    const KdTree prev_index = index_of(pair, pair.prev, prev);
+    if (round == 0) match_unique_twins(pair, cur, prev, cur_index, prev_index, assignment);
+    std::vector<Candidate> candidates;
+    candidates.reserve(2 * kNearest * std::min(cur.size(), prev.size()));
+    for (uint32_t c : cur) {
+      if (assignment.prev_of[c] >= 0) continue;
+      const double radius = search_radius(pair, pair.cur.components[c]);
+      for (const Neighbor& n : prev_index.nearest(point_of(pair, pair.cur, c), kNearest, radius)) {
+        if (assignment.cur_of[prev[n.index]] < 0) add_candidate(pair, c, prev[n.index], candidates);
+      }
+    }
+    for (uint32_t p : prev) {
+      if (assignment.cur_of[p] >= 0) continue;
+      const double radius = search_radius(pair, pair.prev.components[p]);
+      for (const Neighbor& n : cur_index.nearest(point_of(pair, pair.prev, p), kNearest, radius)) {
+        if (assignment.prev_of[cur[n.index]] < 0) add_candidate(pair, cur[n.index], p, candidates);
+      }
+    }
+    if (assign_greedily(candidates, assignment) == 0) return;
+  }
+}
+
+// Indices of a frame's components sorted by (group, index): each group is one run.
+std::vector<uint32_t> by_group(const Keyframe& frame) {
+  std::vector<uint32_t> order(frame.components.size());
+  for (uint32_t c = 0; c < order.size(); ++c) order[c] = c;
+  std::sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) {
+    return std::pair(frame.components[a].group, a) < std::pair(frame.components[b].group, b);
+  });
+  return order;
+}
+
+// Fig. 4 step 3: the members of a self-similarity group G' of frame i-1 should all continue into
+// one group G of frame i. G is the group of a strict majority of the matched members of G' (more
+// than half; a tie names no winner), and only groups of at least 3 members vote: with two, one
+// stray is as likely right as wrong. Members matched from another group (unless the match was an
+// unchanged part: exact evidence beats a vote) are re-matched greedily by S to the free members of
+// G, within the usual acceptance threshold; an outlier that finds no free member keeps its match.
+void enforce_group_votes(const FramePair& pair, Assignment& assignment) {
+  const std::vector<uint32_t> prev_order = by_group(pair.prev);
+  const std::vector<uint32_t> cur_order = by_group(pair.cur);
+  auto group_of_cur = [&](uint32_t c) { return pair.cur.components[c].group; };
+  for (size_t begin = 0; begin < prev_order.size();) {
+    const uint32_t group = pair.prev.components[prev_order[begin]].group;
+    size_t end = begin;
+    while (end < prev_order.size() && pair.prev.components[prev_order[end]].group == group) ++end;
+    const std::span<const uint32_t> members(prev_order.data() + begin, end - begin);
+    begin = end;
+    if (members.size() < 3) continue;
+
+    std::vector<uint32_t> votes;
+    for (uint32_t p : members) {
+      if (assignment.cur_of[p] >= 0) votes.push_back(group_of_cur(assignment.cur_of[p]));
+    }
+    std::sort(votes.begin(), votes.end());
+    uint32_t winner = 0;
+    size_t best = 0;
+    for (size_t i = 0; i < votes.size();) {
+      size_t j = i;
+      while (j < votes.size() && votes[j] == votes[i]) ++j;
+      if (j - i > best) {
+        best = j - i;
+        winner = votes[i];
+      }
+      i = j;
+    }
+    if (2 * best <= votes.size()) continue;
+
+    std::vector<uint32_t> outliers;
+    for (uint32_t p : members) {
+      const int32_t c = assignment.cur_of[p];
+      if (c >= 0 && group_of_cur(c) != winner && !assignment.fixed[c]) outliers.push_back(p);
+    }
+    if (outliers.empty()) continue;
+
+    std::vector<uint32_t> free;
+    auto first = std::partition_point(cur_order.begin(), cur_order.end(),
+                                      [&](uint32_t c) { return group_of_cur(c) < winner; });
+    for (auto it = first; it != cur_order.end() && group_of_cur(*it) == winner; ++it) {
+      if (assignment.prev_of[*it] < 0) free.push_back(*it);
+    }
+    // Without a free member of G, an outlier keeps its match: a member that was resized or
+    // refined has legitimately left its group, and undoing its match would report the part as
+    // deleted and added.
+    if (free.empty()) continue;
+    const KdTree free_index = index_of(pair, pair.cur, free);
+    std::vector<Candidate> candidates;
+    for (uint32_t p : outliers) {
+      const double radius = search_radius(pair, pair.prev.components[p]);
+      for (const Neighbor& n : free_index.nearest(point_of(pair, pair.prev, p), kNearest, radius)) {
+        add_candidate(pair, free[n.index], p, candidates);
+      }
+    }
+    // Greedy by S: an outlier moves to a free member of G, and the part it leaves becomes free.
+    std::sort(candidates.begin(), candidates.end());
+    std::vector<uint8_t> moved(pair.prev.components.size(), 0);
+    for (const Candidate& cand : candidates) {
+      if (moved[cand.prev] || assignment.prev_of[cand.cur] >= 0) continue;
+      assignment.prev_of[static_cast<uint32_t>(assignment.cur_of[cand.prev])] = -1;
+      assignment.link(cand.cur, cand.prev);
+      moved[cand.prev] = 1;
+    }
+  }
+}
+
+// Matches frame `cur` to `prev`: for each part of `cur`, its part in `prev` or -1.
+std::vector<int32_t> match_frames(const Keyframe& cur, const Keyframe& prev,
+                                  const AnalysisOptions& options, double alpha, double epsilon) {
+  const size_t n = cur.components.size();
+  const size_t m = prev.components.size();
+  assert(n < size_t{INT32_MAX} && m < size_t{INT32_MAX});
+  if (n == 0 || m == 0) return std::vector<int32_t>(n, -1);
+  const double larger = std::max(safe_scale(cur.scale), safe_scale(prev.scale));
+  // Both frames degenerate to a point: any unit will do, every shape error is 0 anyway.
+  const FramePair pair{.cur = cur,
+                       .prev = prev,
+                       .scale = larger > 0 ? larger : 1.0,
+                       .aligned = frames_aligned(cur, prev, options),
+                       .alpha = alpha,
+                       .epsilon = epsilon,
+                       .cur_offset = offsets_to_parent(cur),
+                       .prev_offset = offsets_to_parent(prev)};
+  Assignment assignment{std::vector<int32_t>(n, -1), std::vector<int32_t>(m, -1),
+                        std::vector<uint8_t>(n, 0)};
+  match_identical(pair, assignment);
+  match_nearest(pair, assignment);
+  enforce_group_votes(pair, assignment);
+  return assignment.prev_of;
+}
+
+// The parts of one later frame that still have no predecessor, indexed for frame skipping.
+struct OpenParts {
+  uint32_t frame;
+  std::vector<uint32_t> parts;
+  std::vector<uint8_t> taken;
+  uint32_t remaining;
+  KdTree index;  // over raw [extents, centroid]: "unchanged" is judged per pair of frames
+};
+
+OpenParts open_parts(const Keyframe& frame, uint32_t index, const std::vector<Link>& pred) {
+  OpenParts open{index, {}, {}, 0, {}};
+  std::vector<double> coordinates;
+  for (uint32_t c = 0; c < pred.size(); ++c) {
+    const Component& part = frame.components[c];
+    if (pred[c].ok() || !finite(part)) continue;
+    open.parts.push_back(c);
+    coordinates.insert(coordinates.end(),
+                       {part.extents.x(), part.extents.y(), part.extents.z(), part.centroid.x(),
+                        part.centroid.y(), part.centroid.z()});
+  }
+  open.taken.assign(open.parts.size(), 0);
+  open.remaining = static_cast<uint32_t>(open.parts.size());
+  open.index = KdTree(std::move(coordinates), 6);
+  return open;
+}
+
+// Frame skipping (§4.1): part p of frame k, continued by nothing in frame k+1, rejoins the open
+// part of the earliest later frame whose descriptor is unchanged: box and centroid each within
+// epsilon × the larger scale, and the same polygon count. Anything less strict would let a new
+// part that merely resembles a long-deleted one inherit its history. Returns the link or none.
+Link rejoin(const std::vector<Keyframe>& frames, uint32_t k, uint32_t p,
+            std::vector<OpenParts>& open, double epsilon) {
+  const Component& part = frames[k].components[p];
+  if (!finite(part)) return {};
+  const double point[6] = {part.extents.x(),  part.extents.y(),  part.extents.z(),
+                           part.centroid.x(), part.centroid.y(), part.centroid.z()};
+  // `open` is kept newest frame first; the earliest reappearance is the one to join.
+  for (auto it = open.rbegin(); it != open.rend(); ++it) {
+    OpenParts& later = *it;
+    if (later.remaining == 0) continue;
+    const Keyframe& frame = frames[later.frame];
+    const double tolerance =
+        epsilon * std::max(safe_scale(frames[k].scale), safe_scale(frame.scale));
+    // Both 3-vectors within `tolerance` puts the 6-point within sqrt(2) tolerance.
+    for (const Neighbor& n : later.index.within(point, std::sqrt(2.0) * tolerance, kTwinLimit)) {
+      if (later.taken[n.index]) continue;
+      const uint32_t c = later.parts[n.index];
+      const Component& other = frame.components[c];
+      if (other.polygons != part.polygons) continue;
+      if ((other.extents - part.extents).norm() > tolerance) continue;
+      if ((other.centroid - part.centroid).norm() > tolerance) continue;
+      later.taken[n.index] = 1;
+      --later.remaining;
+      return {static_cast<int32_t>(later.frame), static_cast<int32_t>(c)};
+    }
+  }
+  return {};
+}
+
+// Frame skipping, second chance. Going from the last frame to the first, a hidden part that
+// comes back unchanged can be taken, one step earlier, by a twin that moved or vanished in that
+// step (two identical columns: one hidden, the other hidden later) before its own flow's end is
+// known. Now every flow's end is known, so, oldest frame first: a part that is bit-identical to a
+// part ending a flow in a frame before the previous one — and that is not itself an unchanged
+// continuation — rejoins that flow; the predecessor it leaves ends there. A part moved back where
+// it was (a revert) is not touched: its old position continues into the moved one, so no flow
+// ends there.
+void rejoin_unchanged(const std::vector<Keyframe>& frames, Correspondence& result,
+                      std::vector<std::vector<uint8_t>>& continued) {
+  // Flow ends by exact key, each list in frame order.
+  std::map<ExactKey, std::vector<std::pair<uint32_t, uint32_t>>> ends;
+  for (uint32_t k = 0; k + 2 < frames.size(); ++k) {
+    for (uint32_t q = 0; q < frames[k].components.size(); ++q) {
+      if (!continued[k][q] && finite(frames[k].components[q]))
+        ends[exact_key(frames[k].components[q])].push_back({k, q});
+    }
+  }
+  if (ends.empty()) return;
+  for (uint32_t i = 2; i < frames.size(); ++i) {
+    for (uint32_t c = 0; c < frames[i].components.size(); ++c) {
+      const Component& part = frames[i].components[c];
+      if (!finite(part)) continue;
+      const ExactKey key = exact_key(part);
+      const Link pred = result.pred[i][c];
+      if (pred.ok() &&
+          exact_key(frames[static_cast<uint32_t>(pred.frame)]
+                        .components[static_cast<uint32_t>(pred.component)]) == key) {
+        continue;  // an unchanged continuation already
+      }
+      auto it = ends.find(key);
+      if (it == ends.end()) continue;
+      // The latest end before the previous frame that is still free.
+      auto& list = it->second;
+      for (size_t e = list.size(); e-- > 0;) {
+        auto [k, q] = list[e];
+        if (k + 1 >= i || continued[k][q]) continue;
+        if (pred.ok()) {
+          continued[static_cast<uint32_t>(pred.frame)][static_cast<uint32_t>(pred.component)] = 0;
+        }
+        result.pred[i][c] = {static_cast<int32_t>(k), static_cast<int32_t>(q)};
+        continued[k][q] = 1;
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace
+
+Correspondence correspond(const std::vector<Keyframe>& frames, const AnalysisOptions& options) {
+  const AnalysisOptions defaults;
+  const double alpha =
+      std::isfinite(options.alpha) ? std::clamp(options.alpha, 0.0, 1.0) : defaults.alpha;
+  const double epsilon =
+      std::isfinite(options.epsilon) && options.epsilon >= 0 ? options.epsilon : defaults.epsilon;
+
+  Correspondence result;
+  result.pred.resize(frames.size());
+  std::vector<std::vector<uint8_t>> continued(frames.size());
+  for (size_t j = 0; j < frames.size(); ++j) {
+    result.pred[j].assign(frames[j].components.size(), Link{});
+    continued[j].assign(frames[j].components.size(), 0);
+  }
+  std::vector<OpenParts> open;  // newest frame first
+  for (size_t i = frames.size(); i-- > 1;) {
+    const std::vector<int32_t> match =
+        match_frames(frames[i], frames[i - 1], options, alpha, epsilon);
+    for (uint32_t c = 0; c < match.size(); ++c) {
+      if (match[c] < 0) continue;
+      result.pred[i][c] = {static_cast<int32_t>(i - 1), match[c]};
+      continued[i - 1][static_cast<uint32_t>(match[c])] = 1;
+    }
+    // Leftovers of frame i-1 may rejoin parts open since frame i+1 or later; frame i's own
+    // unmatched parts become open only now, as frame i-1 already had its chance at them.
+    for (uint32_t p = 0; p < continued[i - 1].size() && !open.empty(); ++p) {
+      if (continued[i - 1][p]) continue;
+      const Link link = rejoin(frames, static_cast<uint32_t>(i - 1), p, open, epsilon);
+      if (!link.ok()) continue;
+      result.pred[static_cast<uint32_t>(link.frame)][static_cast<uint32_t>(link.component)] = {
+          static_cast<int32_t>(i - 1), static_cast<int32_t>(p)};
+      continued[i - 1][p] = 1;
+    }
+    std::erase_if(open, [](const OpenParts& o) { return o.remaining == 0; });
+    OpenParts now = open_parts(frames[i], static_cast<uint32_t>(i), result.pred[i]);
+    if (now.remaining > 0) open.push_back(std::move(now));
+  }
+  rejoin_unchanged(frames, result, continued);
+  return result;
+}
+
+}  // namespace meshlog
