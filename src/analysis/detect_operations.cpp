@@ -1,0 +1,476 @@
+// Based on: Doboš, Mitra, Steed, "3D Timeline" (2014), §5.1 Editing Operations and §5.2 Repeated
+// Copying Detection.
+//
+// Choices where the paper leaves room:
+// - Template of a duplicate: the paper takes the group member with the longest lifetime and calls
+//   ties arbitrary. We break ties by the nearest member (then the lower flow id): of four equal
+//   legs the copy was most likely made from the one beside it, and then its translation is the
+//   move the artist made rather than a distance across the model.
+// - Two new parts of one group with no older member are both "added": neither existed before, so
+//   neither can be the source of a copy.
+// - A duplicate's translation relative to its template is only reported when it is beyond
+//   epsilon (the paper: "iff there is a difference T").
+// - Size: a box changed when any extent changed by more than size_tolerance relative to it (with
+//   an absolute floor of epsilon * scale). Increase or decrease follows the volume; for flat or
+//   linear parts, whose volume is ~0, the product of the extents that are not negligible (area,
+//   length), then the sum of the extents when that product is unchanged.
+// - Instancing: a duplicate is instanced when, after its duplication, it is present at exactly
+//   the frames of its template (so it is deleted with it) and has the same operations there: the
+//   same polygon deltas, the same ratios of box extents, the same translation vectors. And at
+//   least one of those shared operations must change the shape (polycount or size): a copy that is
+//   never edited looks exactly like an instance that is never edited, and without shared evidence
+//   we do not claim the stronger relation. The duplication template is chosen among equal twins
+//   by the rule above; when it does not share the copy's edits, the other twins (up to 63,
+//   nearest first) are tried, and the one that does is named as the instanced template.
+// - Tolerances use the larger scale of the two frames compared, so deleting a big part does not
+//   make every other part look moved.
+#include "analysis/detect_operations.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
+
+#include "analysis/repeated_copies.hpp"
+
+namespace meshlog {
+
+namespace {
+
+// A flow's presence after validation: frames ascending and unique, indices in range.
+using Presence = std::vector<std::pair<uint32_t, uint32_t>>;
+
+struct Context {
+  const std::vector<Keyframe>& frames;
+  const AnalysisOptions& options;
+  std::vector<Presence> presence;              // [flow index]
+  std::vector<std::vector<int32_t>> flow_at;   // [frame][component] -> flow index or -1
+  std::vector<uint32_t> ids;                   // [flow index] -> flow id
+
+  const Component& component(uint32_t frame, uint32_t c) const {
+    return frames[frame].components[c];
+  }
+  uint32_t first(size_t flow) const { return presence[flow].front().first; }
+  double scale(uint32_t a, uint32_t b) const {
+    return std::max(frames[a].scale, frames[b].scale);
+  }
+};
+
+// Drops entries that point outside the frames, sorts by frame and keeps one component per frame
+// and one flow per component (the first flow that claims it): the analysis must not index out of
+// range whatever build_flows handed over.
+Context validate(const std::vector<Keyframe>& frames, const Timeline& timeline,
+                 const AnalysisOptions& options) {
+  Context context{frames, options, {}, {}, {}};
+  context.flow_at.resize(frames.size());
+  for (size_t j = 0; j < frames.size(); ++j) {
+    context.flow_at[j].assign(frames[j].components.size(), -1);
+  }
+  context.presence.resize(timeline.flows.size());
+  context.ids.resize(timeline.flows.size());
+  for (size_t k = 0; k < timeline.flows.size(); ++k) {
+    context.ids[k] = timeline.flows[k].id;
+    Presence entries;
+    for (auto [frame, c] : timeline.flows[k].components) {
+      if (frame >= frames.size() || c >= frames[frame].components.size()) continue;
+      entries.emplace_back(frame, c);
+    }
+    std::stable_sort(entries.begin(), entries.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    Presence& kept = context.presence[k];
+    for (auto [frame, c] : entries) {
+      if (!kept.empty() && kept.back().first == frame) continue;
+      if (context.flow_at[frame][c] >= 0) continue;
+      context.flow_at[frame][c] = static_cast<int32_t>(k);
+      kept.emplace_back(frame, c);
+    }
+  }
+  return context;
+}
+
+bool negligible(double extent, double floor) { return !(extent > floor); }
+
+// +1 grew, -1 shrank, 0 unchanged (or changed in a way with no size order, which a sorted PCA
+// box practically never gives).
+int size_change(const Component& before, const Component& after, double floor,
+                double tolerance) {
+  bool changed = false;
+  for (int axis = 0; axis < 3; ++axis) {
+    const double a = before.extents[axis];
+    const double b = after.extents[axis];
+    if (std::abs(b - a) > std::max(tolerance * std::max(a, b), floor)) changed = true;
+  }
+  if (!changed) return 0;
+  const double largest = std::max(before.extents.maxCoeff(), after.extents.maxCoeff());
+  const double small = std::max(floor, tolerance * largest);
+  // An axis counts when it is not negligible in either box, so a flat part that gains thickness
+  // goes from measure 0 to a positive one.
+  double measure_a = 1;
+  double measure_b = 1;
+  bool any_axis = false;
+  for (int axis = 0; axis < 3; ++axis) {
+    if (negligible(before.extents[axis], small) && negligible(after.extents[axis], small)) continue;
+    measure_a *= std::max(before.extents[axis], 0.0);
+    measure_b *= std::max(after.extents[axis], 0.0);
+    any_axis = true;
+  }
+  auto compare = [tolerance](double a, double b) {
+    if (std::abs(b - a) <= tolerance * std::max(std::abs(a), std::abs(b))) return 0;
+    return b > a ? 1 : -1;
+  };
+  if (any_axis) {
+    if (int order = compare(measure_a, measure_b)) return order;
+  }
+  if (int order = compare(before.extents.sum(), after.extents.sum())) return order;
+  return compare(before.extents.maxCoeff(), after.extents.maxCoeff());
+}
+
+Event make_event(uint32_t frame, Op op, uint32_t flow, const Vec3& centroid) {
+  Event event;
+  event.frame = frame;
+  event.op = op;
+  event.flow = flow;
+  event.centroid = centroid;
+  return event;
+}
+
+// Changes of one flow from its previous presence p to frame j.
+void detect_changes(const Context& context, size_t flow, std::vector<Event>& events) {
+  const Presence& at = context.presence[flow];
+  const AnalysisOptions& options = context.options;
+  for (size_t i = 1; i < at.size(); ++i) {
+    const auto [p, cp] = at[i - 1];
+    const auto [j, cj] = at[i];
+    const Component& before = context.component(p, cp);
+    const Component& after = context.component(j, cj);
+    const double floor = options.epsilon * context.scale(p, j);
+    const uint32_t id = context.ids[flow];
+
+    if (after.polygons != before.polygons) {
+      Event event = make_event(j, after.polygons > before.polygons ? Op::polycount_increased
+                                                                   : Op::polycount_decreased,
+                               id, after.centroid);
+      event.polygons = {before.polygons, after.polygons};
+      events.push_back(event);
+    }
+    if (int order = size_change(before, after, floor, options.size_tolerance)) {
+      Event event =
+          make_event(j, order > 0 ? Op::size_increased : Op::size_decreased, id, after.centroid);
+      event.volume = {before.volume, after.volume};
+      events.push_back(event);
+    }
+    const Vec3 move = after.centroid - before.centroid;
+    if (move.norm() > floor) {
+      Event event = make_event(j, Op::translated, id, after.centroid);
+      event.translation = move;
+      events.push_back(event);
+    }
+  }
+  const auto [last, c] = at.back();
+  if (last + 1 < context.frames.size()) {
+    events.push_back(make_event(last + 1, Op::deleted, context.ids[flow],
+                                context.component(last, c).centroid));
+  }
+}
+
+// Instancing is also tried against this many other twins of a duplicate's template.
+constexpr size_t kMaxTwins = 63;
+
+struct Birth {
+  uint32_t component = 0;
+  size_t flow = 0;
+  int64_t template_flow = -1;  // flow index, -1 when added
+  uint32_t template_component = 0;  // the template's component in the same frame
+};
+
+// Parts that appear in frame j: added or duplicated, then the rows of repeated copies among each
+// group's new duplicates. Returns the template of every duplicate through `templates` and the
+// other older members of its group, nearest first, through `twins`.
+void detect_births(const Context& context, uint32_t j, std::vector<int64_t>& templates,
+                   std::vector<std::vector<size_t>>& twins, std::vector<Event>& events) {
+  const Keyframe& frame = context.frames[j];
+  const double floor = context.options.epsilon * frame.scale;
+  // Members of each group with a flow, grouped by sorting: group ids come from the file's
+  // analysis and are not trusted to be small.
+  std::vector<std::pair<uint32_t, uint32_t>> by_group;  // (group, component)
+  for (uint32_t c = 0; c < frame.components.size(); ++c) {
+    if (context.flow_at[j][c] >= 0) by_group.emplace_back(frame.components[c].group, c);
+  }
+  std::sort(by_group.begin(), by_group.end());
+
+  for (size_t begin = 0; begin < by_group.size();) {
+    size_t end = begin;
+    while (end < by_group.size() && by_group[end].first == by_group[begin].first) ++end;
+    std::vector<uint32_t> members;
+    for (size_t m = begin; m < end; ++m) members.push_back(by_group[m].second);
+    begin = end;
+
+    auto flow_of = [&](uint32_t c) { return static_cast<size_t>(context.flow_at[j][c]); };
+    auto is_old = [&](uint32_t c) { return context.first(flow_of(c)) < j; };
+    std::vector<Birth> births;
+    for (uint32_t c : members) {
+      if (is_old(c)) continue;
+      Birth birth{c, flow_of(c), -1, 0};
+      const Vec3& here = context.component(j, c).centroid;
+      uint32_t best_first = std::numeric_limits<uint32_t>::max();
+      double best_distance = std::numeric_limits<double>::infinity();
+      for (uint32_t other : members) {
+        if (!is_old(other)) continue;
+        const size_t candidate = flow_of(other);
+        const uint32_t first = context.first(candidate);
+        const double distance = (context.component(j, other).centroid - here).norm();
+        // Longest lifetime first, then nearest, then the lower id.
+        const bool better =
+            birth.template_flow < 0 || first < best_first ||
+            (first == best_first && distance < best_distance) ||
+            (first == best_first && distance == best_distance &&
+             context.ids[candidate] < context.ids[static_cast<size_t>(birth.template_flow)]);
+        if (better) {
+          birth.template_flow = static_cast<int64_t>(candidate);
+          birth.template_component = other;
+          best_first = first;
+          best_distance = distance;
+        }
+      }
+      const uint32_t id = context.ids[birth.flow];
+      if (birth.template_flow < 0) {
+        events.push_back(make_event(j, Op::added, id, here));
+      } else {
+        const size_t t = static_cast<size_t>(birth.template_flow);
+        templates[birth.flow] = birth.template_flow;
+        std::vector<std::pair<double, size_t>> others;
+        for (uint32_t other : members) {
+          if (!is_old(other) || flow_of(other) == t) continue;
+          others.emplace_back((context.component(j, other).centroid - here).norm(),
+                              flow_of(other));
+        }
+        const size_t kept = std::min(others.size(), kMaxTwins);
+        std::partial_sort(others.begin(), others.begin() + static_cast<ptrdiff_t>(kept),
+                          others.end());
+        for (size_t i = 0; i < kept; ++i) twins[birth.flow].push_back(others[i].second);
+        Event duplicated = make_event(j, Op::duplicated, id, here);
+        duplicated.template_flow = static_cast<int32_t>(context.ids[t]);
+        events.push_back(duplicated);
+      }
+      births.push_back(birth);
+    }
+    // The translation of a duplicate is measured from its template in this frame.
+    for (const Birth& birth : births) {
+      if (birth.template_flow < 0) continue;
+      const size_t t = static_cast<size_t>(birth.template_flow);
+      const Vec3 move = context.component(j, birth.component).centroid -
+                        context.component(j, birth.template_component).centroid;
+      if (move.norm() > floor) {
+        Event event = make_event(j, Op::translated, context.ids[birth.flow],
+                                 context.component(j, birth.component).centroid);
+        event.translation = move;
+        event.template_flow = static_cast<int32_t>(context.ids[t]);
+        events.push_back(event);
+      }
+    }
+
+    const auto duplicates = std::count_if(births.begin(), births.end(),
+                                          [](const Birth& b) { return b.template_flow >= 0; });
+    if (duplicates < 2) continue;
+    std::vector<Vec3> centroids;
+    std::vector<char> is_new;  // rows of old members only were copied in an earlier step
+    for (uint32_t c : members) {
+      centroids.push_back(context.component(j, c).centroid);
+      is_new.push_back(is_old(c) ? 0 : 1);
+    }
+    for (const CopyRow& row :
+         repeated_copies(centroids, context.options.sigma * frame.scale, is_new)) {
+      // The row's template: its member that existed before (the longest-lived one if several),
+      // else its head.
+      size_t template_position = 0;
+      bool found_old = false;
+      for (size_t i = 0; i < row.members.size(); ++i) {
+        const uint32_t c = members[row.members[i]];
+        if (!is_old(c)) continue;
+        if (!found_old ||
+            context.first(flow_of(c)) < context.first(flow_of(members[row.members[template_position]]))) {
+          template_position = i;
+          found_old = true;
+        }
+      }
+      // Copies made from the far end count 1, 2, 3 from it: the step then points away from it.
+      const bool from_tail = template_position + 1 == row.members.size();
+      const double sign = from_tail ? -1 : 1;
+      const size_t t = flow_of(members[row.members[template_position]]);
+      for (size_t i = 0; i < row.members.size(); ++i) {
+        const uint32_t c = members[row.members[i]];
+        // The template is not a copy in its own row, and old members were copied earlier.
+        if (i == template_position || is_old(c)) continue;
+        Event event = make_event(j, Op::repeated_copy, context.ids[flow_of(c)],
+                                 context.component(j, c).centroid);
+        event.template_flow = static_cast<int32_t>(context.ids[t]);
+        event.step = sign * row.step;
+        event.multiple = static_cast<int32_t>(sign * (static_cast<double>(i) -
+                                                      static_cast<double>(template_position)));
+        events.push_back(event);
+      }
+    }
+  }
+}
+
+bool is_birth_op(Op op) {
+  return op == Op::added || op == Op::duplicated || op == Op::instanced ||
+         op == Op::repeated_copy;
+}
+
+bool is_shape_op(Op op) {
+  return op == Op::polycount_increased || op == Op::polycount_decreased ||
+         op == Op::size_increased || op == Op::size_decreased;
+}
+
+// The extents of `flow` at frame j over those at its previous presence, per axis; axes that are
+// negligible in both boxes give 1 (a flat part has no thickness to scale).
+Vec3 extent_ratio(const Context& context, size_t flow, uint32_t j) {
+  const Presence& at = context.presence[flow];
+  for (size_t i = 1; i < at.size(); ++i) {
+    if (at[i].first != j) continue;
+    const Component& before = context.component(at[i - 1].first, at[i - 1].second);
+    const Component& after = context.component(j, at[i].second);
+    const double small =
+        std::max(context.options.epsilon * context.scale(at[i - 1].first, j),
+                 context.options.size_tolerance *
+                     std::max(before.extents.maxCoeff(), after.extents.maxCoeff()));
+    Vec3 ratio = Vec3::Ones();
+    for (int axis = 0; axis < 3; ++axis) {
+      if (negligible(before.extents[axis], small)) {
+        ratio[axis] = negligible(after.extents[axis], small) ? 1 : 0;
+      } else {
+        ratio[axis] = after.extents[axis] / before.extents[axis];
+      }
+    }
+    return ratio;
+  }
+  return Vec3::Ones();
+}
+
+bool same_change(const Context& context, const Event& a, size_t flow_a, const Event& b,
+                 size_t flow_b) {
+  if (a.frame != b.frame || a.op != b.op) return false;
+  switch (a.op) {
+    case Op::polycount_increased:
+    case Op::polycount_decreased:
+      return static_cast<int64_t>(a.polygons[1]) - a.polygons[0] ==
+             static_cast<int64_t>(b.polygons[1]) - b.polygons[0];
+    case Op::size_increased:
+    case Op::size_decreased: {
+      const Vec3 ra = extent_ratio(context, flow_a, a.frame);
+      const Vec3 rb = extent_ratio(context, flow_b, b.frame);
+      for (int axis = 0; axis < 3; ++axis) {
+        if (!(std::abs(ra[axis] - rb[axis]) <=
+              context.options.size_tolerance * std::max(std::abs(ra[axis]), std::abs(rb[axis]))))
+          return false;
+      }
+      return true;
+    }
+    case Op::translated: {
+      const double floor = context.options.epsilon * context.frames[a.frame].scale;
+      return (a.translation - b.translation).norm() <= floor;
+    }
+    default:
+      return true;
+  }
+}
+
+// The operations of a flow after frame `after`, birth operations left out, ordered by frame, op.
+std::vector<const Event*> later_ops(const std::vector<Event>& events,
+                                    const std::vector<size_t>& indices, uint32_t after) {
+  std::vector<const Event*> out;
+  for (size_t i : indices) {
+    if (events[i].frame > after && !is_birth_op(events[i].op)) out.push_back(&events[i]);
+  }
+  std::sort(out.begin(), out.end(), [](const Event* a, const Event* b) {
+    return a->frame != b->frame ? a->frame < b->frame : a->op < b->op;
+  });
+  return out;
+}
+
+// Whether duplicate d shares its life after its birth with flow t (see the file comment).
+bool shares_life(const Context& context, const std::vector<Event>& events,
+                 const std::vector<std::vector<size_t>>& by_flow, size_t d, size_t t) {
+  const uint32_t born = context.first(d);
+  // Present at exactly the same frames from the duplication on: this covers "deleted when its
+  // template is" and rules out a copy that skips frames its template does not.
+  Presence tail;
+  for (const auto& entry : context.presence[t]) {
+    if (entry.first >= born) tail.push_back(entry);
+  }
+  const Presence& own = context.presence[d];
+  if (tail.size() != own.size()) return false;
+  for (size_t i = 0; i < own.size(); ++i) {
+    if (tail[i].first != own[i].first) return false;
+  }
+  const auto mine = later_ops(events, by_flow[d], born);
+  const auto theirs = later_ops(events, by_flow[t], born);
+  if (mine.size() != theirs.size()) return false;
+  bool evidence = false;
+  for (size_t i = 0; i < mine.size(); ++i) {
+    if (!same_change(context, *mine[i], d, *theirs[i], t)) return false;
+    evidence = evidence || is_shape_op(mine[i]->op);
+  }
+  return evidence;
+}
+
+// The template is chosen among equal twins by lifetime and distance; when it does not share the
+// copy's later edits, a twin that does is the better guess of where the instance came from, and
+// is named as the instanced template (the duplicated event keeps the rule's choice).
+void detect_instances(const Context& context, const std::vector<int64_t>& templates,
+                      const std::vector<std::vector<size_t>>& twins, std::vector<Event>& events) {
+  std::vector<std::vector<size_t>> by_flow(context.presence.size());
+  for (size_t i = 0; i < events.size(); ++i) {
+    // Event flows are ids; flows[k].id == k + 1 by contract.
+    const size_t k = events[i].flow - 1;
+    if (k < by_flow.size() && context.ids[k] == events[i].flow) by_flow[k].push_back(i);
+  }
+  std::vector<Event> found;
+  for (size_t d = 0; d < templates.size(); ++d) {
+    if (templates[d] < 0) continue;
+    std::vector<size_t> sources = {static_cast<size_t>(templates[d])};
+    sources.insert(sources.end(), twins[d].begin(), twins[d].end());
+    for (size_t t : sources) {
+      if (!shares_life(context, events, by_flow, d, t)) continue;
+      const uint32_t born = context.first(d);
+      Event event = make_event(born, Op::instanced, context.ids[d],
+                               context.component(born, context.presence[d].front().second).centroid);
+      event.template_flow = static_cast<int32_t>(context.ids[t]);
+      found.push_back(event);
+      break;
+    }
+  }
+  events.insert(events.end(), found.begin(), found.end());
+}
+
+}  // namespace
+
+void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
+                       const AnalysisOptions& options) {
+  const Context context = validate(frames, timeline, options);
+  std::vector<Event> events;
+  std::vector<int64_t> templates(context.presence.size(), -1);
+  std::vector<std::vector<size_t>> twins(context.presence.size());
+  // Parts of the first frame are where the history starts, not additions.
+  for (uint32_t j = 1; j < frames.size(); ++j) detect_births(context, j, templates, twins, events);
+  for (size_t k = 0; k < context.presence.size(); ++k) {
+    if (!context.presence[k].empty()) detect_changes(context, k, events);
+  }
+  detect_instances(context, templates, twins, events);
+
+  std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
+    if (a.frame != b.frame) return a.frame < b.frame;
+    if (a.flow != b.flow) return a.flow < b.flow;
+    return a.op < b.op;
+  });
+  timeline.events = std::move(events);
+  for (size_t k = 0; k < templates.size(); ++k) {
+    if (templates[k] >= 0) {
+      timeline.flows[k].group = context.ids[static_cast<size_t>(templates[k])];
+    }
+  }
+}
+
+}  // namespace meshlog
