@@ -1,0 +1,14 @@
+#include "git/read_blob.hpp"
+
+namespace meshlog {
+
+std::string read_blob(const Repository& repo, const std::string& blob_id) {
+  git_oid oid = parse_oid(blob_id, "reading blob");
+  git_blob* raw = nullptr;
+  check(git_blob_lookup(&raw, repo.get(), &oid), "reading blob");
+  BlobHandle blob(raw);
+  const auto* bytes = static_cast<const char*>(git_blob_rawcontent(blob.get()));
+  return std::string(bytes, static_cast<std::size_t>(git_blob_rawsize(blob.get())));
+}
+
+}  // namespace meshlog

@@ -1,0 +1,15 @@
+// The bytes of one blob. Versions that share a blob id (a revert, a pure rename) share bytes, so
+// callers cache by blob id and call this once per distinct id.
+#pragma once
+
+#include <string>
+
+#include "git/repository.hpp"
+
+namespace meshlog {
+
+// blob_id: 40 hex digits naming a blob in repo (Version::blob_id, never empty).
+// Throws FatalError when the id is malformed or the object is missing or not a blob.
+std::string read_blob(const Repository& repo, const std::string& blob_id);
+
+}  // namespace meshlog
