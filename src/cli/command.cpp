@@ -1,0 +1,233 @@
+#include "cli/command.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <optional>
+#include <string_view>
+
+#include "util/errors.hpp"
+
+namespace meshlog {
+
+const char* const kUsage =
+    "usage: git meshlog [<options>] [<revision-range>] [--] <path>\n"
+    "   or: git meshlog --no-index [<options>] <file>...\n"
+    "\n"
+    "    -n, --max-count=<n>   show at most the <n> newest versions\n"
+    "    --skip=<n>            skip the <n> newest versions\n"
+    "    --since=<date>, --until=<date>\n"
+    "                          only versions committed in that time (also --after, --before)\n"
+    "    --reverse             oldest version first\n"
+    "    --full-history        follow merged side branches too (default: first parents)\n"
+    "    --no-follow           stop where the file was renamed\n"
+    "    --oneline             one line per version with a count of each operation\n"
+    "    --stat                parts and polygons before and after per version\n"
+    "    --timeline            the part timeline drawn in the terminal\n"
+    "    --part=<selector>     only one part: flow id, source name, or @x,y,z\n"
+    "    --no-index            analyse the given files as keyframes, oldest first\n"
+    "    --format=<text|json>  output format (default text)\n"
+    "    --compress            compress the timeline (§5.3); --no-compress for every step\n"
+    "    --color[=<when>]      colour: always, never or auto (default); --no-color\n"
+    "    --no-pager            do not pipe the output into a pager\n"
+    "    -q, --quiet           no progress on stderr\n"
+    "    --alpha=<a>           weight of shape against location in matching, 0..1 (0.3)\n"
+    "    --sigma=<s>           repeated-copy tolerance, relative to model size (0.0001)\n"
+    "    -C <dir>              run as if started in <dir>\n"
+    "    -h                    this help; --help opens the manual\n"
+    "    --version             print the version\n";
+
+bool use_color(ColorWhen when) {
+  if (when == ColorWhen::always) return true;
+  if (when == ColorWhen::never) return false;
+  const char* no_color = std::getenv("NO_COLOR");
+  if (no_color && *no_color) return false;
+  const char* term = std::getenv("TERM");
+  if (term && std::strcmp(term, "dumb") == 0) return false;
+  return isatty(STDOUT_FILENO);
+}
+
+// Reads a number option and checks that it lies in [lo, hi].
+static double number_option(std::string_view name, std::string_view text, double lo, double hi) {
+  double v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v) || v < lo ||
+      v > hi) {
+    throw usage_error(fmt::format("option '{}' expects a number in [{}, {}], got '{}'", name, lo,
+                                  hi, text));
+  }
+  return v;
+}
+
+static size_t count_option(std::string_view name, std::string_view text) {
+  size_t v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
+    throw usage_error(fmt::format("option '{}' expects a non-negative integer, got '{}'", name,
+                                  text));
+  return v;
+}
+
+Command parse_command(const std::vector<std::string>& args) {
+  Command cmd;
+  bool no_index = false, after_dashdash = false, help = false, man = false, version = false;
+  std::vector<std::string> positional, after;
+  for (size_t i = 0; i < args.size(); ++i) {
+    std::string_view a = args[i];
+    if (after_dashdash) {
+      after.emplace_back(a);
+      continue;
+    }
+    if (a.empty() || a[0] != '-' || a == "-") {
+      positional.emplace_back(a);
+      continue;
+    }
+    // Options with a value are accepted as `--name=value` and as `--name value`.
+    auto value_of = [&](std::string_view name) -> std::optional<std::string_view> {
+      if (a.starts_with(name) && a.size() > name.size() && a[name.size()] == '=')
+        return a.substr(name.size() + 1);
+      if (a == name) {
+        if (i + 1 >= args.size()) throw usage_error(fmt::format("option '{}' needs a value", name));
+        return std::string_view(args[++i]);
+      }
+      return std::nullopt;
+    };
+    // Short options with a value: `-n 5`, `-n5`; and git's `-5` for `-n 5`.
+    auto short_value = [&](char c) -> std::optional<std::string_view> {
+      if (a.size() < 2 || a[1] != c) return std::nullopt;
+      if (a.size() > 2) return a.substr(2);
+      if (i + 1 >= args.size()) throw usage_error(fmt::format("switch '{}' needs a value", c));
+      return std::string_view(args[++i]);
+    };
+    if (a == "--") {
+      after_dashdash = true;
+    } else if (a == "--no-index") {
+      no_index = true;
+    } else if (a == "-h") {
+      help = true;
+    } else if (a == "--help") {
+      man = true;
+    } else if (a == "--version") {
+      version = true;
+    } else if (a == "--compress") {
+      cmd.compress = true;
+    } else if (a == "--no-compress") {
+      cmd.compress = false;
+    } else if (a == "--no-color") {
+      cmd.color = ColorWhen::never;
+      cmd.color_set = true;
+    } else if (a == "--color") {
+      cmd.color = ColorWhen::always;
+      cmd.color_set = true;
+    } else if (a.starts_with("--color=")) {
+      std::string_view when = a.substr(8);
+      if (when == "always") cmd.color = ColorWhen::always;
+      else if (when == "never") cmd.color = ColorWhen::never;
+      else if (when == "auto") cmd.color = ColorWhen::auto_;
+      else throw usage_error(fmt::format("invalid --color value '{}'", when));
+      cmd.color_set = true;
+    } else if (a == "--reverse") {
+      cmd.reverse = true;
+    } else if (a == "--no-reverse") {
+      cmd.reverse = false;
+    } else if (a == "--full-history") {
+      cmd.full_history = true;
+    } else if (a == "--first-parent" || a == "--no-full-history") {
+      cmd.full_history = false;
+    } else if (a == "--follow") {
+      cmd.follow = true;
+    } else if (a == "--no-follow") {
+      cmd.follow = false;
+    } else if (a == "--oneline") {
+      cmd.view = LogView::oneline;
+    } else if (a == "--stat") {
+      cmd.view = LogView::stat;
+    } else if (a == "--timeline") {
+      cmd.view = LogView::timeline;
+    } else if (a == "--no-pager") {
+      cmd.pager = false;
+    } else if (a == "--paginate") {
+      cmd.pager = true;
+    } else if (a == "-q" || a == "--quiet") {
+      cmd.quiet = true;
+    } else if (a == "--no-quiet") {
+      cmd.quiet = false;
+    } else if (auto v = value_of("--format")) {
+      if (*v == "json") cmd.format = OutputFormat::json;
+      else if (*v == "text") cmd.format = OutputFormat::text;
+      else throw usage_error(fmt::format("unknown format '{}' (expected text or json)", *v));
+    } else if (auto v = value_of("--alpha")) {
+      cmd.analysis.alpha = number_option("--alpha", *v, 0, 1);
+      cmd.alpha_set = true;
+    } else if (auto v = value_of("--sigma")) {
+      cmd.analysis.sigma = number_option("--sigma", *v, 0, 1);
+      cmd.sigma_set = true;
+    } else if (auto v = value_of("--max-count")) {
+      cmd.max_count = count_option("--max-count", *v);
+    } else if (auto v = value_of("--skip")) {
+      cmd.skip = count_option("--skip", *v);
+    } else if (auto v = value_of("--since")) {
+      cmd.since = *v;
+    } else if (auto v = value_of("--after")) {
+      cmd.since = *v;
+    } else if (auto v = value_of("--until")) {
+      cmd.until = *v;
+    } else if (auto v = value_of("--before")) {
+      cmd.until = *v;
+    } else if (auto v = value_of("--part")) {
+      if (v->empty()) throw usage_error("--part needs a selector");
+      cmd.part = *v;
+    } else if (auto v = short_value('n')) {
+      cmd.max_count = count_option("-n", *v);
+    } else if (auto v = short_value('C')) {
+      cmd.start_dir = *v;
+    } else if (a.size() > 1 && a[0] == '-' && std::isdigit(static_cast<unsigned char>(a[1]))) {
+      cmd.max_count = count_option("-<n>", a.substr(1));
+    } else {
+      throw usage_error(fmt::format("unknown option '{}'", a));
+    }
+  }
+  if (help) {
+    cmd.kind = Command::Kind::help;
+    return cmd;
+  }
+  if (man) {
+    cmd.kind = Command::Kind::man;
+    return cmd;
+  }
+  if (version) {
+    cmd.kind = Command::Kind::version;
+    return cmd;
+  }
+  if (no_index) {
+    cmd.files = positional;
+    cmd.files.insert(cmd.files.end(), after.begin(), after.end());
+    if (cmd.files.empty()) throw usage_error("--no-index needs at least one file");
+    cmd.kind = Command::Kind::no_index;
+    return cmd;
+  }
+  // `[<revision-range>] [--] <path>`: after `--` comes the path; without `--`, the last word is
+  // the path and the words before it are revisions.
+  if (after_dashdash) {
+    if (after.size() != 1) {
+      throw usage_error(after.empty() ? "no path given after '--'"
+                                      : "give exactly one model path (history is per file)");
+    }
+    cmd.revisions = positional;
+    cmd.path = after[0];
+  } else {
+    if (positional.empty()) throw usage_error("no model path given");
+    cmd.path = positional.back();
+    positional.pop_back();
+    cmd.revisions = positional;
+  }
+  cmd.kind = Command::Kind::log;
+  return cmd;
+}
+
+}  // namespace meshlog

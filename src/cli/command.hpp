@@ -1,0 +1,56 @@
+// Command: the command line parsed into one value, dispatched by main.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/options.hpp"
+
+namespace meshlog {
+
+enum class ColorWhen { auto_, always, never };
+enum class OutputFormat { text, json };
+enum class LogView { full, oneline, stat, timeline };
+
+struct Command {
+  enum class Kind { log, no_index, help, man, version } kind = Kind::help;
+
+  // Analysis and output, shared by every kind. `*_set` says the user gave it on the command line,
+  // so that git config (meshlog.*) fills only what was not.
+  AnalysisOptions analysis;
+  bool alpha_set = false, sigma_set = false;
+  OutputFormat format = OutputFormat::text;
+  ColorWhen color = ColorWhen::auto_;
+  bool color_set = false;
+  std::optional<bool> compress;  // unset: the view's default
+
+  // --no-index: the keyframes, oldest first.
+  std::vector<std::string> files;
+
+  // log: `git meshlog [<options>] [<revision-range>] [--] <path>`.
+  std::string start_dir;               // -C <dir>
+  std::vector<std::string> revisions;  // empty: HEAD
+  std::string path;
+  bool full_history = false;
+  bool follow = true;
+  std::optional<size_t> max_count;
+  size_t skip = 0;
+  std::string since, until;
+  bool reverse = false;
+  LogView view = LogView::full;
+  std::string part;                    // --part selector, empty for all parts
+  std::optional<bool> pager;           // --no-pager / --paginate; unset: when a terminal
+  bool quiet = false;
+};
+
+// Parses argv[1..]. Throws FatalError (exit 129) for bad usage.
+Command parse_command(const std::vector<std::string>& args);
+
+// Whether to colour stdout: --color, then NO_COLOR, TERM=dumb, and whether stdout is a terminal.
+bool use_color(ColorWhen when);
+
+// The usage text printed by -h and after a usage error.
+extern const char* const kUsage;
+
+}  // namespace meshlog

@@ -1,0 +1,36 @@
+// load_frames: model versions (bytes) -> the frames of a Report, each loaded and segmented on its
+// own thread. An unreadable version becomes a frame marked "unreadable" with the loader's message.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "analysis/options.hpp"
+#include "io/load_mesh.hpp"
+#include "render/report.hpp"
+
+namespace meshlog {
+
+struct FrameSource {
+  std::string name;                      // shown to the user
+  std::string file_name;                 // its extension picks the reader
+  std::function<std::string()> read;     // the bytes; throws FatalError only for fatal errors
+  SiblingReader read_sibling;            // files the model refers to, from the same version
+  std::string key;                       // sources with equal non-empty keys (a blob id) have
+                                         // equal bytes: loaded and segmented once
+  std::string status;                    // preset status ("deleted"), empty to load
+  std::string error;                     // message for a preset status
+};
+
+// Fills report.frames, report.analysed and report.keyframes (not the timeline). `read` may also
+// return a frame status of its own by throwing FrameStatus (an LFS pointer that cannot be
+// resolved).
+struct FrameStatus {
+  std::string status;
+  std::string error;
+};
+void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions& options,
+                 Report& report);
+
+}  // namespace meshlog

@@ -1,0 +1,199 @@
+#include "cli/run_log.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <cstdio>
+#include <ctime>
+#include <mutex>
+
+#include "cli/analyze_report.hpp"
+#include "cli/load_frames.hpp"
+#include "cli/pager.hpp"
+#include "cli/select_part.hpp"
+#include "git/lfs.hpp"
+#include "git/read_blob.hpp"
+#include "git/read_tree_file.hpp"
+#include "git/repository.hpp"
+#include "git/walk_history.hpp"
+#include "render/render_history.hpp"
+#include "render/render_json.hpp"
+#include "render/render_timeline.hpp"
+#include "util/errors.hpp"
+
+namespace meshlog {
+
+// "2024-03-01T12:00:00+01:00": the author's own clock, as git shows it.
+static std::string iso_date(int64_t time, int offset_minutes) {
+  time_t t = time_t(time + int64_t(offset_minutes) * 60);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  int off = offset_minutes < 0 ? -offset_minutes : offset_minutes;
+  return fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}{}{:02}:{:02}", tm.tm_year + 1900,
+                     tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec,
+                     offset_minutes < 0 ? '-' : '+', off / 60, off % 60);
+}
+
+// git config values that fill what the command line left unset.
+struct Config {
+  std::optional<std::string> alpha, sigma, compress, color_ui, core_pager;
+};
+
+static std::optional<std::string> config_string(git_config* config, const char* name) {
+  git_buf buf = GIT_BUF_INIT;
+  if (git_config_get_string_buf(&buf, config, name) < 0) return std::nullopt;
+  std::string value(buf.ptr, buf.size);
+  git_buf_dispose(&buf);
+  return value;
+}
+
+static Config read_config(const Repository& repo) {
+  git_config* raw = nullptr;
+  Config c;
+  if (git_repository_config_snapshot(&raw, repo.get()) < 0) return c;
+  ConfigHandle config(raw);
+  c.alpha = config_string(raw, "meshlog.alpha");
+  c.sigma = config_string(raw, "meshlog.sigma");
+  c.compress = config_string(raw, "meshlog.compress");
+  c.color_ui = config_string(raw, "color.meshlog");
+  if (!c.color_ui) c.color_ui = config_string(raw, "color.ui");
+  c.core_pager = config_string(raw, "core.pager");
+  return c;
+}
+
+static double config_number(const std::string& name, const std::string& text, double lo,
+                            double hi) {
+  double v = 0;
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || !(v >= lo && v <= hi))
+    throw fatal(fmt::format("bad config value '{}' for '{}': expected a number in [{}, {}]", text,
+                            name, lo, hi));
+  return v;
+}
+
+static bool config_bool(const std::string& name, const std::string& text) {
+  if (text == "true" || text == "yes" || text == "on" || text == "1") return true;
+  if (text == "false" || text == "no" || text == "off" || text == "0" || text.empty()) return false;
+  throw fatal(fmt::format("bad boolean config value '{}' for '{}'", text, name));
+}
+
+static void apply_config(Command& cmd, const Config& c) {
+  if (!cmd.alpha_set && c.alpha) cmd.analysis.alpha = config_number("meshlog.alpha", *c.alpha, 0, 1);
+  if (!cmd.sigma_set && c.sigma) cmd.analysis.sigma = config_number("meshlog.sigma", *c.sigma, 0, 1);
+  if (!cmd.compress && c.compress) cmd.compress = config_bool("meshlog.compress", *c.compress);
+  if (!cmd.color_set && c.color_ui) {
+    const std::string& v = *c.color_ui;
+    if (v == "always") cmd.color = ColorWhen::always;
+    else if (v == "never" || v == "false" || v == "off" || v == "no") cmd.color = ColorWhen::never;
+    else cmd.color = ColorWhen::auto_;
+  }
+}
+
+static std::string dirname_of(const std::string& path) {
+  size_t slash = path.rfind('/');
+  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+int run_log(Command cmd) {
+  GitEnvironment env = git_environment_from_process();
+  std::string start_dir = cmd.start_dir;
+  if (start_dir.empty()) {
+    char cwd[4096];
+    if (!getcwd(cwd, sizeof cwd)) throw fatal("cannot read the current directory");
+    start_dir = cwd;
+  }
+  Repository repo = open_repository(cmd.start_dir, env);
+  Config config = read_config(repo);
+  apply_config(cmd, config);
+
+  WalkOptions walk;
+  walk.revisions = cmd.revisions;
+  walk.path = repository_path(repo, start_dir, cmd.path);
+  if (walk.path.empty()) throw fatal(fmt::format("'{}' is a directory", cmd.path));
+  walk.first_parent = !cmd.full_history;
+  walk.follow = cmd.follow;
+  walk.max_count = cmd.max_count;
+  walk.skip = cmd.skip;
+  walk.since = cmd.since;
+  walk.until = cmd.until;
+  std::vector<Version> versions = walk_history(repo, walk);
+
+  // libgit2 objects may be read from several threads, but one lock keeps the reads simple and
+  // they are a small part of the time next to segmentation.
+  std::mutex git_lock;
+  std::string workdir = repo.workdir.empty() ? repo.git_dir : repo.workdir;
+  std::vector<FrameSource> sources;
+  for (const Version& v : versions) {
+    FrameSource src;
+    src.name = v.short_id;
+    src.file_name = v.path;
+    if (v.kind == VersionKind::deleted) {
+      src.status = "deleted";
+      src.error = "the commit removed the file";
+    } else {
+      src.key = v.blob_id;
+      src.read = [&repo, &git_lock, &workdir, blob = v.blob_id] {
+        std::string bytes;
+        {
+          std::lock_guard lock(git_lock);
+          bytes = read_blob(repo, blob);
+        }
+        if (!is_lfs_pointer(bytes)) return bytes;
+        if (auto content = lfs_smudge(workdir, bytes)) return *content;
+        throw FrameStatus{"lfs-pointer",
+                          "a Git LFS pointer whose object is not here; install git-lfs and run "
+                          "`git lfs pull` to fetch it"};
+      };
+      src.read_sibling = [&repo, &git_lock, commit = v.commit_id,
+                          dir = dirname_of(v.path)](std::string_view rel) {
+        std::lock_guard lock(git_lock);
+        return read_tree_file(repo, commit, dir + std::string(rel));
+      };
+    }
+    sources.push_back(std::move(src));
+  }
+
+  Report report;
+  load_frames(sources, cmd.analysis, report);
+  for (size_t i = 0; i < versions.size(); ++i) {
+    const Version& v = versions[i];
+    FrameInfo& f = report.frames[i];
+    f.name = v.short_id + " " + v.path;
+    f.commit = v.commit_id;
+    f.short_id = v.short_id;
+    f.blob = v.blob_id;
+    f.path = v.path;
+    f.renamed_from = v.renamed_from;
+    f.author = fmt::format("{} <{}>", v.author_name, v.author_email);
+    f.date = iso_date(v.author_time, v.author_offset);
+    f.subject = v.subject;
+    f.deleted = v.kind == VersionKind::deleted;
+  }
+  analyze_report(report, cmd.analysis);
+  if (!cmd.part.empty()) keep_only_parts(report, select_parts(report, cmd.part));
+
+  Style style{use_color(cmd.color)};
+  std::string out;
+  if (cmd.format == OutputFormat::json) {
+    out = render_json(report);
+  } else if (cmd.view == LogView::timeline) {
+    TimelineViewOptions t;
+    t.compress = cmd.compress.value_or(true);
+    t.width = terminal_width();
+    out = render_timeline(report, t, style);
+  } else {
+    HistoryOptions h;
+    h.view = cmd.view == LogView::oneline ? HistoryView::oneline
+             : cmd.view == LogView::stat  ? HistoryView::stat
+                                          : HistoryView::full;
+    h.newest_first = !cmd.reverse;
+    out = render_history(report, h, style);
+  }
+  bool page = cmd.pager.value_or(true) && cmd.format == OutputFormat::text;
+  Pager pager(page ? choose_pager(config.core_pager.value_or("")) : "");
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  return 0;
+}
+
+}  // namespace meshlog

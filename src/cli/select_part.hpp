@@ -1,0 +1,20 @@
+// select_parts: `--part <selector>` -> the flows it names.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "render/report.hpp"
+
+namespace meshlog {
+
+// selector: a flow id ("12"), a source name ("leg": every flow of that name), or "@x,y,z" (the
+// part of the newest analysed version whose centroid is nearest that point).
+// Throws FatalError when nothing matches, listing what would.
+std::vector<uint32_t> select_parts(const Report& report, const std::string& selector);
+
+// Drops every flow's events but those of `flows` (ascending ids). Flows stay, so ids are stable.
+void keep_only_parts(Report& report, const std::vector<uint32_t>& flows);
+
+}  // namespace meshlog

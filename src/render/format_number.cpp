@@ -1,0 +1,40 @@
+#include "render/format_number.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace meshlog {
+
+std::string format_count(uint64_t n) {
+  std::string digits = fmt::format("{}", n);
+  std::string out;
+  for (size_t i = 0; i < digits.size(); ++i) {
+    if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+    out += digits[i];
+  }
+  return out;
+}
+
+std::string format_length(double x, double scale) {
+  if (!std::isfinite(x)) return fmt::format("{}", x);
+  int decimals = 4;
+  if (scale > 0 && std::isfinite(scale)) {
+    decimals = std::clamp(int(std::ceil(-std::log10(scale * 1e-4))), 0, 12);
+  }
+  std::string s = fmt::format("{:.{}f}", x, decimals);
+  if (s.find('.') != std::string::npos) {
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+  }
+  if (s == "-0") s = "0";
+  return s;
+}
+
+std::string format_vec(const Vec3& v, double scale) {
+  return fmt::format("({}, {}, {})", format_length(v.x(), scale), format_length(v.y(), scale),
+                     format_length(v.z(), scale));
+}
+
+}  // namespace meshlog

@@ -1,0 +1,21 @@
+// Number formatting shared by the text renderers.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "io/mesh.hpp"
+
+namespace meshlog {
+
+// 1204 -> "1,204".
+std::string format_count(uint64_t n);
+
+// A length printed to a precision relative to the model size `scale` (a ten-thousandth of it), with
+// trailing zeros dropped, so that float noise does not show: 2.50000012 -> "2.5". "-0" prints "0".
+std::string format_length(double x, double scale);
+
+// "(x, y, z)" with format_length.
+std::string format_vec(const Vec3& v, double scale);
+
+}  // namespace meshlog

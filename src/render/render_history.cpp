@@ -1,0 +1,139 @@
+#include "render/render_history.hpp"
+
+#include <fmt/format.h>
+
+#include <map>
+#include <set>
+
+#include "render/format_number.hpp"
+#include "render/render_log.hpp"
+
+namespace meshlog {
+
+std::string count_operations(const std::vector<const Event*>& events) {
+  // Each part counts once per kind, however many of its ops fall in that kind.
+  std::set<uint32_t> added, deleted, moved, resized, refined, coarsened, copied;
+  std::map<std::pair<int32_t, std::array<double, 3>>, int> rows;  // (template, step) -> copies
+  std::set<uint32_t> in_rows, duplicates;
+  for (const Event* e : events) {
+    switch (e->op) {
+      case Op::added: added.insert(e->flow); break;
+      case Op::duplicated: duplicates.insert(e->flow); break;
+      case Op::deleted: deleted.insert(e->flow); break;
+      case Op::translated: moved.insert(e->flow); break;
+      case Op::size_increased:
+      case Op::size_decreased: resized.insert(e->flow); break;
+      case Op::polycount_increased: refined.insert(e->flow); break;
+      case Op::polycount_decreased: coarsened.insert(e->flow); break;
+      case Op::repeated_copy:
+        ++rows[{e->template_flow, {e->step.x(), e->step.y(), e->step.z()}}];
+        in_rows.insert(e->flow);
+        break;
+      case Op::instanced: break;
+    }
+  }
+  for (uint32_t f : duplicates) {
+    if (!in_rows.count(f)) copied.insert(f);
+    moved.erase(f);  // a duplicate's translation is its offset from the template, not a move
+  }
+  for (uint32_t f : in_rows) moved.erase(f);
+  std::vector<std::string> parts;
+  if (!added.empty()) parts.push_back(fmt::format("+{} part{}", added.size(),
+                                                  added.size() == 1 ? "" : "s"));
+  if (!copied.empty()) parts.push_back(fmt::format("{} copied", copied.size()));
+  if (!deleted.empty()) parts.push_back(fmt::format("-{}", deleted.size()));
+  if (!moved.empty()) parts.push_back(fmt::format("{} moved", moved.size()));
+  if (!resized.empty()) parts.push_back(fmt::format("{} resized", resized.size()));
+  if (!refined.empty()) parts.push_back(fmt::format("{} refined", refined.size()));
+  if (!coarsened.empty()) parts.push_back(fmt::format("{} coarsened", coarsened.size()));
+  std::map<int, int> rows_by_length;
+  for (const auto& [key, copies] : rows) ++rows_by_length[copies];
+  for (const auto& [copies, count] : rows_by_length)
+    parts.push_back(fmt::format("{} ×{} cop{}", count, copies, copies == 1 ? "y" : "ies"));
+  std::string out;
+  for (size_t i = 0; i < parts.size(); ++i) out += (i ? ", " : "") + parts[i];
+  return out;
+}
+
+static std::string header(const FrameInfo& f, const Style& style) {
+  return fmt::format("{} {}", style.paint(f.short_id, "33"), style.bold(f.subject));
+}
+
+std::string render_history(const Report& report, const HistoryOptions& options,
+                           const Style& style) {
+  size_t n = report.frames.size();
+  std::vector<int32_t> analysed_index(n, -1);
+  for (size_t k = 0; k < report.analysed.size(); ++k) analysed_index[report.analysed[k]] = int(k);
+  std::vector<std::map<uint32_t, std::vector<const Event*>>> by_frame(report.keyframes.size());
+  for (const Event& e : report.timeline.events) by_frame[e.frame][e.flow].push_back(&e);
+
+  double scale = report.scale();
+  std::string out;
+  for (size_t step = 0; step < n; ++step) {
+    size_t i = options.newest_first ? n - 1 - step : step;
+    const FrameInfo& f = report.frames[i];
+    int32_t k = analysed_index[i];
+    // The step into this version: none for the first version of a segment.
+    bool has_step = k > 0 && !f.segment_start;
+    std::vector<const Event*> events;
+    if (k >= 0)
+      for (const auto& [flow, list] : by_frame[k]) events.insert(events.end(), list.begin(),
+                                                                 list.end());
+    std::string note;
+    if (f.deleted) {
+      note = style.paint("file deleted: its parts' history ends here", "31");
+    } else if (f.status != "ok") {
+      note = fmt::format("{}: {}", style.paint(f.status, "31"), f.error);
+    } else if (f.segment_start) {
+      note = "file added again: a new history starts";
+    } else if (!has_step) {
+      note = "first version";
+    }
+    if (!f.renamed_from.empty()) {
+      note += (note.empty() ? "" : "; ") + fmt::format("renamed from {}", f.renamed_from);
+    }
+
+    if (options.view == HistoryView::oneline) {
+      std::string what = has_step ? count_operations(events) : "";
+      if (has_step && what.empty()) what = "no part changed";
+      if (!note.empty()) what = what.empty() ? note : note + "; " + what;
+      out += fmt::format("{} {}\n", header(f, style), style.dim("(" + what + ")"));
+      continue;
+    }
+
+    out += header(f, style) + "\n";
+    out += style.dim(fmt::format("    {}, {}", f.author, f.date)) + "\n";
+    if (!note.empty()) out += "    " + note + "\n";
+    if (options.view == HistoryView::stat) {
+      if (f.status == "ok" && !f.deleted) {
+        std::string line = fmt::format("    {} parts, {} polygons", format_count(f.components),
+                                       format_count(f.polygons));
+        if (has_step) {
+          const FrameInfo& prev = report.frames[report.analysed[k - 1]];
+          line = fmt::format("    parts {} → {} ({:+}), polygons {} → {} ({:+})",
+                             format_count(prev.components), format_count(f.components),
+                             int64_t(f.components) - int64_t(prev.components),
+                             format_count(prev.polygons), format_count(f.polygons),
+                             int64_t(f.polygons) - int64_t(prev.polygons));
+        }
+        out += line + "\n";
+      }
+      out += "\n";
+      continue;
+    }
+    if (f.status == "ok" && !f.deleted) {
+      out += fmt::format("    {} parts, {} polygons\n", format_count(f.components),
+                         format_count(f.polygons));
+    }
+    if (has_step) {
+      if (by_frame[k].empty()) out += "    no part changed\n";
+      for (const auto& [flow, list] : by_frame[k])
+        for (const std::string& line : describe_part_events(report.timeline, list, scale, style))
+          out += "    " + line + "\n";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace meshlog

@@ -1,0 +1,127 @@
+#include "render/render_json.hpp"
+
+#include "render/json_writer.hpp"
+
+namespace meshlog {
+
+double Report::scale() const {
+  double s = 0;
+  for (const Keyframe& k : keyframes) s = std::max(s, k.scale);
+  return s;
+}
+
+static void write_vec(JsonWriter& w, const Vec3& v) {
+  w.begin_array();
+  for (int i = 0; i < 3; ++i) w.value(v[i]);
+  w.end_array();
+}
+
+static void write_frames(JsonWriter& w, const Report& report) {
+  w.key("frames").begin_array();
+  for (size_t i = 0; i < report.frames.size(); ++i) {
+    const FrameInfo& f = report.frames[i];
+    w.begin_object();
+    w.key("index").value(uint64_t(i));
+    w.key("name").value(f.name);
+    w.key("status").value(f.status);
+    if (f.status == "ok") {
+      w.key("format").value(f.format);
+    } else {
+      w.key("error").value(f.error);
+    }
+    w.key("components").value(f.components);
+    w.key("polygons").value(f.polygons);
+    if (!f.commit.empty()) {
+      w.key("commit").value(f.commit);
+      w.key("blob");
+      if (f.blob.empty()) w.null(); else w.value(f.blob);
+      w.key("path").value(f.path);
+      if (!f.renamed_from.empty()) w.key("renamed_from").value(f.renamed_from);
+      w.key("author").value(f.author);
+      w.key("date").value(f.date);
+      w.key("subject").value(f.subject);
+      if (f.deleted) w.key("deleted").value(true);
+      if (f.segment_start) w.key("segment_start").value(true);
+    }
+    w.end_object();
+  }
+  w.end_array();
+}
+
+static void write_flows(JsonWriter& w, const Report& report) {
+  w.key("flows").begin_array();
+  for (const Flow& flow : report.timeline.flows) {
+    w.begin_object();
+    w.key("id").value(flow.id);
+    w.key("group").value(flow.group);
+    w.key("name");
+    if (flow.name.empty()) {
+      w.null();
+    } else {
+      w.value(flow.name);
+    }
+    w.key("components").begin_array();
+    for (auto [frame, component] : flow.components) {
+      w.begin_array();
+      w.value(report.analysed[frame]);
+      w.value(component);
+      w.end_array();
+    }
+    w.end_array();
+    w.end_object();
+  }
+  w.end_array();
+}
+
+static void write_event(JsonWriter& w, const Report& report, const Event& e) {
+  w.begin_object();
+  w.key("frame").value(report.analysed[e.frame]);
+  w.key("op").value(op_name(e.op));
+  w.key("flow").value(e.flow);
+  w.key("centroid");
+  write_vec(w, e.centroid);
+  switch (e.op) {
+    case Op::translated:
+      w.key("translation");
+      write_vec(w, e.translation);
+      break;
+    case Op::polycount_increased:
+    case Op::polycount_decreased:
+      w.key("polygons").begin_array();
+      w.value(e.polygons[0]);
+      w.value(e.polygons[1]);
+      w.end_array();
+      break;
+    case Op::size_increased:
+    case Op::size_decreased:
+      w.key("volume").begin_array();
+      w.value(e.volume[0]);
+      w.value(e.volume[1]);
+      w.end_array();
+      break;
+    case Op::repeated_copy:
+      w.key("step");
+      write_vec(w, e.step);
+      w.key("multiple").value(e.multiple);
+      break;
+    default:
+      break;
+  }
+  if (e.template_flow >= 0) w.key("template_flow").value(e.template_flow);
+  w.end_object();
+}
+
+std::string render_json(const Report& report) {
+  JsonWriter w;
+  w.begin_object();
+  w.key("schema").value("git-meshlog/1");
+  write_frames(w, report);
+  write_flows(w, report);
+  w.key("events").begin_array();
+  for (const Event& e : report.timeline.events) write_event(w, report, e);
+  w.end_array();
+  w.end_object();
+  return w.str() + "\n";
+}
+
+}  // namespace meshlog

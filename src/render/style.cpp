@@ -1,0 +1,54 @@
+#include "render/style.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+
+namespace meshlog {
+
+std::string Style::paint(std::string_view text, std::string_view sgr) const {
+  if (!color || text.empty()) return std::string(text);
+  return fmt::format("\x1b[{}m{}\x1b[m", sgr, text);
+}
+
+std::string Style::flow(std::string_view text, uint32_t flow_id) const {
+  // Mid-brightness 256-colour entries that read on dark and light backgrounds, neighbours far
+  // apart in hue so adjacent ids differ.
+  static constexpr std::array<int, 18> kPalette = {39,  208, 70,  170, 45,  166, 113, 99,  214,
+                                                   37,  204, 142, 63,  173, 35,  135, 178, 31};
+  return paint(text, fmt::format("38;5;{}", kPalette[flow_id % kPalette.size()]));
+}
+
+std::string Style::op(std::string_view text, Op op) const {
+  switch (op) {
+    case Op::added: return paint(text, "32");
+    case Op::deleted: return paint(text, "31");
+    case Op::duplicated:
+    case Op::instanced:
+    case Op::repeated_copy: return paint(text, "34");
+    case Op::translated: return paint(text, "36");
+    case Op::polycount_increased:
+    case Op::polycount_decreased: return paint(text, "35");
+    case Op::size_increased:
+    case Op::size_decreased: return paint(text, "33");
+  }
+  return std::string(text);
+}
+
+std::string_view op_glyph(Op op) {
+  switch (op) {
+    case Op::added: return "+";
+    case Op::deleted: return "-";
+    case Op::duplicated: return "⧉";
+    case Op::instanced: return "≡";
+    case Op::repeated_copy: return "⋯";
+    case Op::translated: return "→";
+    case Op::polycount_increased: return "▲";
+    case Op::polycount_decreased: return "▼";
+    case Op::size_increased: return "⤢";
+    case Op::size_decreased: return "⤡";
+  }
+  return "?";
+}
+
+}  // namespace meshlog

@@ -1,0 +1,209 @@
+// End-to-end: `git meshlog <path>` through the real git, in throwaway repositories.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "support/git_repo.hpp"
+#include "support/run_process.hpp"
+#include "support/table_model.hpp"
+
+using namespace meshlog::test;
+
+namespace {
+
+// Runs `git meshlog <args>` in `cwd` with the built binary first on PATH, as a user would.
+ProcessResult git_meshlog(const std::string& cwd, std::vector<std::string> args) {
+  std::string bin_dir = std::filesystem::path(MESHLOG_BINARY).parent_path();
+  const char* path = std::getenv("PATH");
+  args.insert(args.begin(), {"git", "meshlog"});
+  return run_process(args, cwd,
+                     {"PATH=" + bin_dir + ":" + (path ? path : "/usr/bin:/bin"),
+                      "GIT_CONFIG_NOSYSTEM=1", "HOME=" + cwd});
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+size_t count(const std::string& text, const std::string& part) {
+  size_t n = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("log: commits that changed the model, newest first, with their operations", "[cli]") {
+  GitRepo repo;
+  repo.write("model.obj", table_obj());
+  repo.commit("A table");
+  repo.write("README", "unrelated\n");
+  repo.commit("Docs only");  // TREESAME for the model: not a keyframe
+  repo.write("model.obj", table_obj({.drop_leg = true}));
+  repo.commit("Remove a leg");
+  repo.write("model.obj", table_obj({.drop_leg = true, .lamp = true}));
+  repo.commit("Add a lamp");
+  auto before = hash_tree(repo.dir());
+
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "model.obj"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(!contains(r.out, "Docs only"));
+  size_t lamp = r.out.find("Add a lamp"), leg = r.out.find("Remove a leg"),
+         table = r.out.find("A table");
+  REQUIRE(lamp != std::string::npos);
+  REQUIRE(leg != std::string::npos);
+  REQUIRE(table != std::string::npos);
+  CHECK(lamp < leg);
+  CHECK(leg < table);
+  CHECK(contains(r.out, "\"lamp\" added at (0, 0, 1.6)"));
+  CHECK(contains(r.out, "\"leg\" deleted (was at (0.9, 0.4, 0.5))"));
+
+  ProcessResult rev = git_meshlog(repo.dir(), {"--color=never", "--reverse", "model.obj"});
+  CHECK(rev.out.find("A table") < rev.out.find("Add a lamp"));
+
+  ProcessResult one = git_meshlog(repo.dir(), {"--color=never", "--oneline", "model.obj"});
+  CHECK(split_lines(one.out).size() == 3);
+  CHECK(contains(one.out, "Add a lamp (+1 part)"));
+  CHECK(contains(one.out, "Remove a leg (-1)"));
+
+  ProcessResult stat = git_meshlog(repo.dir(), {"--color=never", "--stat", "model.obj"});
+  CHECK(contains(stat.out, "parts 4 → 5 (+1), polygons 48 → 368 (+320)"));
+
+  ProcessResult n1 = git_meshlog(repo.dir(), {"--color=never", "--oneline", "-n", "1", "model.obj"});
+  CHECK(split_lines(n1.out).size() == 1);
+
+  ProcessResult json = git_meshlog(repo.dir(), {"--format=json", "model.obj"});
+  CHECK(json.out.starts_with("{\"schema\": \"git-meshlog/1\""));
+  CHECK(count(json.out, "\"commit\": ") == 3);
+  CHECK(contains(json.out, "\"subject\": \"Add a lamp\""));
+
+  ProcessResult timeline = git_meshlog(repo.dir(), {"--color=never", "--timeline", "model.obj"});
+  CHECK(timeline.exit_code == 0);
+  CHECK(contains(timeline.out, "legend:"));
+
+  // Every run above only read the repository.
+  CHECK(hash_tree(repo.dir()) == before);
+}
+
+TEST_CASE("log: a rename, a revert, a deletion and a re-add", "[cli]") {
+  GitRepo repo;
+  repo.write("model.obj", table_obj());
+  repo.commit("A table");
+  repo.write("model.obj", table_obj({.lamp = true}));
+  repo.commit("Lamp");
+  repo.move("model.obj", "furniture/table.obj");
+  repo.commit("Move into a folder");
+  repo.write("furniture/table.obj", table_obj());
+  repo.commit("Revert the lamp");
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "furniture/table.obj"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.out, "renamed from model.obj"));
+  CHECK(contains(r.out, "\"lamp\" deleted"));
+  CHECK(contains(r.out, "\"lamp\" added"));
+  // From a subdirectory, the path is relative to it, like git's pathspecs.
+  ProcessResult sub = git_meshlog(repo.dir() + "/furniture", {"--color=never", "--oneline",
+                                                              "table.obj"});
+  CHECK(sub.exit_code == 0);
+  CHECK(split_lines(sub.out).size() == 4);
+  ProcessResult no_follow =
+      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--no-follow", "furniture/table.obj"});
+  CHECK(split_lines(no_follow.out).size() == 2);
+
+  repo.remove("furniture/table.obj");
+  repo.commit("Remove the table");
+  repo.write("furniture/table.obj", table_obj({.drop_leg = true}));
+  repo.commit("A new table");
+  ProcessResult again = git_meshlog(repo.dir(), {"--color=never", "furniture/table.obj"});
+  INFO(again.out);
+  CHECK(contains(again.out, "file deleted"));
+  CHECK(contains(again.out, "file added again: a new history starts"));
+}
+
+TEST_CASE("log: a corrupt version is marked and the history goes on", "[cli]") {
+  GitRepo repo;
+  repo.write("m.stl", std::string(200, '\x07'));  // neither ASCII nor a consistent binary STL
+  repo.commit("Broken export");
+  repo.write("m.obj", table_obj());
+  repo.commit("Unrelated");
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "m.stl"});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(contains(r.out, "unreadable: "));
+}
+
+TEST_CASE("log: an LFS pointer without git-lfs is a frame marked lfs-pointer", "[cli]") {
+  GitRepo repo;
+  repo.write("m.obj", table_obj());
+  repo.commit("Real");
+  repo.write("m.obj",
+             "version https://git-lfs.github.com/spec/v1\n"
+             "oid sha256:4d7a214614ab2935c943f9e0ff69d22eadbb8f32b1258daaa5e2ca24d17e2393\n"
+             "size 12345\n");
+  repo.commit("Moved to LFS");
+  ProcessResult r = git_meshlog(repo.dir(), {"--format=json", "m.obj"});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  // With git-lfs installed the object is still missing here, so the smudge fails either way.
+  CHECK(contains(r.out, "\"status\": \"lfs-pointer\""));
+}
+
+TEST_CASE("log: errors are one fatal line with git's exit codes", "[cli]") {
+  GitRepo repo;
+  repo.write("models/chair.obj", table_obj());
+  repo.commit("Chair");
+  TempDir outside;
+  ProcessResult not_repo = git_meshlog(outside.dir(), {"model.obj"});
+  CHECK(not_repo.exit_code == 128);
+  CHECK(contains(not_repo.err, "not a git repository"));
+  ProcessResult bad_rev = git_meshlog(repo.dir(), {"nosuchbranch", "--", "models/chair.obj"});
+  CHECK(bad_rev.exit_code == 128);
+  CHECK(contains(bad_rev.err, "fatal: "));
+  ProcessResult missing = git_meshlog(repo.dir(), {"chair.obj"});
+  CHECK(missing.exit_code == 128);
+  CHECK(contains(missing.err, "models/chair.obj"));  // the suggestion
+  ProcessResult directory = git_meshlog(repo.dir(), {"models"});
+  CHECK(directory.exit_code == 128);
+  ProcessResult usage = git_meshlog(repo.dir(), {"--bogus", "models/chair.obj"});
+  CHECK(usage.exit_code == 129);
+  ProcessResult no_path = git_meshlog(repo.dir(), {});
+  CHECK(no_path.exit_code == 129);
+  ProcessResult part = git_meshlog(repo.dir(), {"--part=sofa", "models/chair.obj"});
+  CHECK(part.exit_code == 128);
+  CHECK(contains(part.err, "names: leg, top"));
+}
+
+TEST_CASE("log: --part keeps one part's operations", "[cli]") {
+  GitRepo repo;
+  repo.write("m.obj", table_obj());
+  repo.commit("Table");
+  repo.write("m.obj", table_obj({.drop_leg = true, .lamp = true}));
+  repo.commit("Lamp, one leg less");
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "--part=lamp", "m.obj"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.out, "\"lamp\" added"));
+  CHECK(!contains(r.out, "deleted"));
+  ProcessResult at = git_meshlog(repo.dir(), {"--color=never", "--part=@0,0,1.7", "m.obj"});
+  CHECK(contains(at.out, "\"lamp\" added"));
+  CHECK(!contains(at.out, "deleted"));
+}
+
+TEST_CASE("log: the real histories read every version git lists", "[cli]") {
+  std::string dir = std::string(MESHLOG_SHARED_DIR) + "/data/histories";
+  if (!std::filesystem::exists(dir)) {
+    WARN("no shared data; skipped");
+    return;
+  }
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().extension() != ".bundle") continue;
+    GitRepo repo(entry.path().string());
+    std::string file = split_lines(repo.git("ls-files")).at(0);
+    size_t expected = split_lines(repo.git("log --follow --format=%h -- " + shell_quote(file))).size();
+    ProcessResult r = git_meshlog(repo.dir(), {"--format=json", file});
+    INFO(entry.path() << "\n" << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(count(r.out, "\"commit\": ") == expected);
+    CHECK(count(r.out, "\"status\": \"ok\"") == expected);
+  }
+}
