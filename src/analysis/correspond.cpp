@@ -524,7 +524,13 @@ void rejoin_unchanged(const std::vector<Keyframe>& frames, Correspondence& resul
         auto [k, q] = list[e];
         if (k + 1 >= i || continued[k][q]) continue;
         if (pred.ok()) {
-          continued[static_cast<uint32_t>(pred.frame)][static_cast<uint32_t>(pred.component)] = 0;
+          // The predecessor left behind now ends a flow: a later part may rejoin it in turn.
+          const auto pk = static_cast<uint32_t>(pred.frame);
+          const auto pq = static_cast<uint32_t>(pred.component);
+          continued[pk][pq] = 0;
+          auto& others = ends[exact_key(frames[pk].components[pq])];
+          const std::pair<uint32_t, uint32_t> end{pk, pq};
+          others.insert(std::upper_bound(others.begin(), others.end(), end), end);
         }
         result.pred[i][c] = {static_cast<int32_t>(k), static_cast<int32_t>(q)};
         continued[k][q] = 1;

@@ -437,3 +437,23 @@ TEST_CASE("correspond: through make_keyframe, a moved and a deleted twin leg", "
     CHECK((f.components.back().first == 1) == (f.id == gone));
   }
 }
+
+TEST_CASE("correspond: twins hidden one after the other each rejoin their own flow", "[analysis]") {
+  // Two identical columns A and B (one group) on a floor. A is hidden in frames 2-3 and back in
+  // 4, exactly where it was; B is hidden in frame 4 and back in 5. Matching 4 -> 3 alone would
+  // take B's end in frame 3 for the returning A (a twin, within reach): the flows must instead
+  // say that nothing moved.
+  const Part floor{{0, 0, 0}, {20, 10, 0.2}, 0};
+  const Part a{{-6, 0, 2}, {0.5, 0.4, 3.5}, 1};
+  const Part b{{-3, 0, 5}, {0.5, 0.4, 3.5}, 1};
+  const Part other{{6, 2, 1}, {1, 2, 3}, 2};
+  std::vector<Keyframe> frames = {
+      frame({floor, a, b, other}), frame({floor, a, b, other}), frame({floor, b, other}),
+      frame({floor, b, other}),    frame({floor, a, other}),    frame({floor, a, b, other})};
+  const Correspondence r = correspond(frames);
+  // Frame 4's A (component 1) continues frame 1's A; frame 5's B (component 2) continues frame
+  // 3's B (component 1), across the frame without it.
+  check_link(r, 4, 1, 1, 1);
+  check_link(r, 5, 2, 3, 1);
+  check_link(r, 5, 1, 4, 1);
+}
