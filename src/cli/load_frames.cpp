@@ -13,7 +13,7 @@
 namespace meshlog {
 
 void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions& options,
-                 Report& report) {
+                 Report& report, Progress* progress) {
   size_t n = sources.size();
   std::vector<FrameInfo> frames(n);
   std::vector<std::optional<Keyframe>> keyframes(n);
@@ -35,9 +35,20 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
     todo.push_back(i);
   }
 
-  std::atomic<size_t> next{0};
+  std::atomic<size_t> next{0}, finished{0};
+  std::atomic<uint64_t> polygons{0};
   auto work = [&] {
     for (size_t t; (t = next.fetch_add(1)) < todo.size();) {
+      struct Tick {  // after each version, whichever way it ends
+        std::atomic<size_t>& finished;
+        Progress* progress;
+        size_t total;
+        std::atomic<uint64_t>& polygons;
+        ~Tick() {
+          size_t done = finished.fetch_add(1) + 1;
+          if (progress) progress->update(done, total, polygons.load());
+        }
+      } tick{finished, progress, todo.size(), polygons};
       size_t i = todo[t];
       const FrameSource& src = sources[i];
       FrameInfo& f = frames[i];
@@ -59,6 +70,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
         Keyframe k = make_keyframe(loaded.mesh, options);
         f.components = uint32_t(k.components.size());
         f.polygons = k.polygons;
+        polygons += k.polygons;
         keyframes[i] = std::move(k);
       } catch (const FrameStatus& s) {
         f.status = s.status;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/options.hpp"
+#include "cli/progress.hpp"
 #include "io/load_mesh.hpp"
 #include "render/report.hpp"
 
@@ -30,7 +31,8 @@ struct FrameStatus {
   std::string status;
   std::string error;
 };
+// progress, when given, is told after each version (from the worker threads).
 void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions& options,
-                 Report& report);
+                 Report& report, Progress* progress = nullptr);
 
 }  // namespace meshlog

@@ -11,6 +11,7 @@
 #include "cli/analyze_report.hpp"
 #include "cli/load_frames.hpp"
 #include "cli/pager.hpp"
+#include "cli/progress.hpp"
 #include "cli/select_part.hpp"
 #include "git/lfs.hpp"
 #include "git/read_blob.hpp"
@@ -155,7 +156,10 @@ int run_log(Command cmd) {
   }
 
   Report report;
-  load_frames(sources, cmd.analysis, report);
+  {
+    Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
+    load_frames(sources, cmd.analysis, report, &progress);
+  }
   for (size_t i = 0; i < versions.size(); ++i) {
     const Version& v = versions[i];
     FrameInfo& f = report.frames[i];

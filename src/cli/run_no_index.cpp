@@ -12,6 +12,7 @@
 
 #include "cli/analyze_report.hpp"
 #include "cli/load_frames.hpp"
+#include "cli/progress.hpp"
 #include "render/render_json.hpp"
 #include "render/render_log.hpp"
 #include "render/render_timeline.hpp"
@@ -55,7 +56,10 @@ int run_no_index(const Command& cmd) {
     sources.push_back(std::move(src));
   }
   Report report;
-  load_frames(sources, cmd.analysis, report);
+  {
+    Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
+    load_frames(sources, cmd.analysis, report, &progress);
+  }
   analyze_report(report, cmd.analysis);
 
   Style style{use_color(cmd.color)};
