@@ -60,6 +60,13 @@ static void write_flows(JsonWriter& w, const Report& report) {
     } else {
       w.value(flow.name);
     }
+    // §5.1's life-span: the first and the last frame the part is in.
+    if (!flow.components.empty()) {
+      w.key("life_span").begin_array();
+      w.value(report.analysed[flow.components.front().first]);
+      w.value(report.analysed[flow.components.back().first]);
+      w.end_array();
+    }
     w.key("components").begin_array();
     for (auto [frame, component] : flow.components) {
       w.begin_array();

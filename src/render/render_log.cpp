@@ -29,8 +29,16 @@ static std::string describe(const Timeline& timeline, const Event& e, bool dupli
   switch (e.op) {
     case Op::added:
       return fmt::format("{} {} added at {}", glyph, part, format_vec(e.centroid, scale));
-    case Op::deleted:
-      return fmt::format("{} {} deleted (was at {})", glyph, part, format_vec(e.centroid, scale));
+    case Op::deleted: {
+      // The life-span of §5.1: versions from the part's first to its last.
+      uint32_t lived = 0;
+      if (e.flow >= 1 && e.flow <= timeline.flows.size()) {
+        const auto& c = timeline.flows[e.flow - 1].components;
+        if (!c.empty()) lived = c.back().first - c.front().first + 1;
+      }
+      return fmt::format("{} {} deleted after {} version{} (was at {})", glyph, part, lived,
+                         lived == 1 ? "" : "s", format_vec(e.centroid, scale));
+    }
     case Op::duplicated:
       return fmt::format("{} {} duplicated from {}, offset {}", glyph, part, template_label(),
                          format_vec(e.translation, scale));

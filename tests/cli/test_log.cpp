@@ -56,7 +56,7 @@ TEST_CASE("log: commits that changed the model, newest first, with their operati
   CHECK(lamp < leg);
   CHECK(leg < table);
   CHECK(contains(r.out, "\"lamp\" added at (0, 0, 1.6)"));
-  CHECK(contains(r.out, "\"leg\" deleted (was at (0.9, 0.4, 0.5))"));
+  CHECK(contains(r.out, "\"leg\" deleted after 1 version (was at (0.9, 0.4, 0.5))"));
 
   ProcessResult rev = git_meshlog(repo.dir(), {"--color=never", "--reverse", "model.obj"});
   CHECK(rev.out.find("A table") < rev.out.find("Add a lamp"));

@@ -44,7 +44,7 @@ TEST_CASE("no-index: each injected edit is reported at its step and part", "[cli
   INFO(r.out << r.err);
   REQUIRE(r.exit_code == 0);
   // The deleted leg is the one at (+0.9, +0.4): its twins are not reported.
-  CHECK(contains(r.out, "\"leg\" deleted (was at (0.9, 0.4, 0.5))"));
+  CHECK(contains(r.out, "\"leg\" deleted after 1 version (was at (0.9, 0.4, 0.5))"));
   CHECK(contains(r.out, "\"lamp\" added at (0, 0, 1.6)"));
   CHECK(contains(r.out, "\"top\" moved by (0, 0, 0.2)"));
   CHECK(contains(r.out, "\"top\" polycount 12 → 48"));
