@@ -2,70 +2,144 @@ git-meshlog(1)
 
 # NAME
 
-git-meshlog - the part-level history of a 3D model
+git-meshlog - the part-level history of a 3D model in git
 
 # SYNOPSIS
+
+*git meshlog* [_options_] [_revision-range_] [*--*] _path_
 
 *git meshlog --no-index* [_options_] _file_...
 
 # DESCRIPTION
 
-*git-meshlog* reads versions of a 3D model as keyframes, oldest first, splits each into parts
-(connected components after joining exactly-equal positions), tracks every part across the
-versions, and prints what happened to which part at each step: added, deleted, duplicated,
-instanced, copied in a row, moved, resized, refined or coarsened.
+*git meshlog* walks the commits that changed a model file, reads every version straight from
+the object database (no checkout, nothing written), splits each version into parts (connected
+components after joining exactly-equal positions), tracks every part across the versions, and
+prints, commit by commit, what happened to which part: added, deleted, duplicated, instanced,
+copied in a row, moved, resized, refined or coarsened. It is a *git log* for parts.
+
+Only commits where the file's content differs from the first parent are versions (as with
+*git log -- *_path_). Renames are followed. A commit that deletes the file ends a history
+segment; a later re-add starts a new one. A version that cannot be read (a truncated export, a
+Git LFS pointer whose object is missing) is shown with the reason and the analysis goes on
+around it.
+
+With *--no-index*, the keyframes are files given on the command line, oldest first (the "disk
+full of models" case); no repository is needed.
 
 The method is that of "3D Timeline: Reverse Engineering of a Part-based Provenance from
 Consecutive 3D Models" (Doboš, Mitra, Steed, 2014): parts are described by area-weighted PCA
-boxes, corresponded greedily from the last frame to the first by an affinity of shape and
-location, and the operations are read off the resulting flows.
-
-With *--no-index*, the keyframes are files given on the command line (the "disk full of
-models" case); no repository is needed.
+boxes, corresponded greedily by an affinity of shape and location, and the operations are read
+off the resulting flows. Parts are named by a flow id that stays the same across the versions,
+and by their source name (OBJ *o*/*g*, scene node names) when the file has one.
 
 Formats: STL (binary and ASCII), OBJ, PLY (ASCII, binary little and big endian) and OFF are
 read natively; glTF/GLB, FBX, DAE, 3DS, 3MF and the other formats Assimp knows are read through
-Assimp. A file that cannot be read is reported with the reason and skipped; the rest of the
-sequence is analysed.
+Assimp, with files they refer to (a *.gltf*'s *.bin*) taken from the same commit's tree.
 
 # OPTIONS
 
-*--no-index*
-	Analyse the files given, oldest first.
+*-n* _n_, *--max-count*=_n_, *-*_n_
+	Show at most the _n_ newest versions.
+
+*--skip*=_n_
+	Skip the _n_ newest versions.
+
+*--since*=_date_, *--after*=_date_, *--until*=_date_, *--before*=_date_
+	Only versions committed in that time. Dates as git takes them: ISO 8601, a unix
+	timestamp, "2 weeks ago".
+
+_revision-range_
+	As *git log* takes it: *A..B*, *A...B*, *^A*, branches, tags. Default: *HEAD*.
+
+*--reverse*
+	Show the oldest version first.
+
+*--full-history*
+	Include the versions on merged side branches (default: first parents only).
+
+*--no-follow*
+	Stop where the file was renamed.
+
+*--oneline*
+	One line per version with a count of each kind of operation.
+
+*--stat*
+	Parts and polygons before and after, per version.
+
+*--timeline*
+	The timeline of the paper's §6.1 in the terminal: one row per part flow, one column per
+	step, a glyph per cell, fitted to the terminal width (older columns fold behind a *«*
+	marker). Compressed by default (instances folded into their templates, independent
+	neighbouring steps merged, parts that never changed summed up in one line);
+	*--no-compress* shows every row and step.
+
+*--part*=_selector_
+	Only what happened to one part: a flow id from the output, a source name (every part of
+	that name), or *@*_x_,_y_,_z_ for the part of the newest version nearest that point.
 
 *--format*=_text_|_json_
-	Output format. _json_ prints one document with the schema *git-meshlog/1*: frames, flows
-	(tracked parts) and events (operations); see the README for the contract.
+	Output format. _json_ prints one document with the schema *git-meshlog/1*: frames (with
+	commit, blob, path, author, date and subject), flows (tracked parts) and events
+	(operations); the README documents the contract.
 
 *--compress*, *--no-compress*
-	Show the compressed timeline (instances folded into their templates, independent
-	neighbouring steps merged, unchanged steps dropped), or every step (the default).
+	With *--no-index*, print the compressed log (§5.3). With *--timeline*, compress the
+	timeline (the default) or not.
 
 *--color*[=_when_], *--no-color*
 	Colour the output: _always_, _never_, or _auto_ (the default: when standard output is a
-	terminal and *NO_COLOR* is not set).
+	terminal and *NO_COLOR* is not set). *color.meshlog*, then *color.ui*, give the default.
+
+*--no-pager*
+	Do not pipe the output into a pager. Otherwise, when standard output is a terminal, the
+	pager is *GIT_PAGER*, *core.pager*, *PAGER* or *less* (with *LESS=FRX*), as for git.
+
+*-q*, *--quiet*
+	No progress on standard error. Progress is otherwise shown when standard error is a
+	terminal and reading the versions takes over a second.
 
 *--alpha*=_a_
 	Weight of the shape error against the location error when matching parts, between 0 and
-	1 (default 0.3, as in the paper).
+	1 (default 0.3, as in the paper). Also *meshlog.alpha*.
 
 *--sigma*=_s_
-	Tolerance of repeated-copy detection, relative to the model size (default 0.0001).
+	Tolerance of repeated-copy detection, relative to the model size (default 0.0001). Also
+	*meshlog.sigma*.
+
+*-C* _dir_
+	Run as if started in _dir_.
 
 *-h*
-	Print the usage.
+	Print the usage. *--help* opens this page.
 
 *--version*
 	Print the version.
 
+# CONFIGURATION
+
+*meshlog.alpha*, *meshlog.sigma*
+	Defaults for *--alpha* and *--sigma*.
+
+*meshlog.compress*
+	Default for *--compress*.
+
+*color.meshlog*, *color.ui*, *core.pager*
+	As for git.
+
 # EXIT STATUS
 
-0 on success, 128 for a fatal error (a file that does not exist), 129 for bad usage.
+0 on success; 128 for a fatal error (not a repository, a bad revision, a path that does not
+exist in the range — with suggestions of paths of the same name that do — or a directory);
+129 for bad usage.
 
 # EXAMPLES
 
-	git meshlog --no-index v1.obj v2.obj v3.obj
-	git meshlog --no-index --format=json scans/\*.stl
+	git meshlog model.obj++
+git meshlog --oneline -n 10 assets/chair.glb++
+git meshlog --timeline v1.0..main -- plate.stl++
+git meshlog --part=leg --format=json table.obj++
+git meshlog --no-index v1.obj v2.obj v3.obj
 
 # SEE ALSO
 
