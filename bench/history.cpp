@@ -1,0 +1,356 @@
+// bench-history: `git meshlog <path>` end to end, against the floor of reading every version's
+// blob with `git cat-file --batch`.
+//
+//   bench-history [<git-meshlog> [<histories-dir>]]
+//
+//   <git-meshlog>     the binary to time; default: the git-meshlog next to this program
+//   <histories-dir>   folder of *.bundle histories; default: shared/data/histories beside the
+//                     checkout (found from this source file's path); skipped when absent
+//
+// Builds, in a fresh temporary directory removed at exit, a generated 100-commit history of a
+// ~200-part OBJ model (fixtures/generate_sequence.hpp), and clones every bundle next to it. Per
+// repository it prints the versions of the model, their total blob bytes, the newest version's
+// triangles, then wall-clock times (best of 3): git-meshlog --no-pager --color=never --quiet,
+// git cat-file --batch fed the blob ids collected beforehand, their ratio (the aim is <= 3x before
+// any caching), and git log --follow for reference. Every child runs with GIT_CONFIG_NOSYSTEM=1
+// and HOME inside the temporary directory, so neither system nor user configuration interferes.
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <stdlib.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "generate_sequence.hpp"
+#include "io/load_mesh.hpp"
+#include "write_mesh.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Where a child's stdout goes: captured into a string, or thrown away.
+enum class Out { capture, discard };
+
+struct ProcessResult {
+  int status = -1;     // exit status; 128 + signal when killed by one
+  std::string out;     // stdout when captured
+  std::string err;     // the first few KB of stderr (kept in a file, so it can never block)
+  double wall_ms = 0;  // fork to reap
+  double cpu_ms = 0;   // the child's user + system time
+};
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// Runs argv (argv[0] looked up on PATH, no shell) in `cwd`. `input_file` empty: stdin is
+// /dev/null. `env` entries NAME=VALUE are added to the inherited environment. stderr goes to
+// `err_file` and its head is returned.
+ProcessResult run(const std::vector<std::string>& argv, const fs::path& cwd, Out out_mode,
+                  const fs::path& err_file, const fs::path& input_file = {},
+                  const std::vector<std::string>& env = {}) {
+  int out_pipe[2] = {-1, -1};
+  if (out_mode == Out::capture && pipe(out_pipe) != 0) throw std::runtime_error("pipe failed");
+  auto start = std::chrono::steady_clock::now();
+  pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    int in = open(input_file.empty() ? "/dev/null" : input_file.c_str(), O_RDONLY);
+    int err = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (in < 0 || err < 0) _exit(127);
+    dup2(in, 0);
+    dup2(err, 2);
+    if (out_mode == Out::capture) {
+      dup2(out_pipe[1], 1);
+      close(out_pipe[0]);
+      close(out_pipe[1]);
+    } else {
+      int null = open("/dev/null", O_WRONLY);
+      if (null < 0) _exit(127);
+      dup2(null, 1);
+      close(null);
+    }
+    close(in);
+    close(err);
+    if (chdir(cwd.c_str()) != 0) _exit(127);
+    for (const std::string& e : env) putenv(strdup(e.c_str()));
+    std::vector<char*> args;
+    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+    args.push_back(nullptr);
+    execvp(args[0], args.data());
+    _exit(127);
+  }
+  ProcessResult r;
+  if (out_mode == Out::capture) {
+    close(out_pipe[1]);
+    char buf[65536];
+    ssize_t n;
+    while ((n = read(out_pipe[0], buf, sizeof buf)) > 0) r.out.append(buf, size_t(n));
+    close(out_pipe[0]);
+  }
+  int status = 0;
+  rusage usage{};
+  wait4(pid, &status, 0, &usage);
+  r.wall_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  r.cpu_ms = (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e3 +
+             (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e3;
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.err = read_file(err_file).substr(0, 4096);
+  return r;
+}
+
+std::string first_line(const std::string& text) {
+  return text.substr(0, text.find('\n'));
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) lines.push_back(line);
+  }
+  return lines;
+}
+
+// A throwaway directory, removed with everything in it when it goes out of scope.
+class TempDir {
+ public:
+  TempDir() {
+    const char* base = std::getenv("TMPDIR");
+    std::string pattern =
+        std::string(base && *base ? base : "/tmp") + "/meshlog-bench-history-XXXXXX";
+    if (mkdtemp(pattern.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+    path_ = fs::canonical(pattern);
+  }
+  ~TempDir() {
+    std::error_code ignored;
+    fs::remove_all(path_, ignored);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+struct Context {
+  fs::path tmp;
+  fs::path err_file;  // scratch for children's stderr
+  fs::path meshlog;   // the binary under test
+};
+
+// Runs git in `repo` and returns its stdout; throws with git's message when it fails.
+std::string git(const Context& ctx, const fs::path& repo, const std::vector<std::string>& args,
+                const std::vector<std::string>& env = {}) {
+  std::vector<std::string> argv = {"git"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  ProcessResult r = run(argv, repo, Out::capture, ctx.err_file, {}, env);
+  if (r.status != 0) {
+    std::string what;
+    for (const std::string& a : args) what += " " + a;
+    throw std::runtime_error(
+        fmt::format("git{} failed ({}): {}", what, r.status, first_line(r.err)));
+  }
+  return r.out;
+}
+
+struct Repo {
+  std::string name;
+  fs::path dir;
+  std::string file;                 // the model, relative to dir
+  std::optional<size_t> triangles;  // newest version, when it loads
+};
+
+// The generated history: one commit per frame, identical frames committed as empty commits.
+Repo make_generated(const Context& ctx) {
+  meshlog::GenerateOptions options;
+  options.seed = 7;
+  options.parts = 200;
+  options.frames = 100;
+  meshlog::GeneratedSequence sequence = meshlog::generate_sequence(options);
+  Repo repo{"generated-200x100", ctx.tmp / "generated", "model.obj", std::nullopt};
+  fs::create_directories(repo.dir);
+  git(ctx, repo.dir, {"init", "-q", "-b", "main"});
+  const long long epoch = 1700000000;  // fixed dates, an hour apart, so the history is repeatable
+  for (size_t f = 0; f < sequence.frames.size(); ++f) {
+    std::ofstream(repo.dir / repo.file, std::ios::binary)
+        << meshlog::write_mesh(sequence.frames[f], "obj");
+    git(ctx, repo.dir, {"add", "--", repo.file});
+    std::string date = fmt::format("@{} +0000", epoch + 3600 * (long long)f);
+    git(ctx, repo.dir,
+        {"commit", "-q", "--allow-empty", "--no-verify", "-m", fmt::format("frame {:03}", f)},
+        {"GIT_AUTHOR_DATE=" + date, "GIT_COMMITTER_DATE=" + date});
+  }
+  repo.triangles = sequence.frames.back().triangles.size();
+  return repo;
+}
+
+std::optional<Repo> clone_bundle(const Context& ctx, const fs::path& bundle) {
+  Repo repo{bundle.stem().string(), ctx.tmp / "clones" / bundle.stem(), "", std::nullopt};
+  fs::create_directories(repo.dir.parent_path());
+  git(ctx, ctx.tmp, {"clone", "-q", bundle.string(), repo.dir.string()});
+  std::vector<std::string> files = split_lines(git(ctx, repo.dir, {"ls-files"}));
+  if (files.size() != 1) {
+    fmt::print("{}: skipped, git ls-files lists {} files, expected one\n", repo.name, files.size());
+    return std::nullopt;
+  }
+  repo.file = files[0];
+  meshlog::LoadResult loaded = meshlog::load_mesh(read_file(repo.dir / repo.file), repo.file);
+  if (loaded.ok()) repo.triangles = loaded.mesh.triangles.size();
+  return repo;
+}
+
+struct Timing {
+  double best_ms = 0;
+  double best_cpu_ms = 0;
+  int status = 0;
+  std::string err;
+};
+
+// Best wall time of `runs` runs (fewer when one run alone takes very long); the first failure
+// stops the repetition and is reported.
+Timing best_of(int runs, const std::vector<std::string>& argv, const fs::path& cwd,
+               const Context& ctx, const fs::path& input = {}) {
+  Timing t;
+  double spent = 0;
+  for (int i = 0; i < runs; ++i) {
+    ProcessResult r = run(argv, cwd, Out::discard, ctx.err_file, input);
+    if (i == 0 || r.wall_ms < t.best_ms) t.best_ms = r.wall_ms;
+    if (i == 0 || r.cpu_ms < t.best_cpu_ms) t.best_cpu_ms = r.cpu_ms;
+    spent += r.wall_ms;
+    if (r.status != 0) {
+      t.status = r.status;
+      t.err = first_line(r.err);
+      break;
+    }
+    if (spent > 40000) break;  // keep the whole benchmark within a few minutes
+  }
+  return t;
+}
+
+void print_header() {
+  fmt::print("{:<22} {:>8} {:>8} {:>9} {:>11} {:>10} {:>11} {:>7} {:>10}\n", "repository",
+             "versions", "blob MB", "triangles", "meshlog ms", "(cpu ms)", "cat-file ms", "ratio",
+             "git log ms");
+  fmt::print("{:-<22} {:->8} {:->8} {:->9} {:->11} {:->10} {:->11} {:->7} {:->10}\n", "", "", "",
+             "", "", "", "", "", "");
+}
+
+void bench(const Context& ctx, const Repo& repo) {
+  // Blob ids of every version, along renames as git-meshlog follows them: with --raw each commit
+  // lists ":<old mode> <new mode> <old id> <new id> <status>\t<path>"; a deletion's new id is 0.
+  std::vector<std::string> blobs;
+  std::string log =
+      git(ctx, repo.dir, {"log", "--follow", "--format=", "--raw", "--no-abbrev", "--", repo.file});
+  for (const std::string& line : split_lines(log)) {
+    if (line.empty() || line[0] != ':') continue;
+    std::istringstream fields(line.substr(1));
+    std::string old_mode, new_mode, old_id, new_id;
+    fields >> old_mode >> new_mode >> old_id >> new_id;
+    if (new_id.find_first_not_of('0') != std::string::npos) blobs.push_back(new_id);
+  }
+  fs::path ids = ctx.tmp / (repo.name + ".blob-ids");
+  {
+    std::ofstream out(ids);
+    for (const std::string& id : blobs) out << id << '\n';
+  }
+  // Sizes from --batch-check, untimed.
+  size_t bytes = 0;
+  ProcessResult sizes = run({"git", "cat-file", "--batch-check=%(objectsize)"}, repo.dir,
+                            Out::capture, ctx.err_file, ids);
+  for (const std::string& line : split_lines(sizes.out)) bytes += std::stoull(line);
+
+  Timing meshlog =
+      best_of(3, {ctx.meshlog.string(), "--no-pager", "--color=never", "--quiet", repo.file},
+              repo.dir, ctx);
+  Timing cat = best_of(3, {"git", "cat-file", "--batch"}, repo.dir, ctx, ids);
+  Timing log_time =
+      best_of(3, {"git", "log", "--follow", "--format=%h", "--", repo.file}, repo.dir, ctx);
+
+  std::string triangles = repo.triangles ? std::to_string(*repo.triangles) : "-";
+  fmt::print("{:<22} {:>8} {:>8.2f} {:>9} {:>11.1f} {:>10.1f} {:>11.1f} {:>6.1f}x {:>10.1f}\n",
+             repo.name, blobs.size(), bytes / (1024.0 * 1024.0), triangles, meshlog.best_ms,
+             meshlog.best_cpu_ms, cat.best_ms, meshlog.best_ms / std::max(cat.best_ms, 1e-3),
+             log_time.best_ms);
+  if (meshlog.status != 0)
+    fmt::print("  ! git-meshlog exited {}: {}\n", meshlog.status, meshlog.err);
+  if (cat.status != 0) fmt::print("  ! git cat-file exited {}: {}\n", cat.status, cat.err);
+  if (log_time.status != 0)
+    fmt::print("  ! git log exited {}: {}\n", log_time.status, log_time.err);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    fs::path meshlog = argc > 1 ? fs::path(argv[1])
+                                : fs::canonical("/proc/self/exe").parent_path() / "git-meshlog";
+    if (!fs::exists(meshlog)) throw std::runtime_error("no git-meshlog at " + meshlog.string());
+    meshlog = fs::absolute(meshlog);  // the children run in other directories
+    fs::path histories = argc > 2 ? fs::path(argv[2])
+                                  : fs::path(__FILE__).parent_path().parent_path().parent_path() /
+                                        "shared/data/histories";
+
+    TempDir tmp;
+    Context ctx{tmp.path(), tmp.path() / "stderr.txt", meshlog};
+    fs::create_directories(ctx.tmp / "home");
+    // Every child inherits this: no system or user git configuration, fixed identities, no pager.
+    setenv("GIT_CONFIG_NOSYSTEM", "1", 1);
+    setenv("HOME", (ctx.tmp / "home").c_str(), 1);
+    setenv("XDG_CONFIG_HOME", (ctx.tmp / "home" / ".config").c_str(), 1);
+    unsetenv("GIT_CONFIG_GLOBAL");
+    for (const char* name : {"GIT_DIR", "GIT_WORK_TREE", "GIT_INDEX_FILE", "GIT_OBJECT_DIRECTORY",
+                             "GIT_CEILING_DIRECTORIES", "GIT_CONFIG", "GIT_CONFIG_PARAMETERS"})
+      unsetenv(name);
+    setenv("GIT_AUTHOR_NAME", "Bench Author", 1);
+    setenv("GIT_AUTHOR_EMAIL", "author@example.com", 1);
+    setenv("GIT_COMMITTER_NAME", "Bench Committer", 1);
+    setenv("GIT_COMMITTER_EMAIL", "committer@example.com", 1);
+    setenv("GIT_PAGER", "cat", 1);
+    setenv("GIT_TERMINAL_PROMPT", "0", 1);
+
+    fmt::print("git-meshlog: {}\n", meshlog.string());
+    fmt::print("{}", git(ctx, ctx.tmp, {"--version"}));
+    auto start = std::chrono::steady_clock::now();
+    std::vector<Repo> repos;
+    repos.push_back(make_generated(ctx));
+    double setup_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    fmt::print("generated history: 100 commits in {:.1f} s\n", setup_s);
+    std::error_code ec;
+    if (fs::is_directory(histories, ec)) {
+      std::vector<fs::path> bundles;
+      for (const auto& entry : fs::directory_iterator(histories)) {
+        if (entry.path().extension() == ".bundle") bundles.push_back(entry.path());
+      }
+      std::sort(bundles.begin(), bundles.end());
+      for (const fs::path& bundle : bundles) {
+        if (std::optional<Repo> repo = clone_bundle(ctx, bundle)) repos.push_back(*repo);
+      }
+    }
+    fmt::print("wall-clock ms, best of 3; ratio = git-meshlog / cat-file (aim: <= 3x)\n\n");
+    print_header();
+    for (const Repo& repo : repos) bench(ctx, repo);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fatal: %s\n", e.what());
+    return 128;
+  }
+  return 0;
+}
