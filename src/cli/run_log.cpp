@@ -192,6 +192,8 @@ int run_log(Command cmd) {
              : cmd.view == LogView::stat  ? HistoryView::stat
                                           : HistoryView::full;
     h.newest_first = !cmd.reverse;
+    h.range_limited = cmd.max_count || cmd.skip > 0 || !cmd.since.empty() ||
+                      !cmd.until.empty() || !cmd.revisions.empty();
     out = render_history(report, h, style);
   }
   bool page = cmd.pager.value_or(true) && cmd.format == OutputFormat::text;

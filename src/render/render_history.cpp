@@ -87,7 +87,8 @@ std::string render_history(const Report& report, const HistoryOptions& options,
     } else if (f.segment_start) {
       note = "file added again: a new history starts";
     } else if (!has_step) {
-      note = "first version";
+      note = options.range_limited ? "oldest version in the range: no step into it was read"
+                                   : "first version";
     }
     if (!f.renamed_from.empty()) {
       note += (note.empty() ? "" : "; ") + fmt::format("renamed from {}", f.renamed_from);

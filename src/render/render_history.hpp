@@ -14,6 +14,7 @@ enum class HistoryView { full, oneline, stat };
 struct HistoryOptions {
   HistoryView view = HistoryView::full;
   bool newest_first = true;  // git log's order; --reverse gives oldest first
+  bool range_limited = false;  // -n, --skip, --since or a range cut older versions off
 };
 
 std::string render_history(const Report& report, const HistoryOptions& options,

@@ -147,11 +147,12 @@ std::string render_timeline(const Report& report, const TimelineViewOptions& opt
     if (!b.subject.empty()) what += "  " + b.subject;
     out += fmt::format("{:>3}  {}\n", c, what);
   }
-  out += "\n" + style.dim("legend: ") + glyph(present, style) + " present  " +
-         glyph(added, style) + " added  " + glyph(deleted, style) + " deleted  " +
-         glyph(copied, style) + " copied  " + glyph(moved, style) + " moved  " +
-         glyph(resized, style) + " resized  " + glyph(refined, style) + " refined  " +
-         glyph(coarsened, style) + " coarsened\n";
+  out += fmt::format(
+      "\n{} {} present  {} added  {} deleted  {} copied  {} moved  {} resized  {} refined  {} "
+      "coarsened\n",
+      style.dim("legend:"), glyph(present, style), glyph(added, style), glyph(deleted, style),
+      glyph(copied, style), glyph(moved, style), glyph(resized, style), glyph(refined, style),
+      glyph(coarsened, style));
   return out;
 }
 

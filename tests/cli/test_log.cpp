@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 
+#include "io/model_bytes.hpp"
 #include "support/git_repo.hpp"
 #include "support/run_process.hpp"
 #include "support/table_model.hpp"
@@ -206,4 +207,76 @@ TEST_CASE("log: the real histories read every version git lists", "[cli]") {
     CHECK(count(r.out, "\"commit\": ") == expected);
     CHECK(count(r.out, "\"status\": \"ok\"") == expected);
   }
+}
+
+TEST_CASE("log: merges, first-parent by default, side branches with --full-history", "[cli]") {
+  GitRepo repo;
+  repo.write("m.obj", table_obj());
+  repo.commit("Table");
+  repo.git("checkout -q -b side");
+  repo.write("m.obj", table_obj({.lamp = true}));
+  repo.commit("Lamp on the side branch");
+  repo.git("checkout -q main");
+  repo.write("notes.txt", "main moves on\n");
+  repo.commit("Notes");
+  repo.git("merge -q --no-ff -m 'Merge side' side");
+  auto before = hash_tree(repo.dir());
+  // First parents: the merge brought the lamp, so the merge commit is the version.
+  ProcessResult first = git_meshlog(repo.dir(), {"--color=never", "--oneline", "m.obj"});
+  INFO(first.out << first.err);
+  REQUIRE(first.exit_code == 0);
+  CHECK(split_lines(first.out).size() == 2);
+  CHECK(contains(first.out, "Merge side (+1 part)"));
+  // Full history: the side branch's own commit is the version, as git log shows it.
+  ProcessResult full =
+      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--full-history", "m.obj"});
+  CHECK(contains(full.out, "Lamp on the side branch (+1 part)"));
+  CHECK(!contains(full.out, "Merge side"));
+  // Revision ranges as git takes them.
+  ProcessResult range = git_meshlog(repo.dir(), {"--color=never", "--oneline", "side..main", "--",
+                                                 "m.obj"});
+  CHECK(range.exit_code == 0);
+  CHECK(split_lines(range.out).size() == 1);
+  CHECK(contains(range.out, "Merge side (oldest version in the range"));
+  CHECK(hash_tree(repo.dir()) == before);
+}
+
+TEST_CASE("log: -C and GIT_DIR find the repository like git does", "[cli]") {
+  GitRepo repo;
+  repo.write("m.obj", table_obj());
+  repo.commit("Table");
+  TempDir elsewhere;
+  ProcessResult c = git_meshlog(elsewhere.dir(), {"--oneline", "-C", repo.dir(), "m.obj"});
+  INFO(c.err);
+  CHECK(c.exit_code == 0);
+  CHECK(contains(c.out, "Table"));
+  std::string bin_dir = std::filesystem::path(MESHLOG_BINARY).parent_path();
+  ProcessResult env = run_process({MESHLOG_BINARY, "--oneline", "m.obj"}, elsewhere.dir(),
+                                  {"GIT_DIR=" + repo.dir() + "/.git"});
+  INFO(env.err);
+  CHECK(env.exit_code == 0);
+  CHECK(contains(env.out, "Table"));
+}
+
+TEST_CASE("log: a glTF reads its .bin from the same commit, not from the work tree", "[cli]") {
+  GitRepo repo;
+  // Two nodes draw one triangle mesh; the second commit moves node "right" from x 10 to 12,
+  // which the root's scale of 2 makes a move of 4.
+  std::string gltf = meshlog::test::instanced_gltf("buffers/tri.bin");
+  repo.write("scene.gltf", gltf);
+  repo.write("buffers/tri.bin", meshlog::test::triangle_buffer());
+  repo.commit("Scene");
+  std::string moved = gltf;
+  const std::string from = "\"translation\": [10, 0, 0]";
+  size_t at = moved.find(from);
+  REQUIRE(at != std::string::npos);
+  moved.replace(at, from.size(), "\"translation\": [12, 0, 0]");
+  repo.write("scene.gltf", moved);
+  repo.commit("Move the right one");
+  std::filesystem::remove(repo.dir() + "/buffers/tri.bin");  // only the commits have it now
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "scene.gltf"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.out, "\"right\" moved by (4, 0, 0)"));
+  CHECK(!contains(r.out, "unreadable"));
 }

@@ -129,4 +129,40 @@ inline std::string base64(std::string_view bytes) {
   return out;
 }
 
+// One triangle (0,0,0) (1,0,0) (0,1,0) as float positions, then uint16 indices 0 1 2.
+inline std::string triangle_buffer() {
+  std::string bin;
+  for (float v : {0.f, 0.f, 0.f, 1.f, 0.f, 0.f, 0.f, 1.f, 0.f}) put<float>(bin, v);
+  for (uint16_t i : {0, 1, 2}) put<uint16_t>(bin, i);
+  return bin;  // 42 bytes
+}
+
+// A glTF 2.0 scene: node "root" (scale 2, then translate z by 100) has children "left" and
+// "right" that both draw mesh 0, at x -10 and +10. The instanced mesh must appear twice, each
+// copy under root * child.
+inline std::string instanced_gltf(const std::string& buffer_uri) {
+  return fmt::format(R"({{
+  "asset": {{"version": "2.0"}},
+  "scene": 0,
+  "scenes": [{{"nodes": [0]}}],
+  "nodes": [
+    {{"name": "root", "translation": [0, 0, 100], "scale": [2, 2, 2], "children": [1, 2]}},
+    {{"name": "left", "mesh": 0, "translation": [-10, 0, 0]}},
+    {{"name": "right", "mesh": 0, "translation": [10, 0, 0]}}
+  ],
+  "meshes": [{{"name": "tri", "primitives": [{{"attributes": {{"POSITION": 0}}, "indices": 1}}]}}],
+  "buffers": [{{"byteLength": 42, "uri": "{}"}}],
+  "bufferViews": [
+    {{"buffer": 0, "byteOffset": 0, "byteLength": 36}},
+    {{"buffer": 0, "byteOffset": 36, "byteLength": 6}}
+  ],
+  "accessors": [
+    {{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+      "min": [0, 0, 0], "max": [1, 1, 0]}},
+    {{"bufferView": 1, "componentType": 5123, "count": 3, "type": "SCALAR"}}
+  ]
+}})",
+                     buffer_uri);
+}
+
 }  // namespace meshlog::test

@@ -1,0 +1,55 @@
+#include <atomic>
+#include <catch2/catch.hpp>
+
+#include "cli/load_frames.hpp"
+#include "support/table_model.hpp"
+
+using namespace meshlog;
+
+TEST_CASE("load_frames: versions with the same blob are read and segmented once", "[cli]") {
+  // A revert brings back an earlier blob: frames 0 and 2 share key "a".
+  std::atomic<int> reads_a{0}, reads_b{0};
+  auto source = [](std::string name, std::string key, std::atomic<int>& reads, std::string bytes) {
+    FrameSource s;
+    s.name = name;
+    s.file_name = "m.obj";
+    s.key = key;
+    s.read = [&reads, bytes] {
+      ++reads;
+      return bytes;
+    };
+    return s;
+  };
+  std::vector<FrameSource> sources = {
+      source("v1", "a", reads_a, test::table_obj()),
+      source("v2", "b", reads_b, test::table_obj({.lamp = true})),
+      source("v3", "a", reads_a, test::table_obj()),
+  };
+  Report report;
+  load_frames(sources, {}, report);
+  CHECK(reads_a == 1);
+  CHECK(reads_b == 1);
+  REQUIRE(report.frames.size() == 3);
+  CHECK(report.frames[2].name == "v3");
+  CHECK(report.frames[2].components == 5);
+  REQUIRE(report.keyframes.size() == 3);
+  CHECK(report.keyframes[2].components.size() == report.keyframes[0].components.size());
+}
+
+TEST_CASE("load_frames: a bad version is marked and the others load", "[cli]") {
+  std::vector<FrameSource> sources(3);
+  for (size_t i = 0; i < 3; ++i) {
+    sources[i].name = "v" + std::to_string(i);
+    sources[i].file_name = "m.obj";
+  }
+  sources[0].read = [] { return test::table_obj(); };
+  sources[1].read = [] { return std::string("f 1 2 3\n"); };  // indices with no vertices
+  sources[2].status = "deleted";
+  Report report;
+  load_frames(sources, {}, report);
+  CHECK(report.frames[0].status == "ok");
+  CHECK(report.frames[1].status == "unreadable");
+  CHECK(report.frames[1].error.find("obj") != std::string::npos);
+  CHECK(report.frames[2].status == "deleted");
+  CHECK(report.analysed == std::vector<uint32_t>{0});
+}
