@@ -11,14 +11,19 @@ using namespace meshlog::test;
 
 namespace {
 
-// Runs `git meshlog <args>` in `cwd` with the built binary first on PATH, as a user would.
+// Runs `git meshlog <args>` in `cwd` with the built binary first on PATH, as a user would, and
+// checks that the run left every file under `cwd` (the repository: objects, refs, index, work
+// tree) byte-identical.
 ProcessResult git_meshlog(const std::string& cwd, std::vector<std::string> args) {
   std::string bin_dir = std::filesystem::path(MESHLOG_BINARY).parent_path();
   const char* path = std::getenv("PATH");
   args.insert(args.begin(), {"git", "meshlog"});
-  return run_process(args, cwd,
-                     {"PATH=" + bin_dir + ":" + (path ? path : "/usr/bin:/bin"),
-                      "GIT_CONFIG_NOSYSTEM=1", "HOME=" + cwd});
+  auto before = hash_tree(cwd);
+  ProcessResult r = run_process(args, cwd,
+                                {"PATH=" + bin_dir + ":" + (path ? path : "/usr/bin:/bin"),
+                                 "GIT_CONFIG_NOSYSTEM=1", "HOME=" + cwd});
+  CHECK(hash_tree(cwd) == before);
+  return r;
 }
 
 bool contains(const std::string& text, const std::string& part) {
