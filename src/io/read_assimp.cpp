@@ -122,6 +122,16 @@ std::string one_line(std::string s) {
   for (char& c : s) {
     if (c == '\n' || c == '\r') c = ' ';
   }
+  // ReadFileFromMemory names the buffer "$$$___magic___$$$.<ext>": say "this file" instead,
+  // since the frame already carries the user's name ('of file "$$$…"' -> 'of this file').
+  const std::string_view magic = "$$$___magic___$$$";
+  for (size_t at; (at = s.find(magic)) != std::string::npos;) {
+    size_t from = at, to = at + magic.size();
+    while (to < s.size() && s[to] != '"' && s[to] != ' ') ++to;  // the extension
+    if (from > 0 && s[from - 1] == '"' && to < s.size() && s[to] == '"') --from, ++to;
+    if (from >= 5 && s.compare(from - 5, 5, "file ") == 0) from -= 5;
+    s.replace(from, to - from, "this file");
+  }
   while (!s.empty() && s.back() == ' ') s.pop_back();
   return s;
 }

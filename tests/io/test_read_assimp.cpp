@@ -161,3 +161,15 @@ TEST_CASE("read_assimp: unreadable input gives a one-line error", "[io]") {
 
 }  // namespace
 }  // namespace meshlog
+
+namespace meshlog {
+
+TEST_CASE("read_assimp: errors do not show Assimp's in-memory file name", "[io]") {
+  // ReadFileFromMemory calls the buffer "$$$___magic___$$$.glb"; the user never saw that name.
+  LoadResult r = load_mesh(std::string(4000, '\x5a'), "model.glb");
+  REQUIRE_FALSE(r.ok());
+  CHECK(r.error.starts_with("glb: "));
+  CHECK(r.error.find("$$$") == std::string::npos);
+}
+
+}  // namespace meshlog
