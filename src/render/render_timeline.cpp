@@ -145,6 +145,17 @@ std::string render_timeline(const Report& report, const TimelineViewOptions& opt
     const FrameInfo& b = report.frames[report.analysed[to]];
     std::string what = from == to ? b.name : fmt::format("{} … {}", a.name, b.name);
     if (!b.subject.empty()) what += "  " + b.subject;
+    // One line per column, cut to the terminal: the full subjects are in the log.
+    size_t room_for_text = size_t(std::max(options.width - 5, 20));
+    if (text_width(what) > room_for_text) {
+      size_t keep = 0, w = 0;
+      while (keep < what.size() && w + 1 < room_for_text) {
+        if ((static_cast<unsigned char>(what[keep]) & 0xc0) != 0x80) ++w;
+        ++keep;
+      }
+      while (keep < what.size() && (static_cast<unsigned char>(what[keep]) & 0xc0) == 0x80) ++keep;
+      what = what.substr(0, keep) + "…";
+    }
     out += fmt::format("{:>3}  {}\n", c, what);
   }
   out += fmt::format(
