@@ -21,6 +21,7 @@
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"
 #include "render/render_timeline.hpp"
+#include "util/edit_distance.hpp"
 #include "util/errors.hpp"
 
 namespace meshlog {
@@ -114,11 +115,27 @@ int run_log(Command cmd) {
   if (walk.path.empty()) throw fatal(fmt::format("'{}' is a directory", cmd.path));
   walk.first_parent = !cmd.full_history;
   walk.follow = cmd.follow;
-  walk.max_count = cmd.max_count;
+  // One version more than -n asks for, so that the oldest one shown has the step into it.
+  walk.max_count = cmd.max_count ? std::optional<size_t>(*cmd.max_count + 1) : std::nullopt;
   walk.skip = cmd.skip;
   walk.since = cmd.since;
   walk.until = cmd.until;
-  std::vector<Version> versions = walk_history(repo, walk);
+  std::vector<Version> versions;
+  try {
+    versions = walk_history(repo, walk);
+  } catch (const FatalError& e) {
+    // `git meshlog blam model.obj` reads "blam" as a revision: suggest the subcommand.
+    const std::string_view what = e.what();
+    if (cmd.revisions.empty() || what.find("bad revision '" + cmd.revisions[0] + "'") ==
+                                     std::string_view::npos)
+      throw;
+    for (const char* sub : {"diff", "summary", "blame", "check", "setup"}) {
+      if (edit_distance(cmd.revisions[0], sub, 2) <= 2)
+        throw FatalError(fmt::format("{}\nhint: did you mean 'git meshlog {}'?", what, sub),
+                         e.exit_code);
+    }
+    throw;
+  }
 
   // libgit2 objects may be read from several threads, but one lock keeps the reads simple and
   // they are a small part of the time next to segmentation.
@@ -174,6 +191,8 @@ int run_log(Command cmd) {
     f.subject = v.subject;
     f.deleted = v.kind == VersionKind::deleted;
   }
+  bool has_context = cmd.max_count && versions.size() > *cmd.max_count;
+  if (has_context) report.frames[0].context = true;
   analyze_report(report, cmd.analysis);
   if (!cmd.part.empty()) keep_only_parts(report, select_parts(report, cmd.part));
 
@@ -192,8 +211,9 @@ int run_log(Command cmd) {
              : cmd.view == LogView::stat  ? HistoryView::stat
                                           : HistoryView::full;
     h.newest_first = !cmd.reverse;
-    h.range_limited = cmd.max_count || cmd.skip > 0 || !cmd.since.empty() ||
-                      !cmd.until.empty() || !cmd.revisions.empty();
+    // -n alone never cuts a step off: the version before the window was read as context.
+    h.range_limited =
+        cmd.skip > 0 || !cmd.since.empty() || !cmd.until.empty() || !cmd.revisions.empty();
     out = render_history(report, h, style);
   }
   bool page = cmd.pager.value_or(true) && cmd.format == OutputFormat::text;

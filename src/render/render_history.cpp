@@ -72,6 +72,7 @@ std::string render_history(const Report& report, const HistoryOptions& options,
   for (size_t step = 0; step < n; ++step) {
     size_t i = options.newest_first ? n - 1 - step : step;
     const FrameInfo& f = report.frames[i];
+    if (f.context) continue;
     int32_t k = analysed_index[i];
     // The step into this version: none for the first version of a segment.
     bool has_step = k > 0 && !f.segment_start;

@@ -42,6 +42,7 @@ static void write_frames(JsonWriter& w, const Report& report) {
       w.key("subject").value(f.subject);
       if (f.deleted) w.key("deleted").value(true);
       if (f.segment_start) w.key("segment_start").value(true);
+      if (f.context) w.key("context").value(true);
     }
     w.end_object();
   }

@@ -30,6 +30,7 @@ struct FrameInfo {
   std::string subject;
   bool deleted = false;      // the commit removed the file: this ends a segment
   bool segment_start = false;  // the first version after a deletion: a new segment starts
+  bool context = false;  // read only so the oldest version shown has its step (-n): not shown
 };
 
 struct Report {

@@ -77,6 +77,8 @@ TEST_CASE("log: commits that changed the model, newest first, with their operati
 
   ProcessResult n1 = git_meshlog(repo.dir(), {"--color=never", "--oneline", "-n", "1", "model.obj"});
   CHECK(split_lines(n1.out).size() == 1);
+  // The version before the window is read too, so the newest step is complete.
+  CHECK(contains(n1.out, "Add a lamp (+1 part)"));
 
   ProcessResult json = git_meshlog(repo.dir(), {"--format=json", "model.obj"});
   CHECK(json.out.starts_with("{\"schema\": \"git-meshlog/1\""));
@@ -170,6 +172,9 @@ TEST_CASE("log: errors are one fatal line with git's exit codes", "[cli]") {
   CHECK(contains(missing.err, "models/chair.obj"));  // the suggestion
   ProcessResult directory = git_meshlog(repo.dir(), {"models"});
   CHECK(directory.exit_code == 128);
+  ProcessResult typo = git_meshlog(repo.dir(), {"blam", "models/chair.obj"});
+  CHECK(typo.exit_code == 128);
+  CHECK(contains(typo.err, "did you mean 'git meshlog blame'?"));
   ProcessResult usage = git_meshlog(repo.dir(), {"--bogus", "models/chair.obj"});
   CHECK(usage.exit_code == 129);
   ProcessResult no_path = git_meshlog(repo.dir(), {});
