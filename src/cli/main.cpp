@@ -6,14 +6,39 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/run_diff.hpp"
 #include "cli/run_log.hpp"
 #include "cli/run_no_index.hpp"
+#include "cli/run_summary.hpp"
 #include "util/errors.hpp"
+
+namespace {
+
+// Subcommands take the words after their name and parse them themselves; anything else is the
+// log command. A model file named like a subcommand is reached with `git meshlog -- diff`.
+struct Subcommand {
+  const char* name;
+  int (*run)(const std::vector<std::string>&);
+};
+constexpr Subcommand kSubcommands[] = {
+    {"diff", meshlog::run_diff},
+    {"summary", meshlog::run_summary},
+};
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace meshlog;
+  bool subcommand = false;  // subcommands put their own usage into their usage errors
   try {
-    Command cmd = parse_command(std::vector<std::string>(argv + 1, argv + argc));
+    std::vector<std::string> args(argv + 1, argv + argc);
+    for (const Subcommand& sub : kSubcommands) {
+      if (!args.empty() && args[0] == sub.name) {
+        subcommand = true;
+        return sub.run(std::vector<std::string>(args.begin() + 1, args.end()));
+      }
+    }
+    Command cmd = parse_command(args);
     switch (cmd.kind) {
       case Command::Kind::help: std::fputs(kUsage, stdout); return 0;
       case Command::Kind::man:
@@ -27,7 +52,7 @@ int main(int argc, char** argv) {
     }
   } catch (const FatalError& e) {
     std::fprintf(stderr, "%s\n", e.what());
-    if (e.exit_code == kExitUsage) std::fprintf(stderr, "\n%s", kUsage);
+    if (e.exit_code == kExitUsage && !subcommand) std::fprintf(stderr, "\n%s", kUsage);
     return e.exit_code;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fatal: %s\n", e.what());

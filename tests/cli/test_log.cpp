@@ -172,9 +172,9 @@ TEST_CASE("log: errors are one fatal line with git's exit codes", "[cli]") {
   CHECK(contains(missing.err, "models/chair.obj"));  // the suggestion
   ProcessResult directory = git_meshlog(repo.dir(), {"models"});
   CHECK(directory.exit_code == 128);
-  ProcessResult typo = git_meshlog(repo.dir(), {"blam", "models/chair.obj"});
+  ProcessResult typo = git_meshlog(repo.dir(), {"dif", "models/chair.obj"});
   CHECK(typo.exit_code == 128);
-  CHECK(contains(typo.err, "did you mean 'git meshlog blame'?"));
+  CHECK(contains(typo.err, "did you mean 'git meshlog diff'?"));
   ProcessResult usage = git_meshlog(repo.dir(), {"--bogus", "models/chair.obj"});
   CHECK(usage.exit_code == 129);
   ProcessResult no_path = git_meshlog(repo.dir(), {});

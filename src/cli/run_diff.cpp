@@ -1,0 +1,262 @@
+#include "cli/run_diff.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <optional>
+
+#include "cli/analyze_report.hpp"
+#include "cli/command.hpp"
+#include "cli/load_frames.hpp"
+#include "git/read_file_at.hpp"
+#include "git/repository.hpp"
+#include "render/format_number.hpp"
+#include "render/render_json.hpp"
+#include "render/render_log.hpp"
+#include "util/errors.hpp"
+
+namespace meshlog {
+
+namespace {
+
+// Larger files are marked unreadable rather than read, as --no-index does.
+constexpr uintmax_t kMaxFileBytes = uintmax_t(4) << 30;
+
+FatalError diff_usage(const std::string& message) {
+  return FatalError(fmt::format("error: {}\n\n{}", message, kDiffUsage), kExitUsage);
+}
+
+struct DiffArgs {
+  OutputFormat format = OutputFormat::text;
+  ColorWhen color = ColorWhen::auto_;
+  bool exit_code = false;
+  bool help = false;
+  std::vector<std::string> operands;
+};
+
+// Accepted spellings: --format=text|json (also `--format json`), --color, --color=<when>,
+// --no-color, --exit-code, --no-exit-code, -h/--help, and `--` before operands that start with
+// '-'. Options may come anywhere before `--`; git's external-diff call passes none.
+DiffArgs parse_diff_args(const std::vector<std::string>& args) {
+  DiffArgs d;
+  bool options_done = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (options_done || a.size() < 2 || a[0] != '-') {
+      d.operands.push_back(a);
+    } else if (a == "--") {
+      options_done = true;
+    } else if (a == "-h" || a == "--help") {
+      d.help = true;
+    } else if (a == "--format" || a.starts_with("--format=")) {
+      std::string value;
+      if (a == "--format") {
+        if (i + 1 == args.size()) throw diff_usage("option '--format' requires a value");
+        value = args[++i];
+      } else {
+        value = a.substr(9);
+      }
+      if (value == "json") d.format = OutputFormat::json;
+      else if (value == "text") d.format = OutputFormat::text;
+      else throw diff_usage(fmt::format("invalid --format value '{}'", value));
+    } else if (a == "--color") {
+      d.color = ColorWhen::always;
+    } else if (a == "--no-color") {
+      d.color = ColorWhen::never;
+    } else if (a.starts_with("--color=")) {
+      std::string when = a.substr(8);
+      if (when == "always") d.color = ColorWhen::always;
+      else if (when == "never") d.color = ColorWhen::never;
+      else if (when == "auto") d.color = ColorWhen::auto_;
+      else throw diff_usage(fmt::format("invalid --color value '{}'", when));
+    } else if (a == "--exit-code") {
+      d.exit_code = true;
+    } else if (a == "--no-exit-code") {
+      d.exit_code = false;
+    } else {
+      throw diff_usage(fmt::format("unknown option '{}'", a));
+    }
+  }
+  return d;
+}
+
+// Whether `path` names something on disk; a directory is the user's mistake.
+bool on_disk(const std::string& path) {
+  std::error_code ec;
+  auto st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) return false;
+  if (std::filesystem::is_directory(st)) throw fatal(fmt::format("'{}' is a directory", path));
+  return true;
+}
+
+std::string read_disk(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw fatal(fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
+  std::error_code ec;
+  uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxFileBytes)
+    throw FrameStatus{"unreadable", fmt::format("{} bytes, over the 4 GiB limit", size)};
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+FrameSource disk_source(const std::string& name, const std::string& path,
+                        const std::string& format_hint) {
+  FrameSource src;
+  src.name = name;
+  src.file_name = format_hint;
+  src.read = [path] { return read_disk(path); };
+  return src;
+}
+
+std::string current_dir() {
+  char cwd[4096];
+  if (!getcwd(cwd, sizeof cwd)) throw fatal("cannot read the current directory");
+  return cwd;
+}
+
+// One keyframe named on the command line: a file on disk, or else `<rev>:<path>` read from the
+// object database (the repository is opened only then). The path of `<rev>:<path>` is from the
+// top of the tree, as in `git show`; one starting with ./ or ../ is from the current directory.
+FrameSource keyframe_source(const std::string& spec, std::optional<Repository>& repo) {
+  if (on_disk(spec)) return disk_source(spec, spec, spec);
+  size_t colon = spec.find(':');
+  if (colon == std::string::npos)
+    throw fatal(fmt::format("cannot read '{}': No such file or directory", spec));
+  std::string rev = spec.substr(0, colon), path = spec.substr(colon + 1);
+  if (rev.empty())
+    throw fatal(fmt::format("'{}': the index is not supported; name a revision, as in HEAD{}",
+                            spec, spec));
+  if (path.empty()) throw fatal(fmt::format("'{}': no path after the revision", spec));
+  if (!repo) repo.emplace(open_repository("", git_environment_from_process()));
+  std::string tree_path = path;
+  if (path.starts_with("./") || path.starts_with("../"))
+    tree_path = repository_path(*repo, current_dir(), path);
+  std::optional<FileAtRevision> file = read_file_at(*repo, rev, tree_path);
+  if (!file) throw fatal(fmt::format("path '{}' does not exist in '{}'", tree_path, rev));
+  FrameSource src;
+  src.name = spec;
+  src.file_name = tree_path;
+  src.key = file->blob_id;
+  src.read = [bytes = std::move(file->bytes)] { return bytes; };
+  return src;
+}
+
+std::string parts_and_polygons(const FrameInfo& f) {
+  return fmt::format("{} part{}, {} polygons", format_count(f.components),
+                     f.components == 1 ? "" : "s", format_count(f.polygons));
+}
+
+// The operations of the step into the second analysed frame, one line each, grouped by part;
+// sets `changed` when there is any.
+std::string render_step(const Report& report, const Style& style, bool& changed) {
+  std::map<uint32_t, std::vector<const Event*>> by_flow;
+  for (const Event& e : report.timeline.events)
+    if (e.frame == 1) by_flow[e.flow].push_back(&e);
+  std::string out;
+  for (const auto& [flow, events] : by_flow)
+    for (const std::string& line :
+         describe_part_events(report.timeline, events, report.scale(), style))
+      out += "    " + line + "\n";
+  changed = !out.empty();
+  if (!changed) out = "    no part changed\n";
+  return out;
+}
+
+}  // namespace
+
+int run_diff(const std::vector<std::string>& args) {
+  DiffArgs d = parse_diff_args(args);
+  if (d.help) {
+    std::fputs(kDiffUsage, stdout);
+    return 0;
+  }
+  Style style{use_color(d.color)};
+  const std::vector<std::string>& ops = d.operands;
+
+  // git's external-diff calls: 7 arguments (path old-file old-hex old-mode new-file new-hex
+  // new-mode), 9 for a rename or copy (… new-path metadata), and 1 (path) for an unmerged path.
+  // The old and new files are temporary names that may lose the extension, so `path` picks the
+  // reader. An unreadable side is printed, not fatal: a failing external diff stops git's diff.
+  bool external = ops.size() == 7 || ops.size() == 9;
+  if (ops.size() == 1 && std::getenv("GIT_DIFF_PATH_COUNTER")) {
+    std::printf("* Unmerged path %s\n", ops[0].c_str());
+    return 0;
+  }
+  if (!external && ops.size() != 2) {
+    throw diff_usage(ops.size() < 2 ? "expected two versions to compare, <old> <new>"
+                                    : fmt::format("expected 2 or 7 arguments, got {}",
+                                                  ops.size()));
+  }
+
+  std::vector<FrameSource> sources;
+  std::string header;
+  bool added = false, deleted = false;
+  if (external) {
+    const std::string& path = ops[0];
+    const std::string& new_path = ops.size() == 9 ? ops[7] : path;
+    added = ops[1] == "/dev/null";
+    deleted = ops[4] == "/dev/null";
+    if (added && deleted) throw diff_usage("both sides are /dev/null");
+    header = style.bold(fmt::format("diff --meshlog a/{} b/{}", path, new_path)) + "\n";
+    for (int side = 0; side < 2; ++side) {
+      const std::string& file = ops[side == 0 ? 1 : 4];
+      if (file == "/dev/null") continue;
+      if (!on_disk(file))
+        throw fatal(fmt::format("cannot read '{}': No such file or directory", file));
+      sources.push_back(disk_source(side == 0 ? "a/" + path : "b/" + new_path, file,
+                                    side == 0 ? path : new_path));
+    }
+  } else {
+    std::optional<Repository> repo;
+    sources.push_back(keyframe_source(ops[0], repo));
+    sources.push_back(keyframe_source(ops[1], repo));
+  }
+
+  Report report;
+  AnalysisOptions options;
+  load_frames(sources, options, report);
+  bool all_ok = true;
+  for (const FrameInfo& f : report.frames) all_ok = all_ok && f.status == "ok";
+  if (!external && !all_ok) {
+    for (const FrameInfo& f : report.frames)
+      if (f.status != "ok") throw fatal(fmt::format("'{}' is {}: {}", f.name, f.status, f.error));
+  }
+  if (all_ok && report.keyframes.size() == 2) analyze_report(report, options);
+
+  std::string out;
+  bool changed = true;  // git calls an external diff only for files that differ
+  if (d.format == OutputFormat::json) {
+    out = render_json(report);
+    if (all_ok && report.keyframes.size() == 2) render_step(report, style, changed);
+  } else {
+    out = header;
+    if (!all_ok) {
+      for (const FrameInfo& f : report.frames)
+        if (f.status != "ok")
+          out += fmt::format("{} {}: {}\n", style.paint(f.status, "31"), f.name, f.error);
+    } else if (added) {
+      out += style.paint("new file", "32") + ": " + parts_and_polygons(report.frames[0]) + "\n";
+    } else if (deleted) {
+      out += style.paint("deleted file", "31") + ": " + parts_and_polygons(report.frames[0]) + "\n";
+    } else {
+      const FrameInfo &a = report.frames[0], &b = report.frames[1];
+      if (!external) out += style.paint(fmt::format("{} → {}", a.name, b.name), "33") + ": ";
+      out += fmt::format("parts {} → {}, polygons {} → {}\n", format_count(a.components),
+                         format_count(b.components), format_count(a.polygons),
+                         format_count(b.polygons));
+      out += render_step(report, style, changed);
+    }
+  }
+  std::fwrite(out.data(), 1, out.size(), stdout);
+  return d.exit_code && changed ? 1 : 0;
+}
+
+}  // namespace meshlog

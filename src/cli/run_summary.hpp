@@ -1,0 +1,25 @@
+// run_summary: `git meshlog summary <file>` — a model as stable text, for git's textconv
+// (`diff.mesh.textconv = git-meshlog summary`), so `git diff` shows which parts changed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace meshlog {
+
+inline constexpr const char* kSummaryUsage =
+    "usage: git meshlog summary <file>\n"
+    "\n"
+    "    prints a model as stable, line-oriented text: format, parts, polygons and bounding box,\n"
+    "    then one line per part, sorted; use it as a textconv driver:\n"
+    "        git config diff.mesh.textconv 'git-meshlog summary'\n"
+    "        echo '*.obj diff=mesh' >> .gitattributes\n"
+    "    a file that exists but cannot be read as a model prints 'unreadable: <why>', exit 0\n";
+
+// args: the words after "summary". Prints on stdout; returns the exit code: 0, also when the file
+// is not a readable model (it prints "unreadable: <message>" as its summary, because git aborts
+// the whole diff when a textconv driver fails). Throws FatalError 129 for bad usage and 128 when
+// the file does not exist or is not a regular file (a typo, not a version git handed us).
+int run_summary(const std::vector<std::string>& args);
+
+}  // namespace meshlog

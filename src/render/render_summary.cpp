@@ -1,0 +1,48 @@
+#include "render/render_summary.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "render/format_number.hpp"
+
+namespace meshlog {
+
+std::string render_summary(const Keyframe& keyframe, const std::string& format) {
+  double scale = keyframe.scale;
+  std::string out;
+  out += fmt::format("format {}\n", format);
+  out += fmt::format("parts {}\n", format_count(keyframe.components.size()));
+  out += fmt::format("polygons {}\n", format_count(keyframe.polygons));
+  if (keyframe.components.empty()) {
+    out += "bounding box none\n";
+    return out;
+  }
+  out += fmt::format("bounding box {} to {}\n", format_vec(keyframe.bbox_min, scale),
+                     format_vec(keyframe.bbox_max, scale));
+
+  std::vector<std::string> lines;
+  lines.reserve(keyframe.components.size());
+  for (const Component& c : keyframe.components) {
+    // Unnamed parts are not labelled by their self-similarity group: groups are numbered in file
+    // order, so adding one part early in the file would renumber, and change the line of, every
+    // unnamed part after it. Quoting names keeps a part named "unnamed" apart.
+    std::string label = c.name >= 0 && size_t(c.name) < keyframe.names.size()
+                            ? fmt::format("part \"{}\"", keyframe.names[size_t(c.name)])
+                            : std::string("part unnamed");
+    lines.push_back(fmt::format("{}: {} polygon{}, centroid {}, box {} × {} × {}", label,
+                                format_count(c.polygons), c.polygons == 1 ? "" : "s",
+                                format_vec(c.centroid, scale),
+                                format_length(c.extents.x(), scale),
+                                format_length(c.extents.y(), scale),
+                                format_length(c.extents.z(), scale)));
+  }
+  // Sorting by the printed text (not by file order) is what makes the output stable: reordering
+  // the file, or re-exporting it, moves no line.
+  std::sort(lines.begin(), lines.end());
+  for (const std::string& line : lines) out += line + "\n";
+  return out;
+}
+
+}  // namespace meshlog

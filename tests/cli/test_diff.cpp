@@ -1,0 +1,202 @@
+// End-to-end: `git meshlog diff`, on files, on `<rev>:<path>`, and as git's external diff and
+// difftool.
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "support/git_repo.hpp"
+#include "support/run_process.hpp"
+#include "support/table_model.hpp"
+
+using namespace meshlog::test;
+
+namespace {
+
+std::string write_file(const TempDir& dir, const std::string& name, const std::string& bytes) {
+  std::string path = dir.dir() + "/" + name;
+  std::ofstream(path, std::ios::binary) << bytes;
+  return path;
+}
+
+// The environment under which git finds the built git-meshlog on PATH and ignores the machine's
+// own git configuration.
+std::vector<std::string> git_env(const std::string& home) {
+  std::string bin_dir = std::filesystem::path(MESHLOG_BINARY).parent_path();
+  const char* path = std::getenv("PATH");
+  return {"PATH=" + bin_dir + ":" + (path ? path : "/usr/bin:/bin"), "GIT_CONFIG_NOSYSTEM=1",
+          "GIT_CONFIG_GLOBAL=/dev/null", "HOME=" + home, "GIT_PAGER=cat", "PAGER=cat"};
+}
+
+// Runs `git-meshlog diff <args>` in `cwd` and checks that it left every file under `cwd`
+// byte-identical.
+ProcessResult diff(const std::string& cwd, const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {MESHLOG_BINARY, "diff"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  auto before = hash_tree(cwd);
+  ProcessResult r = run_process(argv, cwd, git_env(cwd));
+  CHECK(hash_tree(cwd) == before);
+  return r;
+}
+
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+size_t count(const std::string& text, const std::string& part) {
+  size_t n = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+// A repository with three commits of model.obj: a table, then a leg removed, then a lamp added.
+void table_history(GitRepo& repo) {
+  repo.write("model.obj", table_obj());
+  repo.commit("A table");
+  repo.write("model.obj", table_obj({.drop_leg = true}));
+  repo.commit("Remove a leg");
+  repo.write("model.obj", table_obj({.drop_leg = true, .lamp = true}));
+  repo.commit("Add a lamp");
+}
+
+}  // namespace
+
+TEST_CASE("diff: two files print the part operations between them", "[cli]") {
+  TempDir dir;
+  std::string a = write_file(dir, "a.obj", table_obj());
+  std::string b = write_file(dir, "b.obj", table_obj({.lamp = true}));
+  ProcessResult r = diff(dir.dir(), {"--color=never", a, b});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.out, "parts 5 → 6, polygons 60 → 380"));
+  CHECK(contains(r.out, "    + part 6 \"lamp\" added at (0, 0, 1.6)"));
+  CHECK(split_lines(r.out).size() == 2);
+
+  CHECK(diff(dir.dir(), {"--exit-code", "--color=never", a, b}).exit_code == 1);
+  ProcessResult same = diff(dir.dir(), {"--exit-code", "--color=never", a, a});
+  CHECK(same.exit_code == 0);
+  CHECK(contains(same.out, "no part changed"));
+
+  ProcessResult json = diff(dir.dir(), {"--format=json", a, b});
+  REQUIRE(json.exit_code == 0);
+  CHECK(json.out.starts_with("{\"schema\": \"git-meshlog/1\""));
+  CHECK(count(json.out, "\"status\": \"ok\"") == 2);
+  CHECK(contains(json.out, "\"op\": \"added\""));
+}
+
+TEST_CASE("diff: <rev>:<path> reads versions from the object database", "[cli]") {
+  GitRepo repo;
+  table_history(repo);
+  ProcessResult r = diff(repo.dir(), {"--color=never", "HEAD~2:model.obj", "HEAD~1:model.obj"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.out, "HEAD~2:model.obj → HEAD~1:model.obj: parts 5 → 4"));
+  CHECK(contains(r.out, "\"leg\" deleted after 1 version (was at (0.9, 0.4, 0.5))"));
+
+  // A revision against the work tree's file; from a subdirectory, ../ is from there.
+  std::filesystem::create_directories(repo.dir() + "/sub");
+  ProcessResult w = diff(repo.dir() + "/sub", {"--color=never", "HEAD~1:../model.obj",
+                                               "../model.obj"});
+  INFO(w.out << w.err);
+  REQUIRE(w.exit_code == 0);
+  CHECK(contains(w.out, "\"lamp\" added at (0, 0, 1.6)"));
+}
+
+TEST_CASE("diff: git difftool -y -t meshlog prints the part operations", "[cli]") {
+  GitRepo repo;
+  table_history(repo);
+  repo.git("config difftool.meshlog.cmd 'git-meshlog diff --color=never \"$LOCAL\" \"$REMOTE\"'");
+  auto before = hash_tree(repo.dir());
+  ProcessResult r = run_process({"git", "difftool", "-y", "-t", "meshlog", "HEAD~1", "HEAD"},
+                                repo.dir(), git_env(repo.dir()));
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.out, "parts 4 → 5"));
+  CHECK(contains(r.out, "\"lamp\" added at (0, 0, 1.6)"));
+  CHECK(hash_tree(repo.dir()) == before);
+}
+
+TEST_CASE("diff: git log -p --ext-diff with diff.external", "[cli]") {
+  GitRepo repo;
+  table_history(repo);
+  repo.remove("model.obj");
+  repo.commit("Remove the model");
+  repo.git("config diff.external 'git-meshlog diff'");
+  auto before = hash_tree(repo.dir());
+  ProcessResult r = run_process({"git", "log", "-p", "--ext-diff", "--format=commit %s", "--",
+                                 "model.obj"},
+                                repo.dir(), git_env(repo.dir()));
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(hash_tree(repo.dir()) == before);
+  CHECK(count(r.out, "diff --meshlog a/model.obj b/model.obj") == 4);
+  CHECK(contains(r.out, "deleted file: 5 parts, 368 polygons"));
+  CHECK(contains(r.out, "\"lamp\" added at (0, 0, 1.6)"));
+  CHECK(contains(r.out, "\"leg\" deleted after 1 version"));
+  CHECK(contains(r.out, "new file: 5 parts, 60 polygons"));
+  // Newest first, each commit's operations after its subject.
+  CHECK(r.out.find("deleted file") < r.out.find("\"lamp\" added"));
+  CHECK(r.out.find("\"lamp\" added") < r.out.find("\"leg\" deleted"));
+  CHECK(r.out.find("\"leg\" deleted") < r.out.find("new file"));
+
+  // GIT_EXTERNAL_DIFF against the work tree (the file staged again, the top lifted): git may pass
+  // the work tree file itself rather than a temporary copy.
+  repo.write("model.obj", table_obj({.drop_leg = true, .lamp = true, .top_lift = 0.2}));
+  ProcessResult w = run_process({"git", "diff", "HEAD~1", "--", "model.obj"}, repo.dir(),
+                                [&] {
+                                  auto env = git_env(repo.dir());
+                                  env.push_back("GIT_EXTERNAL_DIFF=git-meshlog diff");
+                                  return env;
+                                }());
+  INFO(w.out << w.err);
+  REQUIRE(w.exit_code == 0);
+  CHECK(contains(w.out, "\"top\" moved by (0, 0, 0.2)"));
+}
+
+TEST_CASE("diff: malformed input gives a clear message and the documented exit code", "[cli]") {
+  TempDir dir;
+  std::string good = write_file(dir, "good.obj", table_obj());
+  std::string bad = write_file(dir, "bad.obj", "v 0 0 0\nf 1 2 9\n");
+  SECTION("usage errors: 129 with the usage") {
+    for (auto args : std::vector<std::vector<std::string>>{
+             {}, {good}, {good, good, good}, {"--frob", good, good}, {"--color=sometimes"},
+             {"--format=xml", good, good}}) {
+      ProcessResult r = diff(dir.dir(), args);
+      CHECK(r.exit_code == 129);
+      CHECK(r.err.starts_with("error: "));
+      CHECK(contains(r.err, "usage: git meshlog diff [<options>] <old> <new>"));
+    }
+  }
+  SECTION("a missing file is fatal") {
+    ProcessResult r = diff(dir.dir(), {good, dir.dir() + "/missing.obj"});
+    CHECK(r.exit_code == 128);
+    CHECK(contains(r.err, "fatal: cannot read"));
+  }
+  SECTION("a file that is not a model is fatal in the two-file form") {
+    ProcessResult r = diff(dir.dir(), {good, bad});
+    CHECK(r.exit_code == 128);
+    CHECK(contains(r.err, "fatal: '" + bad + "' is unreadable: "));
+  }
+  SECTION("in the external-diff form it is printed, exit 0, so git goes on") {
+    ProcessResult r = diff(dir.dir(), {"model.obj", good, "1111", "100644", bad, "2222", "100644"});
+    CHECK(r.exit_code == 0);
+    CHECK(contains(r.out, "diff --meshlog a/model.obj b/model.obj"));
+    CHECK(contains(r.out, "unreadable b/model.obj: "));
+  }
+  SECTION("<rev>:<path> outside a repository, with a bad revision or a missing path") {
+    ProcessResult outside = diff(dir.dir(), {"HEAD:model.obj", good});
+    CHECK(outside.exit_code == 128);
+    CHECK(contains(outside.err, "fatal: not a git repository"));
+    GitRepo repo;
+    table_history(repo);
+    ProcessResult rev = diff(repo.dir(), {"nope:model.obj", "HEAD:model.obj"});
+    CHECK(rev.exit_code == 128);
+    CHECK(contains(rev.err, "fatal: bad revision 'nope'"));
+    ProcessResult path = diff(repo.dir(), {"HEAD:other.obj", "HEAD:model.obj"});
+    CHECK(path.exit_code == 128);
+    CHECK(contains(path.err, "fatal: path 'other.obj' does not exist in 'HEAD'"));
+    ProcessResult index = diff(repo.dir(), {":model.obj", "HEAD:model.obj"});
+    CHECK(index.exit_code == 128);
+    CHECK(contains(index.err, "the index is not supported"));
+  }
+}
