@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "cli/command.hpp"
+#include "cli/run_blame.hpp"
+#include "cli/run_check.hpp"
 #include "cli/run_diff.hpp"
 #include "cli/run_log.hpp"
 #include "cli/run_no_index.hpp"
@@ -21,8 +23,8 @@ struct Subcommand {
   int (*run)(const std::vector<std::string>&);
 };
 constexpr Subcommand kSubcommands[] = {
-    {"diff", meshlog::run_diff},
-    {"summary", meshlog::run_summary},
+    {"diff", meshlog::run_diff},   {"summary", meshlog::run_summary},
+    {"blame", meshlog::run_blame}, {"check", meshlog::run_check},
 };
 
 }  // namespace

@@ -1,0 +1,357 @@
+#include "cli/run_check.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <set>
+
+#include "cli/analyze_report.hpp"
+#include "cli/load_frames.hpp"
+#include "cli/run_blame.hpp"
+#include "git/lfs.hpp"
+#include "git/read_file_at.hpp"
+#include "git/read_tree_file.hpp"
+#include "git/repository.hpp"
+#include "render/format_number.hpp"
+#include "util/errors.hpp"
+
+namespace meshlog {
+
+const char* const kCheckUsage =
+    "usage: git meshlog check [<options>] <path> --part <selector> [--against <rev>]\n"
+    "\n"
+    "    Exit 0 when the part is present and unchanged in the version under test, 1 when it\n"
+    "    is missing or changed (one line on stdout says how), 125 when that version cannot be\n"
+    "    read (so `git bisect run` skips it), 128 on fatal errors, 129 on usage errors.\n"
+    "\n"
+    "    --part <selector>     a flow id (as `git meshlog <against> -- <path>` numbers it), a\n"
+    "                          source name (every part of that name must pass), or @x,y,z (the\n"
+    "                          part whose centroid is nearest), all taken at --against\n"
+    "    --against <rev>       the known-good revision; during a bisect it defaults to the\n"
+    "                          newest (by commit time) of refs/bisect/good-*\n"
+    "    --rev <rev>           the version under test (default HEAD)\n"
+    "    --tolerance <rel>     allowed centroid shift and box-extent change, relative to the\n"
+    "                          model size (bounding-box diagonal at --against); default 1e-4\n"
+    "    --polygons <n>        allowed change of the polygon count; default 0\n"
+    "    -q, --quiet           print nothing, only exit\n"
+    "    -h                    show this help\n";
+
+static FatalError check_usage(const std::string& message) {
+  return FatalError("error: " + message + "\n\n" + kCheckUsage, kExitUsage);
+}
+
+struct CheckOptions {
+  std::string path, selector, against, rev = "HEAD";
+  double tolerance = 1e-4;
+  uint64_t polygons = 0;
+  bool quiet = false;
+};
+
+// Accepted: `--opt value` and `--opt=value` for --part, --against, --rev, --tolerance,
+// --polygons; -q/--quiet; -h/--help; `--` before a path that starts with '-'.
+static CheckOptions parse_check(const std::vector<std::string>& args, bool& help) {
+  CheckOptions o;
+  std::vector<std::string> positional;
+  bool options_done = false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&](const char* name) -> std::optional<std::string> {
+      std::string n = name;
+      if (a == n) {
+        if (i + 1 == args.size()) throw check_usage(fmt::format("option '{}' requires a value", n));
+        return args[++i];
+      }
+      if (a.starts_with(n + "=")) return a.substr(n.size() + 1);
+      return std::nullopt;
+    };
+    if (options_done || a.empty() || a[0] != '-' || a == "-") {
+      positional.push_back(a);
+    } else if (a == "--") {
+      options_done = true;
+    } else if (a == "-h" || a == "--help") {
+      help = true;
+      return o;
+    } else if (a == "-q" || a == "--quiet") {
+      o.quiet = true;
+    } else if (auto v = value("--part")) {
+      if (v->empty()) throw check_usage("--part needs a selector");
+      o.selector = *v;
+    } else if (auto v = value("--against")) {
+      if (v->empty()) throw check_usage("--against needs a revision");
+      o.against = *v;
+    } else if (auto v = value("--rev")) {
+      if (v->empty()) throw check_usage("--rev needs a revision");
+      o.rev = *v;
+    } else if (auto v = value("--tolerance")) {
+      double t = 0;
+      auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), t);
+      if (ec != std::errc() || end != v->data() + v->size() || !std::isfinite(t) || t < 0)
+        throw check_usage(fmt::format("--tolerance '{}': expected a number >= 0", *v));
+      o.tolerance = t;
+    } else if (auto v = value("--polygons")) {
+      uint64_t n = 0;
+      auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), n);
+      if (ec != std::errc() || end != v->data() + v->size())
+        throw check_usage(fmt::format("--polygons '{}': expected a count >= 0", *v));
+      o.polygons = n;
+    } else {
+      throw check_usage(fmt::format("unknown option '{}'", a));
+    }
+  }
+  if (positional.empty()) throw check_usage("no path given");
+  if (positional.size() > 1)
+    throw check_usage(fmt::format("too many arguments: '{}'", positional[1]));
+  o.path = positional[0];
+  if (o.selector.empty()) throw check_usage("--part <selector> is required");
+  return o;
+}
+
+// The known-good revision of a bisect in progress: the newest refs/bisect/good-* by commit time
+// (git marks each good commit with its own ref; the newest is usually the closest to the bad
+// one). Empty when there is none.
+static std::string bisect_good(const Repository& repo) {
+  git_reference_iterator* raw = nullptr;
+  if (git_reference_iterator_glob_new(&raw, repo.get(), "refs/bisect/good-*") < 0) return {};
+  std::unique_ptr<git_reference_iterator, Git2Free<git_reference_iterator_free>> it(raw);
+  std::string best;
+  int64_t best_time = std::numeric_limits<int64_t>::min();
+  git_reference* ref = nullptr;
+  while (git_reference_next(&ref, it.get()) == 0) {
+    std::unique_ptr<git_reference, Git2Free<git_reference_free>> owned(ref);
+    git_object* obj = nullptr;
+    if (git_reference_peel(&obj, ref, GIT_OBJECT_COMMIT) < 0) continue;
+    CommitHandle commit(reinterpret_cast<git_commit*>(obj));
+    int64_t time = git_commit_time(commit.get());
+    if (time > best_time) {
+      best_time = time;
+      best = git_reference_name(ref);
+    }
+  }
+  return best;
+}
+
+static std::string dirname_of(const std::string& path) {
+  size_t slash = path.rfind('/');
+  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
+}
+
+static std::optional<Vec3> parse_point(std::string_view text) {
+  Vec3 p;
+  for (int i = 0; i < 3; ++i) {
+    while (!text.empty() && text[0] == ' ') text.remove_prefix(1);
+    double v = 0;
+    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || !std::isfinite(v)) return std::nullopt;
+    p[i] = v;
+    text.remove_prefix(size_t(end - text.data()));
+    if (i < 2) {
+      if (text.empty() || text[0] != ',') return std::nullopt;
+      text.remove_prefix(1);
+    }
+  }
+  if (!text.empty()) return std::nullopt;
+  return p;
+}
+
+// The components of the known-good keyframe the selector names (indices, ascending), with a label
+// for each as the user would recognise it.
+struct Selected {
+  uint32_t component;
+  std::string label;
+};
+
+static std::string name_of(const Keyframe& k, const Component& c) {
+  return c.name >= 0 && size_t(c.name) < k.names.size() ? k.names[size_t(c.name)] : "";
+}
+
+static std::string component_label(const Keyframe& k, uint32_t c, double scale,
+                                   std::optional<uint32_t> flow_id) {
+  std::string label = "part";
+  if (flow_id) label += fmt::format(" {}", *flow_id);
+  std::string name = name_of(k, k.components[c]);
+  if (!name.empty()) label += fmt::format(" \"{}\"", name);
+  return label + " at " + format_vec(k.components[c].centroid, scale);
+}
+
+static std::vector<Selected> select_components(const Repository& repo, const std::string& path,
+                                               const CheckOptions& o, const Keyframe& good,
+                                               const std::string& good_blob) {
+  std::vector<Selected> out;
+  double scale = good.scale;
+  if (o.selector.starts_with("@")) {
+    std::optional<Vec3> p = parse_point(std::string_view(o.selector).substr(1));
+    if (!p) throw check_usage(fmt::format("--part '{}': expected @x,y,z", o.selector));
+    double best = std::numeric_limits<double>::infinity();
+    int64_t pick = -1;
+    for (size_t c = 0; c < good.components.size(); ++c) {
+      double d = (good.components[c].centroid - *p).squaredNorm();
+      if (d < best) best = d, pick = int64_t(c);
+    }
+    if (pick < 0) throw fatal(fmt::format("--part: '{}' at {} has no parts", path, o.against));
+    out.push_back({uint32_t(pick), component_label(good, uint32_t(pick), scale, std::nullopt)});
+    return out;
+  }
+  uint32_t id = 0;
+  auto [end, ec] = std::from_chars(o.selector.data(), o.selector.data() + o.selector.size(), id);
+  if (ec == std::errc() && end == o.selector.data() + o.selector.size()) {
+    // Flow ids depend on the history (§5 orders rows by first frame and length), so the id is
+    // the one the log up to --against prints; its newest version is the known-good one.
+    WalkOptions walk;
+    walk.revisions = {o.against};
+    walk.path = path;
+    Report history = analyse_history(repo, walk, AnalysisOptions{});
+    // The newest keyframe must be the known-good version itself for its component indices to
+    // be those of `good`.
+    if (history.keyframes.empty() || history.frames.back().status != "ok" ||
+        history.frames.back().deleted || history.frames.back().blob != good_blob)
+      throw fatal(
+          fmt::format("--part {}: cannot number the parts of '{}' at {}", id, path, o.against));
+    const Timeline& t = history.timeline;
+    size_t k = history.keyframes.size() - 1;
+    for (size_t c = 0; c < t.flow_of[k].size(); ++c)
+      if (t.flow_of[k][c] == id)
+        out.push_back({uint32_t(c), component_label(good, uint32_t(c), scale, id)});
+    if (out.empty())
+      throw fatal(
+          fmt::format("--part {}: no such part in '{}' at {} (ids run from 1 to {}; see "
+                      "`git meshlog {} -- {}`)",
+                      id, path, o.against, t.flows.size(), o.against, path));
+    return out;
+  }
+  std::set<std::string> names;
+  for (size_t c = 0; c < good.components.size(); ++c) {
+    std::string n = name_of(good, good.components[c]);
+    if (n == o.selector)
+      out.push_back({uint32_t(c), component_label(good, uint32_t(c), scale, std::nullopt)});
+    if (!n.empty()) names.insert(n);
+  }
+  if (out.empty()) {
+    std::string known;
+    for (const std::string& n : names) {
+      if (known.size() > 200) {
+        known += ", …";
+        break;
+      }
+      known += (known.empty() ? "" : ", ") + n;
+    }
+    throw fatal(fmt::format("--part '{}': no part of '{}' at {} has that name{}", o.selector, path,
+                            o.against,
+                            known.empty() ? " (the file names no parts)" : "; names: " + known));
+  }
+  return out;
+}
+
+// How the part changed beyond tolerance, or empty when it did not.
+static std::string describe_change(const Component& a, const Component& b, double scale,
+                                   const CheckOptions& o) {
+  std::vector<std::string> how;
+  double limit = o.tolerance * scale;
+  uint64_t dp = a.polygons > b.polygons ? a.polygons - b.polygons : b.polygons - a.polygons;
+  if (dp > o.polygons)
+    how.push_back(
+        fmt::format("polycount {} → {}", format_count(a.polygons), format_count(b.polygons)));
+  Vec3 shift = b.centroid - a.centroid;
+  if (shift.norm() > limit) how.push_back("moved by " + format_vec(shift, scale));
+  // Extents are sorted w >= h >= d, so they compare without the axes (a rotation of a box keeps
+  // its extents; it shows as a move of the centroid only when it is off-centre).
+  if ((b.extents - a.extents).cwiseAbs().maxCoeff() > limit)
+    how.push_back(fmt::format("resized, box {} → {}", format_vec(a.extents, scale),
+                              format_vec(b.extents, scale)));
+  std::string out;
+  for (const std::string& h : how) out += (out.empty() ? "" : ", ") + h;
+  return out;
+}
+
+int run_check(const std::vector<std::string>& args) {
+  bool help = false;
+  CheckOptions o = parse_check(args, help);
+  if (help) {
+    std::fputs(kCheckUsage, stdout);
+    return 0;
+  }
+  char cwd[4096];
+  if (!getcwd(cwd, sizeof cwd)) throw fatal("cannot read the current directory");
+  Repository repo = open_repository("", git_environment_from_process());
+  std::string path = repository_path(repo, cwd, o.path);
+  if (path.empty()) throw fatal(fmt::format("'{}' is a directory", o.path));
+  if (o.against.empty()) {
+    o.against = bisect_good(repo);
+    if (o.against.empty())
+      throw check_usage("--against <rev> is required outside a bisect (no refs/bisect/good-*)");
+  }
+
+  std::optional<FileAtRevision> good = read_file_at(repo, o.against, path);
+  if (!good) throw fatal(fmt::format("path '{}' does not exist in '{}'", path, o.against));
+  std::optional<FileAtRevision> tested = read_file_at(repo, o.rev, path);
+  std::string tested_short = tested ? tested->commit_id.substr(0, 7) : o.rev;
+  auto skip = [&](const std::string& why) {
+    if (!o.quiet) std::printf("skip: %s\n", why.c_str());
+    return kCheckSkip;
+  };
+  if (!tested) return skip(fmt::format("'{}' does not exist in {}", path, o.rev));
+
+  std::string workdir = repo.workdir.empty() ? repo.git_dir : repo.workdir;
+  std::mutex git_lock;  // load_frames runs each version on its own thread
+  std::vector<FrameSource> sources;
+  for (const FileAtRevision* f : {&*good, &*tested}) {
+    FrameSource src;
+    src.name = f->commit_id.substr(0, 7);
+    src.file_name = path;
+    src.key = f->blob_id;
+    // The bytes are already here; libgit2 is touched only for files the model refers to.
+    src.read = [f, &workdir] {
+      if (!is_lfs_pointer(f->bytes)) return f->bytes;
+      if (auto content = lfs_smudge(workdir, f->bytes)) return *content;
+      throw FrameStatus{"lfs-pointer", "a Git LFS pointer whose object is not here"};
+    };
+    src.read_sibling = [&repo, &git_lock, commit = f->commit_id,
+                        dir = dirname_of(path)](std::string_view rel) {
+      std::lock_guard lock(git_lock);
+      return read_tree_file(repo, commit, dir + std::string(rel));
+    };
+    sources.push_back(std::move(src));
+  }
+  Report report;
+  AnalysisOptions analysis;
+  load_frames(sources, analysis, report);
+  if (report.frames[0].status != "ok")
+    throw fatal(fmt::format("cannot read '{}' at {}: {}", path, o.against, report.frames[0].error));
+  if (report.frames[1].status != "ok")
+    return skip(
+        fmt::format("cannot read '{}' at {}: {}", path, tested_short, report.frames[1].error));
+  const Keyframe& kg = report.keyframes[0];
+  std::vector<Selected> selected = select_components(repo, path, o, kg, good->blob_id);
+
+  // The two versions as one sequence, so correspondence finds the part even where it moved.
+  analyze_report(report, analysis);
+  const Timeline& t = report.timeline;
+  const Keyframe& kt = report.keyframes[1];
+  double scale = kg.scale;
+  int verdict = kCheckGood;
+  std::string lines;
+  for (const Selected& s : selected) {
+    uint32_t flow = t.flow_of[0][s.component];
+    int64_t now = -1;
+    for (const auto& [frame, c] : t.flows[flow - 1].components)
+      if (frame == 1) now = c;
+    std::string how =
+        now < 0 ? "missing"
+                : describe_change(kg.components[s.component], kt.components[size_t(now)], scale, o);
+    if (how.empty()) {
+      lines += fmt::format("ok: {} unchanged in {}\n", s.label, tested_short);
+    } else {
+      verdict = kCheckBad;
+      lines += fmt::format("bad: {} {} in {}\n", s.label, how, tested_short);
+    }
+  }
+  if (!o.quiet) std::fputs(lines.c_str(), stdout);
+  return verdict;
+}
+
+}  // namespace meshlog

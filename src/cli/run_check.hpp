@@ -1,0 +1,25 @@
+// run_check: `git meshlog check [<options>] <path> --part <selector> [--against <rev>]` — a
+// `git bisect run` test: is one part of a known-good version still there, unchanged, in the
+// version under test?
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace meshlog {
+
+// The text printed by `check -h` and after a check usage error.
+extern const char* const kCheckUsage;
+
+// Exit codes, as `git bisect run` reads them.
+inline constexpr int kCheckGood = 0;    // every selected part is present and unchanged
+inline constexpr int kCheckBad = 1;     // a selected part is missing or changed (one line each)
+inline constexpr int kCheckSkip = 125;  // the version under test cannot be read: bisect skips it
+
+// args: the words after "check". Prints the verdict on stdout; returns kCheckGood, kCheckBad or
+// kCheckSkip. Throws FatalError (128 fatal: bad revision, unreadable known-good version, no such
+// part; 129 usage) for errors that end the command — both make `git bisect run` stop.
+// Reads the repository only (the tested version comes from a commit's tree, not the work tree).
+int run_check(const std::vector<std::string>& args);
+
+}  // namespace meshlog
