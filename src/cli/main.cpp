@@ -11,6 +11,7 @@
 #include "cli/run_diff.hpp"
 #include "cli/run_log.hpp"
 #include "cli/run_no_index.hpp"
+#include "cli/run_setup.hpp"
 #include "cli/run_summary.hpp"
 #include "util/errors.hpp"
 
@@ -25,6 +26,7 @@ struct Subcommand {
 constexpr Subcommand kSubcommands[] = {
     {"diff", meshlog::run_diff},   {"summary", meshlog::run_summary},
     {"blame", meshlog::run_blame}, {"check", meshlog::run_check},
+    {"setup", meshlog::run_setup},
 };
 
 }  // namespace

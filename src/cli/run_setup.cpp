@@ -1,0 +1,286 @@
+#include "cli/run_setup.hpp"
+
+#include <fmt/format.h>
+
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <system_error>
+
+#include "git/libgit2.hpp"
+#include "git/repository.hpp"
+#include "util/errors.hpp"
+
+namespace meshlog {
+
+namespace fs = std::filesystem;
+
+const char* const kSetupUsage =
+    "usage: git meshlog setup [--global]\n"
+    "\n"
+    "    --global   write to the user's git config (~/.gitconfig) and attributes file\n"
+    "               (core.attributesFile, else ~/.config/git/attributes) instead of the\n"
+    "               repository's .git/config and .git/info/attributes (--no-global)\n"
+    "    -h         this help\n";
+
+const std::vector<ConfigSetting>& mesh_config_settings() {
+  static const std::vector<ConfigSetting> settings = {
+      {"diff.mesh.textconv", "git-meshlog summary"},
+      // The summary reads the whole model; caching it under refs/notes/textconv/mesh makes
+      // `git log -p` over a long history cheap after the first run.
+      {"diff.mesh.cachetextconv", "true"},
+      // git substitutes $LOCAL and $REMOTE in the shell command; the quotes keep paths with
+      // spaces in one word.
+      {"difftool.meshlog.cmd", "git-meshlog diff \"$LOCAL\" \"$REMOTE\""},
+  };
+  return settings;
+}
+
+const std::vector<std::string>& mesh_attribute_lines() {
+  // Attribute patterns are case-sensitive unless core.ignorecase, and exporters write both
+  // spellings, so each extension is listed lower- and upper-case.
+  static const std::vector<std::string> lines = [] {
+    std::vector<std::string> out;
+    for (const char* ext :
+         {"obj", "stl", "ply", "off", "gltf", "glb", "fbx", "dae", "3mf", "3ds"}) {
+      std::string lower = ext, upper = ext;
+      for (char& c : upper) c = char(std::toupper(static_cast<unsigned char>(c)));
+      out.push_back("*." + lower + " diff=mesh");
+      out.push_back("*." + upper + " diff=mesh");
+    }
+    return out;
+  }();
+  return lines;
+}
+
+namespace {
+
+struct Options {
+  bool global = false;
+};
+
+Options parse_setup_args(const std::vector<std::string>& args, bool& help) {
+  Options options;
+  for (const std::string& a : args) {
+    if (a == "--global") {
+      options.global = true;
+    } else if (a == "--no-global") {
+      options.global = false;
+    } else if (a == "-h" || a == "--help") {
+      help = true;
+    } else if (!a.empty() && a[0] == '-') {
+      throw FatalError(fmt::format("error: unknown option '{}'\n\n{}", a, kSetupUsage), kExitUsage);
+    } else {
+      throw FatalError(fmt::format("error: unexpected argument '{}'\n\n{}", a, kSetupUsage),
+                       kExitUsage);
+    }
+  }
+  return options;
+}
+
+std::optional<std::string> non_empty_env(const char* name) {
+  const char* value = std::getenv(name);
+  if (value == nullptr || *value == 0) return std::nullopt;
+  return std::string(value);
+}
+
+std::string home_dir() {
+  std::optional<std::string> home = non_empty_env("HOME");
+  if (!home) throw fatal("$HOME is not set, so there is no global configuration to write");
+  return *home;
+}
+
+// $XDG_CONFIG_HOME/git, or ~/.config/git when that is unset or empty (git's rule).
+fs::path xdg_git_dir() {
+  if (std::optional<std::string> xdg = non_empty_env("XDG_CONFIG_HOME"))
+    return fs::path(*xdg) / "git";
+  return fs::path(home_dir()) / ".config" / "git";
+}
+
+// The file `git config --global` writes: $GIT_CONFIG_GLOBAL when set; else ~/.gitconfig, except
+// when only the XDG file exists (git's documented choice). An empty GIT_CONFIG_GLOBAL means
+// "no global config" to git, which then refuses to write one.
+fs::path global_config_path() {
+  if (const char* forced = std::getenv("GIT_CONFIG_GLOBAL")) {
+    if (*forced == 0)
+      throw fatal("GIT_CONFIG_GLOBAL is empty, so there is no global config to write");
+    return forced;
+  }
+  fs::path home = fs::path(home_dir()) / ".gitconfig";
+  fs::path xdg = xdg_git_dir() / "config";
+  std::error_code ec;
+  if (!fs::exists(home, ec) && fs::exists(xdg, ec)) return xdg;
+  return home;
+}
+
+// The global attributes file git reads: core.attributesFile from the system/global/XDG config
+// (with ~ expanded), else $XDG_CONFIG_HOME/git/attributes or ~/.config/git/attributes.
+fs::path global_attributes_path(const fs::path& global_config) {
+  git_config* raw = nullptr;
+  // The file we write wins over the defaults libgit2 finds (it may be $GIT_CONFIG_GLOBAL).
+  check(git_config_open_default(&raw), "reading the git configuration");
+  ConfigHandle config(raw);
+  std::error_code ec;
+  if (fs::exists(global_config, ec)) {
+    check(git_config_add_file_ondisk(config.get(), global_config.c_str(), GIT_CONFIG_LEVEL_APP,
+                                     nullptr, 1),
+          "reading the git configuration");
+  }
+  git_buf buf = GIT_BUF_INIT;
+  int rc = git_config_get_path(&buf, config.get(), "core.attributesfile");
+  if (rc == GIT_ENOTFOUND) return xdg_git_dir() / "attributes";
+  check(rc, "reading core.attributesFile");
+  fs::path path(std::string(buf.ptr, buf.size));
+  git_buf_dispose(&buf);
+  return path;
+}
+
+// How a path is shown in the messages: relative to the current directory when under it
+// (".git/config"), "~/…" under the home directory, absolute otherwise.
+std::string display_path(const fs::path& path) {
+  std::error_code ec;
+  fs::path absolute = fs::absolute(path, ec).lexically_normal();
+  std::string text = absolute.string();
+  std::string cwd = fs::current_path(ec).string();
+  if (!ec && !cwd.empty() && text.starts_with(cwd + "/")) return text.substr(cwd.size() + 1);
+  if (std::optional<std::string> home = non_empty_env("HOME")) {
+    std::string prefix = fs::path(*home).lexically_normal().string();
+    if (!prefix.empty() && prefix.back() == '/') prefix.pop_back();
+    if (text.starts_with(prefix + "/"))
+      return (fs::path("~") / absolute.lexically_relative(prefix)).string();
+  }
+  return text;
+}
+
+int collect_value(const git_config_entry* entry, void* payload) {
+  static_cast<std::vector<std::string>*>(payload)->push_back(entry->value);
+  return 0;
+}
+
+// Writes the settings into the one config file at `path` (created when absent). Returns the
+// lines to print, one per variable added or changed.
+std::vector<std::string> write_config(const fs::path& path) {
+  std::error_code ec;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  std::string shown = display_path(path);
+  std::string what = "opening " + shown;
+  git_config* raw = nullptr;
+  check(git_config_open_ondisk(&raw, path.c_str()), what.c_str());
+  ConfigHandle config(raw);
+  std::vector<std::string> printed;
+  for (const ConfigSetting& setting : mesh_config_settings()) {
+    std::vector<std::string> values;
+    std::string reading = "reading " + setting.key + " in " + shown;
+    int rc = git_config_get_multivar_foreach(config.get(), setting.key.c_str(), nullptr,
+                                             collect_value, &values);
+    if (rc != GIT_ENOTFOUND) check(rc, reading.c_str());
+    if (values.size() == 1 && values[0] == setting.value) continue;
+    std::string writing = "writing " + setting.key + " to " + shown;
+    if (values.size() > 1) {
+      // Several values for a single-valued variable: git itself would refuse to read it back,
+      // so they are replaced by the one we write.
+      check(git_config_delete_multivar(config.get(), setting.key.c_str(), ".*"), writing.c_str());
+    }
+    check(git_config_set_string(config.get(), setting.key.c_str(), setting.value.c_str()),
+          writing.c_str());
+    if (values.empty()) {
+      printed.push_back(fmt::format("added to {}: {} = {}", shown, setting.key, setting.value));
+    } else {
+      std::string was;
+      for (const std::string& v : values) was += (was.empty() ? "'" : ", '") + v + "'";
+      printed.push_back(
+          fmt::format("changed in {}: {} = {} (was {})", shown, setting.key, setting.value, was));
+    }
+  }
+  return printed;
+}
+
+std::string trim(const std::string& line) {
+  size_t begin = line.find_first_not_of(" \t\r");
+  if (begin == std::string::npos) return "";
+  size_t end = line.find_last_not_of(" \t\r");
+  return line.substr(begin, end - begin + 1);
+}
+
+// Appends the attribute lines missing from the file at `path` (creating it and its folder).
+// Returns the lines to print, one per line added.
+std::vector<std::string> write_attributes(const fs::path& path) {
+  std::string shown = display_path(path);
+  std::error_code ec;
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) {
+    throw fatal(fmt::format("cannot write {}: not a regular file", shown));
+  }
+  std::string existing;
+  if (fs::exists(path, ec)) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw fatal(fmt::format("cannot read {}", shown));
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    existing = buffer.str();
+  }
+  std::set<std::string> present;
+  std::istringstream lines(existing);
+  for (std::string line; std::getline(lines, line);) present.insert(trim(line));
+
+  std::string append;
+  std::vector<std::string> printed;
+  for (const std::string& line : mesh_attribute_lines()) {
+    if (present.count(line) != 0) continue;
+    append += line + "\n";
+    printed.push_back(fmt::format("added to {}: {}", shown, line));
+  }
+  if (append.empty()) return printed;
+  if (!existing.empty() && existing.back() != '\n') append = "\n" + append;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
+  if (ec)
+    throw fatal(
+        fmt::format("cannot create {}: {}", display_path(path.parent_path()), ec.message()));
+  std::ofstream out(path, std::ios::binary | std::ios::app);
+  out << append;
+  out.flush();
+  if (!out) throw fatal(fmt::format("cannot write {}", shown));
+  return printed;
+}
+
+}  // namespace
+
+int run_setup(const std::vector<std::string>& args) {
+  bool help = false;
+  Options options = parse_setup_args(args, help);
+  if (help) {
+    std::fputs(kSetupUsage, stdout);
+    return 0;
+  }
+
+  fs::path config_path, attributes_path;
+  std::optional<Repository> repo;
+  Libgit2Session session;
+  if (options.global) {
+    config_path = global_config_path();
+    attributes_path = global_attributes_path(config_path);
+  } else {
+    repo = open_repository("", git_environment_from_process());
+    // The common directory, so a linked worktree writes the main repository's files (git keeps
+    // config and info/ there).
+    fs::path common = git_repository_commondir(repo->get());
+    config_path = common / "config";
+    attributes_path = common / "info" / "attributes";
+  }
+
+  std::vector<std::string> printed = write_config(config_path);
+  std::vector<std::string> attributes = write_attributes(attributes_path);
+  printed.insert(printed.end(), attributes.begin(), attributes.end());
+  if (printed.empty()) {
+    std::printf("git-meshlog is already set up in %s and %s\n", display_path(config_path).c_str(),
+                display_path(attributes_path).c_str());
+  }
+  for (const std::string& line : printed) std::printf("%s\n", line.c_str());
+  return 0;
+}
+
+}  // namespace meshlog
