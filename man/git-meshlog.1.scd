@@ -10,6 +10,16 @@ git-meshlog - the part-level history of a 3D model in git
 
 *git meshlog --no-index* [_options_] _file_...
 
+*git meshlog diff* [*--format*=_fmt_] [*--exit-code*] _old_ _new_
+
+*git meshlog summary* _file_
+
+*git meshlog blame* [*--format*=_fmt_] _path_ [_rev_]
+
+*git meshlog check* _path_ *--part* _selector_ [*--against* _rev_] [*--rev* _rev_]
+
+*git meshlog setup* [*--global*]
+
 # DESCRIPTION
 
 *git meshlog* walks the commits that changed a model file, reads every version straight from
@@ -116,6 +126,45 @@ _revision-range_
 
 *--version*
 	Print the version.
+
+# SUBCOMMANDS
+
+*diff* _old_ _new_
+	The part operations between two versions, each a file or _rev_:_path_, in the log's
+	style. *--format=json* prints the JSON document with two frames; *--exit-code* exits 1
+	when any part changed. Also accepts git's 7-argument external-diff call (_path_
+	_old-file_ _old-hex_ _old-mode_ _new-file_ _new-hex_ _new-mode_, with /dev/null for an
+	added or deleted file), so it serves as *diff.external*, *GIT_EXTERNAL_DIFF* and, with
+	*difftool.meshlog.cmd = git-meshlog diff "$LOCAL" "$REMOTE"*, as *git difftool -t meshlog*.
+
+*summary* _file_
+	A stable, line-oriented description of a model for *diff.*_driver_*.textconv*: format,
+	parts, polygons and bounding box, then one sorted line per part (name, polygons, centroid
+	and box rounded relative to the model size). A file that is not a readable model prints
+	*unreadable:* and the reason, and exits 0, since git stops the whole diff when a textconv
+	fails.
+
+*blame* _path_ [_rev_]
+	For every part of the file at _rev_ (default HEAD): the commit that added it (through its
+	flow: a copy reports the commit that copied it) and the commit that last changed it, with
+	the operation. *--format=json* too.
+
+*check* _path_ *--part* _selector_ [*--against* _rev_]
+	For *git bisect run*: exit 0 when the selected part (taken at the known-good *--against*)
+	is present and unchanged in the version under test (HEAD's tree, or *--rev*), 1 when it is
+	missing or changed (one line says how), 125 when that version cannot be read. Tolerances:
+	*--tolerance*=_rel_ (centroid and box, relative to the model size, default 0.0001) and
+	*--polygons*=_n_ (default 0). During a bisect, *--against* defaults to the newest
+	*refs/bisect/good-\** revision.
+
+		git bisect start bad good++
+git bisect run git meshlog check model.obj --part leg --against good
+
+*setup* [*--global*]
+	Writes the textconv, cachetextconv and difftool settings into the repository's config and
+	the model patterns (*\*.obj diff=mesh*, ...) into *.git/info/attributes*, or with
+	*--global* into the user's config and attributes file; prints every line it adds and adds
+	nothing twice. The only command that writes.
 
 # CONFIGURATION
 
