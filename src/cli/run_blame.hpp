@@ -19,10 +19,4 @@ extern const char* const kBlameUsage;
 // (128 fatal, 129 usage) for errors that end the command.
 int run_blame(const std::vector<std::string>& args);
 
-// The versions of walk.path along `walk`, read from the object database, loaded and analysed:
-// frames carry their commit, author and date. Shared with `check`, which needs the history up to
-// its known-good revision to resolve a flow id. Reads the repository only.
-Report analyse_history(const Repository& repo, const WalkOptions& walk,
-                       const AnalysisOptions& options);
-
 }  // namespace meshlog

@@ -13,10 +13,9 @@
 
 #include "cli/analyze_report.hpp"
 #include "cli/load_frames.hpp"
-#include "cli/run_blame.hpp"
-#include "git/lfs.hpp"
+#include "cli/read_history.hpp"
+#include "cli/select_part.hpp"
 #include "git/read_file_at.hpp"
-#include "git/read_tree_file.hpp"
 #include "git/repository.hpp"
 #include "render/format_number.hpp"
 #include "util/errors.hpp"
@@ -136,29 +135,6 @@ static std::string bisect_good(const Repository& repo) {
   return best;
 }
 
-static std::string dirname_of(const std::string& path) {
-  size_t slash = path.rfind('/');
-  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
-}
-
-static std::optional<Vec3> parse_point(std::string_view text) {
-  Vec3 p;
-  for (int i = 0; i < 3; ++i) {
-    while (!text.empty() && text[0] == ' ') text.remove_prefix(1);
-    double v = 0;
-    auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-    if (ec != std::errc() || !std::isfinite(v)) return std::nullopt;
-    p[i] = v;
-    text.remove_prefix(size_t(end - text.data()));
-    if (i < 2) {
-      if (text.empty() || text[0] != ',') return std::nullopt;
-      text.remove_prefix(1);
-    }
-  }
-  if (!text.empty()) return std::nullopt;
-  return p;
-}
-
 // The components of the known-good keyframe the selector names (indices, ascending), with a label
 // for each as the user would recognise it.
 struct Selected {
@@ -205,7 +181,7 @@ static std::vector<Selected> select_components(const Repository& repo, const std
     WalkOptions walk;
     walk.revisions = {o.against};
     walk.path = path;
-    Report history = analyse_history(repo, walk, AnalysisOptions{});
+    Report history = read_history(repo, walk, AnalysisOptions{});
     // The newest keyframe must be the known-good version itself for its component indices to
     // be those of `good`.
     if (history.keyframes.empty() || history.frames.back().status != "ok" ||
@@ -305,16 +281,8 @@ int run_check(const std::vector<std::string>& args) {
     src.file_name = path;
     src.key = f->blob_id;
     // The bytes are already here; libgit2 is touched only for files the model refers to.
-    src.read = [f, &workdir] {
-      if (!is_lfs_pointer(f->bytes)) return f->bytes;
-      if (auto content = lfs_smudge(workdir, f->bytes)) return *content;
-      throw FrameStatus{"lfs-pointer", "a Git LFS pointer whose object is not here"};
-    };
-    src.read_sibling = [&repo, &git_lock, commit = f->commit_id,
-                        dir = dirname_of(path)](std::string_view rel) {
-      std::lock_guard lock(git_lock);
-      return read_tree_file(repo, commit, dir + std::string(rel));
-    };
+    src.read = [f, &workdir] { return resolve_lfs(f->bytes, workdir); };
+    src.read_sibling = tree_siblings(repo, git_lock, f->commit_id, path);
     sources.push_back(std::move(src));
   }
   Report report;

@@ -5,17 +5,11 @@
 
 #include <charconv>
 #include <cstdio>
-#include <ctime>
-#include <mutex>
 
-#include "cli/analyze_report.hpp"
-#include "cli/load_frames.hpp"
 #include "cli/pager.hpp"
 #include "cli/progress.hpp"
+#include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
-#include "git/lfs.hpp"
-#include "git/read_blob.hpp"
-#include "git/read_tree_file.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
 #include "render/render_history.hpp"
@@ -25,17 +19,6 @@
 #include "util/errors.hpp"
 
 namespace meshlog {
-
-// "2024-03-01T12:00:00+01:00": the author's own clock, as git shows it.
-static std::string iso_date(int64_t time, int offset_minutes) {
-  time_t t = time_t(time + int64_t(offset_minutes) * 60);
-  std::tm tm{};
-  gmtime_r(&t, &tm);
-  int off = offset_minutes < 0 ? -offset_minutes : offset_minutes;
-  return fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}{}{:02}:{:02}", tm.tm_year + 1900,
-                     tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec,
-                     offset_minutes < 0 ? '-' : '+', off / 60, off % 60);
-}
 
 // git config values that fill what the command line left unset.
 struct Config {
@@ -92,11 +75,6 @@ static void apply_config(Command& cmd, const Config& c) {
   }
 }
 
-static std::string dirname_of(const std::string& path) {
-  size_t slash = path.rfind('/');
-  return slash == std::string::npos ? "" : path.substr(0, slash + 1);
-}
-
 int run_log(Command cmd) {
   GitEnvironment env = git_environment_from_process();
   std::string start_dir = cmd.start_dir;
@@ -120,9 +98,10 @@ int run_log(Command cmd) {
   walk.skip = cmd.skip;
   walk.since = cmd.since;
   walk.until = cmd.until;
-  std::vector<Version> versions;
+  Report report;
   try {
-    versions = walk_history(repo, walk);
+    Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
+    report = read_history(repo, walk, cmd.analysis, &progress);
   } catch (const FatalError& e) {
     // `git meshlog blam model.obj` reads "blam" as a revision: suggest the subcommand.
     const std::string_view what = e.what();
@@ -136,64 +115,8 @@ int run_log(Command cmd) {
     }
     throw;
   }
-
-  // libgit2 objects may be read from several threads, but one lock keeps the reads simple and
-  // they are a small part of the time next to segmentation.
-  std::mutex git_lock;
-  std::string workdir = repo.workdir.empty() ? repo.git_dir : repo.workdir;
-  std::vector<FrameSource> sources;
-  for (const Version& v : versions) {
-    FrameSource src;
-    src.name = v.short_id;
-    src.file_name = v.path;
-    if (v.kind == VersionKind::deleted) {
-      src.status = "deleted";
-      src.error = "the commit removed the file";
-    } else {
-      src.key = v.blob_id;
-      src.read = [&repo, &git_lock, &workdir, blob = v.blob_id] {
-        std::string bytes;
-        {
-          std::lock_guard lock(git_lock);
-          bytes = read_blob(repo, blob);
-        }
-        if (!is_lfs_pointer(bytes)) return bytes;
-        if (auto content = lfs_smudge(workdir, bytes)) return *content;
-        throw FrameStatus{"lfs-pointer",
-                          "a Git LFS pointer whose object is not here; install git-lfs and run "
-                          "`git lfs pull` to fetch it"};
-      };
-      src.read_sibling = [&repo, &git_lock, commit = v.commit_id,
-                          dir = dirname_of(v.path)](std::string_view rel) {
-        std::lock_guard lock(git_lock);
-        return read_tree_file(repo, commit, dir + std::string(rel));
-      };
-    }
-    sources.push_back(std::move(src));
-  }
-
-  Report report;
-  {
-    Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
-    load_frames(sources, cmd.analysis, report, &progress);
-  }
-  for (size_t i = 0; i < versions.size(); ++i) {
-    const Version& v = versions[i];
-    FrameInfo& f = report.frames[i];
-    f.name = v.short_id + " " + v.path;
-    f.commit = v.commit_id;
-    f.short_id = v.short_id;
-    f.blob = v.blob_id;
-    f.path = v.path;
-    f.renamed_from = v.renamed_from;
-    f.author = fmt::format("{} <{}>", v.author_name, v.author_email);
-    f.date = iso_date(v.author_time, v.author_offset);
-    f.subject = v.subject;
-    f.deleted = v.kind == VersionKind::deleted;
-  }
-  bool has_context = cmd.max_count && versions.size() > *cmd.max_count;
+  bool has_context = cmd.max_count && report.frames.size() > *cmd.max_count;
   if (has_context) report.frames[0].context = true;
-  analyze_report(report, cmd.analysis);
   if (!cmd.part.empty()) keep_only_parts(report, select_parts(report, cmd.part));
 
   Style style{use_color(cmd.color)};

@@ -13,8 +13,7 @@
 
 namespace meshlog {
 
-// Parses "x,y,z" (spaces allowed after commas).
-static std::optional<Vec3> parse_point(std::string_view text) {
+std::optional<Vec3> parse_point(std::string_view text) {
   Vec3 p;
   for (int i = 0; i < 3; ++i) {
     while (!text.empty() && text[0] == ' ') text.remove_prefix(1);

@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "render/report.hpp"
@@ -13,6 +15,9 @@ namespace meshlog {
 // part of the newest analysed version whose centroid is nearest that point).
 // Throws FatalError when nothing matches, listing what would.
 std::vector<uint32_t> select_parts(const Report& report, const std::string& selector);
+
+// "x,y,z" (spaces allowed after the commas) -> the point; nothing when malformed or not finite.
+std::optional<Vec3> parse_point(std::string_view text);
 
 // Drops every flow's events but those of `flows` (ascending ids). Flows stay, so ids are stable.
 void keep_only_parts(Report& report, const std::vector<uint32_t>& flows);

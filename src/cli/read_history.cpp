@@ -1,0 +1,93 @@
+#include "cli/read_history.hpp"
+
+#include <fmt/format.h>
+
+#include <ctime>
+
+#include "cli/analyze_report.hpp"
+#include "cli/load_frames.hpp"
+#include "git/lfs.hpp"
+#include "git/read_blob.hpp"
+#include "git/read_tree_file.hpp"
+
+namespace meshlog {
+
+std::string iso_date(int64_t time, int offset_minutes) {
+  time_t t = time_t(time + int64_t(offset_minutes) * 60);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  int off = offset_minutes < 0 ? -offset_minutes : offset_minutes;
+  return fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}{}{:02}:{:02}", tm.tm_year + 1900,
+                     tm.tm_mon + 1, tm.tm_mday, tm.tm_hour, tm.tm_min, tm.tm_sec,
+                     offset_minutes < 0 ? '-' : '+', off / 60, off % 60);
+}
+
+std::string resolve_lfs(std::string bytes, const std::string& workdir) {
+  if (!is_lfs_pointer(bytes)) return bytes;
+  if (auto content = lfs_smudge(workdir, bytes)) return *content;
+  throw FrameStatus{"lfs-pointer",
+                    "a Git LFS pointer whose object is not here; install git-lfs and run "
+                    "`git lfs pull` to fetch it"};
+}
+
+SiblingReader tree_siblings(const Repository& repo, std::mutex& git_lock, std::string commit,
+                            const std::string& path) {
+  size_t slash = path.rfind('/');
+  std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  return [&repo, &git_lock, commit = std::move(commit), dir](std::string_view rel) {
+    std::lock_guard lock(git_lock);
+    return read_tree_file(repo, commit, dir + std::string(rel));
+  };
+}
+
+Report read_history(const Repository& repo, const WalkOptions& walk,
+                    const AnalysisOptions& options, Progress* progress) {
+  std::vector<Version> versions = walk_history(repo, walk);
+  // libgit2 objects may be read from several threads, but one lock keeps the reads simple and
+  // they are a small part of the time next to segmentation.
+  std::mutex git_lock;
+  std::string workdir = repo.workdir.empty() ? repo.git_dir : repo.workdir;
+  std::vector<FrameSource> sources;
+  for (const Version& v : versions) {
+    FrameSource src;
+    src.name = v.short_id;
+    src.file_name = v.path;
+    if (v.kind == VersionKind::deleted) {
+      src.status = "deleted";
+      src.error = "the commit removed the file";
+    } else {
+      src.key = v.blob_id;
+      src.read = [&repo, &git_lock, &workdir, blob = v.blob_id] {
+        std::string bytes;
+        {
+          std::lock_guard lock(git_lock);
+          bytes = read_blob(repo, blob);
+        }
+        return resolve_lfs(std::move(bytes), workdir);
+      };
+      src.read_sibling = tree_siblings(repo, git_lock, v.commit_id, v.path);
+    }
+    sources.push_back(std::move(src));
+  }
+
+  Report report;
+  load_frames(sources, options, report, progress);
+  for (size_t i = 0; i < versions.size(); ++i) {
+    const Version& v = versions[i];
+    FrameInfo& f = report.frames[i];
+    f.name = v.short_id + " " + v.path;
+    f.commit = v.commit_id;
+    f.short_id = v.short_id;
+    f.blob = v.blob_id;
+    f.path = v.path;
+    f.renamed_from = v.renamed_from;
+    f.author = fmt::format("{} <{}>", v.author_name, v.author_email);
+    f.date = iso_date(v.author_time, v.author_offset);
+    f.subject = v.subject;
+    f.deleted = v.kind == VersionKind::deleted;
+  }
+  analyze_report(report, options);
+  return report;
+}
+
+}  // namespace meshlog

@@ -1,0 +1,35 @@
+// read_history: one file's versions along a walk, read from the object database, loaded and
+// analysed — the Report that log, blame and check start from. Reads the repository only.
+#pragma once
+
+#include <mutex>
+#include <string>
+
+#include "analysis/options.hpp"
+#include "cli/progress.hpp"
+#include "git/repository.hpp"
+#include "git/walk_history.hpp"
+#include "io/load_mesh.hpp"
+#include "render/report.hpp"
+
+namespace meshlog {
+
+// Frames carry their commit, blob, path, author, date and subject; a commit that deleted the
+// file is a frame with status "deleted". progress, when given, is told after each version.
+Report read_history(const Repository& repo, const WalkOptions& walk,
+                    const AnalysisOptions& options, Progress* progress = nullptr);
+
+// A version's bytes as the user means them: a Git LFS pointer is resolved through `git lfs
+// smudge` in `workdir` when it can be; otherwise throws FrameStatus {"lfs-pointer", how to
+// fetch it}.
+std::string resolve_lfs(std::string bytes, const std::string& workdir);
+
+// Reads files that the model at `path` refers to from `commit`'s tree (never the file system),
+// holding `git_lock` around libgit2.
+SiblingReader tree_siblings(const Repository& repo, std::mutex& git_lock, std::string commit,
+                            const std::string& path);
+
+// "2024-03-01T12:00:00+01:00": a time in its author's own clock, as git shows it.
+std::string iso_date(int64_t time, int offset_minutes);
+
+}  // namespace meshlog
