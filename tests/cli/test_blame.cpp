@@ -4,6 +4,7 @@
 
 #include "support/git_repo.hpp"
 #include "support/mesh_builders.hpp"
+#include "support/meshlog_runner.hpp"
 #include "support/run_process.hpp"
 #include "write_mesh.hpp"
 
@@ -11,24 +12,6 @@ using namespace meshlog;
 using namespace meshlog::test;
 
 namespace {
-
-// Runs `git meshlog <args>` in `cwd` with the built binary first on PATH, and checks that the run
-// left every file under `cwd` byte-identical (blame only reads).
-ProcessResult git_meshlog(const std::string& cwd, std::vector<std::string> args) {
-  std::string bin_dir = std::filesystem::path(MESHLOG_BINARY).parent_path();
-  const char* path = std::getenv("PATH");
-  args.insert(args.begin(), {"git", "meshlog"});
-  auto before = hash_tree(cwd);
-  ProcessResult r = run_process(args, cwd,
-                                {"PATH=" + bin_dir + ":" + (path ? path : "/usr/bin:/bin"),
-                                 "GIT_CONFIG_NOSYSTEM=1", "HOME=" + cwd});
-  CHECK(hash_tree(cwd) == before);
-  return r;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 // The one output line about the part with this name.
 std::string line_of(const std::string& out, const std::string& name) {

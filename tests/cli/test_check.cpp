@@ -5,6 +5,7 @@
 
 #include "support/git_repo.hpp"
 #include "support/mesh_builders.hpp"
+#include "support/meshlog_runner.hpp"
 #include "support/run_process.hpp"
 #include "write_mesh.hpp"
 
@@ -13,30 +14,9 @@ using namespace meshlog::test;
 
 namespace {
 
-std::vector<std::string> tool_env(const std::string& cwd) {
-  std::string bin_dir = std::filesystem::path(MESHLOG_BINARY).parent_path();
-  const char* path = std::getenv("PATH");
-  return {"PATH=" + bin_dir + ":" + (path ? path : "/usr/bin:/bin"), "GIT_CONFIG_NOSYSTEM=1",
-          "HOME=" + cwd};
-}
-
-// Runs `git meshlog <args>` in `cwd` with the built binary first on PATH, and checks that the run
-// left every file under `cwd` byte-identical (check only reads).
-ProcessResult git_meshlog(const std::string& cwd, std::vector<std::string> args) {
-  args.insert(args.begin(), {"git", "meshlog"});
-  auto before = hash_tree(cwd);
-  ProcessResult r = run_process(args, cwd, tool_env(cwd));
-  CHECK(hash_tree(cwd) == before);
-  return r;
-}
-
 // Runs a program (git bisect …) in `cwd` with the built binary on PATH; may change the repository.
 ProcessResult run_in(const std::string& cwd, const std::vector<std::string>& argv) {
-  return run_process(argv, cwd, tool_env(cwd));
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
+  return run_process(argv, cwd, git_env(cwd));
 }
 
 // Six "shelf" boxes in a row that other commits move about, and one "door" box the bisect is

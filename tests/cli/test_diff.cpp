@@ -6,27 +6,13 @@
 #include <fstream>
 
 #include "support/git_repo.hpp"
+#include "support/meshlog_runner.hpp"
 #include "support/run_process.hpp"
 #include "support/table_model.hpp"
 
 using namespace meshlog::test;
 
 namespace {
-
-std::string write_file(const TempDir& dir, const std::string& name, const std::string& bytes) {
-  std::string path = dir.dir() + "/" + name;
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
-}
-
-// The environment under which git finds the built git-meshlog on PATH and ignores the machine's
-// own git configuration.
-std::vector<std::string> git_env(const std::string& home) {
-  std::string bin_dir = std::filesystem::path(MESHLOG_BINARY).parent_path();
-  const char* path = std::getenv("PATH");
-  return {"PATH=" + bin_dir + ":" + (path ? path : "/usr/bin:/bin"), "GIT_CONFIG_NOSYSTEM=1",
-          "GIT_CONFIG_GLOBAL=/dev/null", "HOME=" + home, "GIT_PAGER=cat", "PAGER=cat"};
-}
 
 // Runs `git-meshlog diff <args>` in `cwd` and checks that it left every file under `cwd`
 // byte-identical.
@@ -37,16 +23,6 @@ ProcessResult diff(const std::string& cwd, const std::vector<std::string>& args)
   ProcessResult r = run_process(argv, cwd, git_env(cwd));
   CHECK(hash_tree(cwd) == before);
   return r;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-size_t count(const std::string& text, const std::string& part) {
-  size_t n = 0;
-  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
-  return n;
 }
 
 // A repository with three commits of model.obj: a table, then a leg removed, then a lamp added.

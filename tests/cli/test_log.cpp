@@ -4,39 +4,11 @@
 
 #include "io/model_bytes.hpp"
 #include "support/git_repo.hpp"
+#include "support/meshlog_runner.hpp"
 #include "support/run_process.hpp"
 #include "support/table_model.hpp"
 
 using namespace meshlog::test;
-
-namespace {
-
-// Runs `git meshlog <args>` in `cwd` with the built binary first on PATH, as a user would, and
-// checks that the run left every file under `cwd` (the repository: objects, refs, index, work
-// tree) byte-identical.
-ProcessResult git_meshlog(const std::string& cwd, std::vector<std::string> args) {
-  std::string bin_dir = std::filesystem::path(MESHLOG_BINARY).parent_path();
-  const char* path = std::getenv("PATH");
-  args.insert(args.begin(), {"git", "meshlog"});
-  auto before = hash_tree(cwd);
-  ProcessResult r = run_process(args, cwd,
-                                {"PATH=" + bin_dir + ":" + (path ? path : "/usr/bin:/bin"),
-                                 "GIT_CONFIG_NOSYSTEM=1", "HOME=" + cwd});
-  CHECK(hash_tree(cwd) == before);
-  return r;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
-
-size_t count(const std::string& text, const std::string& part) {
-  size_t n = 0;
-  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
-  return n;
-}
-
-}  // namespace
 
 TEST_CASE("log: commits that changed the model, newest first, with their operations", "[cli]") {
   GitRepo repo;

@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include "support/git_repo.hpp"
+#include "support/meshlog_runner.hpp"
 #include "support/run_process.hpp"
 #include "support/table_model.hpp"
 
@@ -10,19 +11,9 @@ using namespace meshlog::test;
 
 namespace {
 
-std::string write_file(const TempDir& dir, const std::string& name, const std::string& bytes) {
-  std::string path = dir.dir() + "/" + name;
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
-}
-
 ProcessResult run_meshlog(std::vector<std::string> args) {
   args.insert(args.begin(), MESHLOG_BINARY);
   return run_process(args);
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 }  // namespace

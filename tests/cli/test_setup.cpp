@@ -9,6 +9,7 @@
 
 #include "cli/run_setup.hpp"
 #include "support/git_repo.hpp"
+#include "support/meshlog_runner.hpp"
 #include "support/run_process.hpp"
 
 using namespace meshlog::test;
@@ -26,10 +27,6 @@ std::string read_text(const fs::path& path) {
 void write_text(const fs::path& path, const std::string& text) {
   fs::create_directories(path.parent_path());
   std::ofstream(path, std::ios::binary) << text;
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 size_t count_lines(const std::string& text, const std::string& line) {

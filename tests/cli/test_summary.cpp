@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "support/git_repo.hpp"
+#include "support/meshlog_runner.hpp"
 #include "support/run_process.hpp"
 #include "support/table_model.hpp"
 
@@ -13,29 +14,10 @@ using namespace meshlog::test;
 
 namespace {
 
-std::string write_file(const TempDir& dir, const std::string& name, const std::string& bytes) {
-  std::string path = dir.dir() + "/" + name;
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
-}
-
-// The environment under which git finds the built git-meshlog on PATH and ignores the machine's
-// own git configuration.
-std::vector<std::string> git_env(const std::string& home) {
-  std::string bin_dir = std::filesystem::path(MESHLOG_BINARY).parent_path();
-  const char* path = std::getenv("PATH");
-  return {"PATH=" + bin_dir + ":" + (path ? path : "/usr/bin:/bin"), "GIT_CONFIG_NOSYSTEM=1",
-          "GIT_CONFIG_GLOBAL=/dev/null", "HOME=" + home, "GIT_PAGER=cat", "PAGER=cat"};
-}
-
 ProcessResult summary(const std::vector<std::string>& args) {
   std::vector<std::string> argv = {MESHLOG_BINARY, "summary"};
   argv.insert(argv.end(), args.begin(), args.end());
   return run_process(argv);
-}
-
-bool contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
 }
 
 // The changed lines of a unified diff (`-x` / `+x`, not the `---` / `+++` file headers).

@@ -1,0 +1,26 @@
+// Running the built git-meshlog in end-to-end tests, and the small text checks they share.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "support/git_repo.hpp"
+#include "support/run_process.hpp"
+
+namespace meshlog::test {
+
+// The environment under which git finds the built git-meshlog first on PATH and ignores the
+// machine's own git configuration (system and global), with `home` as HOME and no pager.
+std::vector<std::string> git_env(const std::string& home);
+
+// Runs `git meshlog <args>` in `cwd` under git_env(cwd), and CHECKs that the run left every file
+// under `cwd` (a repository: objects, refs, index, work tree) byte-identical.
+ProcessResult git_meshlog(const std::string& cwd, std::vector<std::string> args);
+
+// Writes `bytes` to dir/name and returns the path.
+std::string write_file(const TempDir& dir, const std::string& name, const std::string& bytes);
+
+bool contains(const std::string& text, const std::string& part);
+size_t count(const std::string& text, const std::string& part);  // occurrences, overlapping too
+
+}  // namespace meshlog::test
