@@ -208,14 +208,7 @@ static std::vector<Selected> select_components(const Repository& repo, const std
     if (!n.empty()) names.insert(n);
   }
   if (out.empty()) {
-    std::string known;
-    for (const std::string& n : names) {
-      if (known.size() > 200) {
-        known += ", …";
-        break;
-      }
-      known += (known.empty() ? "" : ", ") + n;
-    }
+    std::string known = list_names(names);
     throw fatal(fmt::format("--part '{}': no part of '{}' at {} has that name{}", o.selector, path,
                             o.against,
                             known.empty() ? " (the file names no parts)" : "; names: " + known));

@@ -31,6 +31,18 @@ std::optional<Vec3> parse_point(std::string_view text) {
   return p;
 }
 
+std::string list_names(const std::set<std::string>& names) {
+  std::string known;
+  for (const std::string& n : names) {
+    if (known.size() > 200) {
+      known += ", …";
+      break;
+    }
+    known += (known.empty() ? "" : ", ") + n;
+  }
+  return known;
+}
+
 std::vector<uint32_t> select_parts(const Report& report, const std::string& selector) {
   const Timeline& t = report.timeline;
   if (selector.starts_with("@")) {
@@ -63,14 +75,7 @@ std::vector<uint32_t> select_parts(const Report& report, const std::string& sele
     if (!f.name.empty()) names.insert(f.name);
   }
   if (named.empty()) {
-    std::string known;
-    for (const std::string& n : names) {
-      if (known.size() > 200) {
-        known += ", …";
-        break;
-      }
-      known += (known.empty() ? "" : ", ") + n;
-    }
+    std::string known = list_names(names);
     throw fatal(fmt::format("--part '{}': no part has that name{}", selector,
                             known.empty() ? " (the file names no parts)" : "; names: " + known));
   }

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -18,6 +19,10 @@ std::vector<uint32_t> select_parts(const Report& report, const std::string& sele
 
 // "x,y,z" (spaces allowed after the commas) -> the point; nothing when malformed or not finite.
 std::optional<Vec3> parse_point(std::string_view text);
+
+// "a, b, c" for an error message that lists the names a selector could have used; cut with "…"
+// past about 200 characters.
+std::string list_names(const std::set<std::string>& names);
 
 // Drops every flow's events but those of `flows` (ascending ids). Flows stay, so ids are stable.
 void keep_only_parts(Report& report, const std::vector<uint32_t>& flows);
