@@ -53,6 +53,41 @@ bool use_color(ColorWhen when) {
   return isatty(STDOUT_FILENO);
 }
 
+bool parse_output_option(const std::vector<std::string>& args, size_t& i, ColorWhen& color,
+                         OutputFormat& format, const char* usage) {
+  auto bad = [&](const std::string& message) {
+    return FatalError("error: " + message + (usage ? std::string("\n\n") + usage : ""),
+                      kExitUsage);
+  };
+  std::string_view a = args[i];
+  if (a == "--color" || a == "--no-color") {
+    color = a == "--color" ? ColorWhen::always : ColorWhen::never;
+    return true;
+  }
+  if (a.starts_with("--color=")) {
+    std::string_view when = a.substr(8);
+    if (when == "always") color = ColorWhen::always;
+    else if (when == "never") color = ColorWhen::never;
+    else if (when == "auto") color = ColorWhen::auto_;
+    else throw bad(fmt::format("invalid --color value '{}' (always, never or auto)", when));
+    return true;
+  }
+  if (a == "--format" || a.starts_with("--format=")) {
+    std::string_view value;
+    if (a == "--format") {
+      if (i + 1 >= args.size()) throw bad("option '--format' needs a value");
+      value = args[++i];
+    } else {
+      value = a.substr(9);
+    }
+    if (value == "json") format = OutputFormat::json;
+    else if (value == "text") format = OutputFormat::text;
+    else throw bad(fmt::format("unknown format '{}' (expected text or json)", value));
+    return true;
+  }
+  return false;
+}
+
 // Reads a number option and checks that it lies in [lo, hi].
 static double number_option(std::string_view name, std::string_view text, double lo, double hi) {
   double v = 0;
@@ -119,19 +154,8 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.compress = true;
     } else if (a == "--no-compress") {
       cmd.compress = false;
-    } else if (a == "--no-color") {
-      cmd.color = ColorWhen::never;
-      cmd.color_set = true;
-    } else if (a == "--color") {
-      cmd.color = ColorWhen::always;
-      cmd.color_set = true;
-    } else if (a.starts_with("--color=")) {
-      std::string_view when = a.substr(8);
-      if (when == "always") cmd.color = ColorWhen::always;
-      else if (when == "never") cmd.color = ColorWhen::never;
-      else if (when == "auto") cmd.color = ColorWhen::auto_;
-      else throw usage_error(fmt::format("invalid --color value '{}'", when));
-      cmd.color_set = true;
+    } else if (parse_output_option(args, i, cmd.color, cmd.format)) {
+      cmd.color_set = cmd.color_set || a.starts_with("--color") || a == "--no-color";
     } else if (a == "--reverse") {
       cmd.reverse = true;
     } else if (a == "--no-reverse") {
@@ -158,10 +182,6 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.quiet = true;
     } else if (a == "--no-quiet") {
       cmd.quiet = false;
-    } else if (auto v = value_of("--format")) {
-      if (*v == "json") cmd.format = OutputFormat::json;
-      else if (*v == "text") cmd.format = OutputFormat::text;
-      else throw usage_error(fmt::format("unknown format '{}' (expected text or json)", *v));
     } else if (auto v = value_of("--alpha")) {
       cmd.analysis.alpha = number_option("--alpha", *v, 0, 1);
       cmd.alpha_set = true;

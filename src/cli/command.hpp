@@ -47,6 +47,14 @@ struct Command {
 // Parses argv[1..]. Throws FatalError (exit 129) for bad usage.
 Command parse_command(const std::vector<std::string>& args);
 
+// The output options every command takes, in the spellings they accept: `--color`,
+// `--color=<always|never|auto>`, `--no-color`; `--format=<text|json>` and `--format <text|json>`
+// (which takes args[i + 1] and advances i). Returns whether args[i] was one of them, after
+// setting `color` or `format`. A bad value throws FatalError (exit 129) with `usage`, when given,
+// after the message.
+bool parse_output_option(const std::vector<std::string>& args, size_t& i, ColorWhen& color,
+                         OutputFormat& format, const char* usage = nullptr);
+
 // Whether to colour stdout: --color, then NO_COLOR, TERM=dumb, and whether stdout is a terminal.
 bool use_color(ColorWhen when);
 

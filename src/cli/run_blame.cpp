@@ -42,34 +42,8 @@ int run_blame(const std::vector<std::string>& args) {
     } else if (a == "-h" || a == "--help") {
       std::fputs(kBlameUsage, stdout);
       return 0;
-    } else if (a == "--format" || a.starts_with("--format=")) {
-      std::string v;
-      if (a == "--format") {
-        if (i + 1 == args.size()) throw blame_usage("option '--format' requires a value");
-        v = args[++i];
-      } else {
-        v = a.substr(9);
-      }
-      if (v == "json")
-        format = OutputFormat::json;
-      else if (v == "text")
-        format = OutputFormat::text;
-      else
-        throw blame_usage(fmt::format("invalid --format value '{}' (text or json)", v));
-    } else if (a == "--color") {
-      color = ColorWhen::always;
-    } else if (a == "--no-color") {
-      color = ColorWhen::never;
-    } else if (a.starts_with("--color=")) {
-      std::string when = a.substr(8);
-      if (when == "always")
-        color = ColorWhen::always;
-      else if (when == "never")
-        color = ColorWhen::never;
-      else if (when == "auto")
-        color = ColorWhen::auto_;
-      else
-        throw blame_usage(fmt::format("invalid --color value '{}'", when));
+    } else if (parse_output_option(args, i, color, format, kBlameUsage)) {
+      // --color, --no-color or --format, already applied
     } else {
       throw blame_usage(fmt::format("unknown option '{}'", a));
     }

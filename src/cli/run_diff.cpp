@@ -56,27 +56,8 @@ DiffArgs parse_diff_args(const std::vector<std::string>& args) {
       options_done = true;
     } else if (a == "-h" || a == "--help") {
       d.help = true;
-    } else if (a == "--format" || a.starts_with("--format=")) {
-      std::string value;
-      if (a == "--format") {
-        if (i + 1 == args.size()) throw diff_usage("option '--format' requires a value");
-        value = args[++i];
-      } else {
-        value = a.substr(9);
-      }
-      if (value == "json") d.format = OutputFormat::json;
-      else if (value == "text") d.format = OutputFormat::text;
-      else throw diff_usage(fmt::format("invalid --format value '{}'", value));
-    } else if (a == "--color") {
-      d.color = ColorWhen::always;
-    } else if (a == "--no-color") {
-      d.color = ColorWhen::never;
-    } else if (a.starts_with("--color=")) {
-      std::string when = a.substr(8);
-      if (when == "always") d.color = ColorWhen::always;
-      else if (when == "never") d.color = ColorWhen::never;
-      else if (when == "auto") d.color = ColorWhen::auto_;
-      else throw diff_usage(fmt::format("invalid --color value '{}'", when));
+    } else if (parse_output_option(args, i, d.color, d.format, kDiffUsage)) {
+      // --color, --no-color or --format, already applied
     } else if (a == "--exit-code") {
       d.exit_code = true;
     } else if (a == "--no-exit-code") {
