@@ -4,12 +4,6 @@
 
 namespace meshlog {
 
-double Report::scale() const {
-  double s = 0;
-  for (const Keyframe& k : keyframes) s = std::max(s, k.scale);
-  return s;
-}
-
 static void write_vec(JsonWriter& w, const Vec3& v) {
   w.begin_array();
   for (int i = 0; i < 3; ++i) w.value(v[i]);
