@@ -14,6 +14,9 @@ std::string_view op_name(Op op) {
     case Op::polycount_decreased: return "polycount_decreased";
     case Op::size_increased: return "size_increased";
     case Op::size_decreased: return "size_decreased";
+    case Op::rotated: return "rotated";
+    case Op::reshaped: return "reshaped";
+    case Op::model_transformed: return "model_transformed";
   }
   return "unknown";
 }
