@@ -373,6 +373,8 @@ std::vector<GenerateOptions> issue7_suite() {
   add(318, BaseModel::furniture, {Edit::stretch, Edit::move_twin, Edit::retessellate});
   add(319, BaseModel::building, {Edit::turn, Edit::move_twin, Edit::round});
   add(320, BaseModel::furniture, {Edit::transform_model, Edit::retessellate, Edit::turn});
+  add(323, BaseModel::building, {Edit::transform_model, Edit::stretch, Edit::move_twin});
+  add(324, BaseModel::furniture, {Edit::transform_model, Edit::stretch, Edit::move_twin});
   for (const auto& [file, parts] : real_models()) {
     for (uint64_t seed : {321, 322}) {
       add(seed, BaseModel::parts, all_edits, 0, fmt::format("{}-{}", file, seed), parts);
