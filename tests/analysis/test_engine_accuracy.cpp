@@ -401,6 +401,57 @@ TEST_CASE("analyze: finds the injected edits of generated sequences", "[accuracy
   }
 }
 
+// The scoring itself: a timeline made from the truth (a turn reported as one of its equivalent
+// rotations, a half turn about -axis) matches every event, and a wrong field is caught.
+TEST_CASE("score: a timeline told the truth scores 1 on the issue-7 suite", "[accuracy]") {
+  for (const auto& options : issue7_suite()) {
+    GeneratedSequence s = generate_sequence(options);
+    INFO(s.name);
+    Timeline told;
+    for (uint32_t part = 0; part < s.part_names.size(); ++part) {
+      Flow flow;
+      flow.id = part + 1;
+      for (uint32_t f = 0; f < s.parts.size(); ++f) {
+        for (uint32_t c = 0; c < s.parts[f].size(); ++c) {
+          if (s.parts[f][c].part == part) flow.components.emplace_back(f, c);
+        }
+      }
+      told.flows.push_back(flow);
+    }
+    for (const TruthEvent& t : s.truth) {
+      Event e;
+      e.frame = t.frame;
+      e.op = t.op;
+      e.flow = t.part == kNoPart ? 0 : t.part + 1;
+      e.translation = t.translation;
+      const AxisAngle& turn =
+          t.equivalent_rotations.empty() ? t.rotation : t.equivalent_rotations.back();
+      bool half = turn.degrees > 179.999;
+      e.rotation_axis = half ? Vec3(-turn.axis) : turn.axis;
+      e.rotation_degrees = turn.degrees;
+      e.size = t.size;
+      if (t.op == Op::reshaped) e.regions.push_back(Region{.centroid = t.region_centre});
+      e.same_shape = t.same_shape;
+      e.transform = t.transform;
+      told.events.push_back(e);
+    }
+    Tally tally;
+    score(s, told, tally, Rules{1e-3, true});
+    INFO(report(tally));
+    CHECK(tally.misses.empty());
+    CHECK(tally.false_reports.empty());
+    // One degree and a half off about the same axis is too far.
+    for (Event& e : told.events) {
+      if (e.op == Op::rotated) e.rotation_degrees = std::max(0.5, e.rotation_degrees - 1.5);
+      if (e.op == Op::model_transformed) e.transform.scale += 2e-3;
+    }
+    Tally off;
+    score(s, told, off, Rules{1e-3, true});
+    CHECK(off.per_op[static_cast<int>(Op::rotated)].matched == 0);
+    CHECK(off.per_op[static_cast<int>(Op::model_transformed)].matched == 0);
+  }
+}
+
 // Hidden until the engine of issue 7 lands: run it with `meshlog_tests "[accuracy7]"`.
 TEST_CASE("analyze: finds turned, reshaped, stretched and re-exported parts and model transforms",
           "[.][accuracy7]") {
