@@ -10,10 +10,15 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <span>
 #include <tuple>
 
+#include "analysis/compare_parts.hpp"
+#include "analysis/fit_model_transform.hpp"
 #include "analysis/frames_aligned.hpp"
+#include "analysis/self_similarity_groups.hpp"
 #include "util/kd_tree.hpp"
 
 namespace meshlog {
@@ -185,13 +190,38 @@ bool same_proportions(const Component& a, const Component& b) {
   return std::abs(std::log(a.area / (na * na)) - std::log(b.area / (nb * nb))) <= kSameFill;
 }
 
+// How much of the smaller of two parts' axis-aligned boxes lies inside the other, 0..1 (0 for
+// parts without bounds, i.e. built from descriptors).
+double box_overlap(const Component& a, const Component& b) {
+  const Vec3 lo = a.bounds_min.cwiseMax(b.bounds_min);
+  const Vec3 hi = a.bounds_max.cwiseMin(b.bounds_max);
+  if ((hi.array() < lo.array()).any()) return 0;
+  // Flat boxes: measure the sides that are not flat, so a plate that grew still overlaps itself.
+  const Vec3 sa = a.bounds_max - a.bounds_min, sb = b.bounds_max - b.bounds_min, si = hi - lo;
+  double inter = 1, smaller = 1;
+  bool any = false;
+  for (int k = 0; k < 3; ++k) {
+    const double side = std::min(sa[k], sb[k]);
+    if (!(side > 0)) continue;
+    inter *= si[k];
+    smaller *= side;
+    any = true;
+  }
+  return any && smaller > 0 ? inter / smaller : 0;
+}
+
+// A part that grew or was remodelled on one side shifts its centroid without moving: when most of
+// the smaller box lies inside the larger one, the pair is the same part edited in place.
+constexpr double kSamePlace = 0.5;
+
 bool plausible_edit(const FramePair& pair, uint32_t c, uint32_t p) {
   const Component& a = pair.cur.components[c];
   const Component& b = pair.prev.components[p];
   const double moved =
       pair.aligned ? (a.centroid - b.centroid).norm()
                    : std::abs(pair.cur_offset[c].norm() - pair.prev_offset[p].norm());
-  return moved <= kStayedPut * pair.scale || same_proportions(a, b);
+  return moved <= kStayedPut * pair.scale || same_proportions(a, b) ||
+         (pair.aligned && box_overlap(a, b) >= kSamePlace);
 }
 
 void add_candidate(const FramePair& pair, uint32_t c, uint32_t p, std::vector<Candidate>& out) {
@@ -255,6 +285,118 @@ void match_identical(const FramePair& pair, Assignment& assignment) {
       ++i;
       ++j;
     }
+  }
+}
+
+// Minimum-cost perfect assignment of a square cost matrix (Hungarian method, O(n^3)); returns
+// the column of every row.
+std::vector<int> assign_optimally(const std::vector<std::vector<double>>& cost) {
+  const int n = static_cast<int>(cost.size());
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> u(n + 1, 0), v(n + 1, 0);
+  std::vector<int> p(n + 1, 0), way(n + 1, 0);
+  for (int i = 1; i <= n; ++i) {
+    p[0] = i;
+    int j0 = 0;
+    std::vector<double> minv(n + 1, inf);
+    std::vector<char> used(n + 1, 0);
+    do {
+      used[j0] = 1;
+      const int i0 = p[j0];
+      double delta = inf;
+      int j1 = 0;
+      for (int j = 1; j <= n; ++j) {
+        if (used[j]) continue;
+        const double cur = cost[i0 - 1][j - 1] - u[i0] - v[j];
+        if (cur < minv[j]) {
+          minv[j] = cur;
+          way[j] = j0;
+        }
+        if (minv[j] < delta) {
+          delta = minv[j];
+          j1 = j;
+        }
+      }
+      for (int j = 0; j <= n; ++j) {
+        if (used[j]) {
+          u[p[j]] += delta;
+          v[j] -= delta;
+        } else {
+          minv[j] -= delta;
+        }
+      }
+      j0 = j1;
+    } while (p[j0] != 0);
+    do {
+      const int j1 = way[j0];
+      p[j0] = p[j1];
+      j0 = j1;
+    } while (j0);
+  }
+  std::vector<int> column(n, -1);
+  for (int j = 1; j <= n; ++j) {
+    if (p[j] > 0) column[p[j] - 1] = j - 1;
+  }
+  return column;
+}
+
+// Twins by least total motion (issue 7, item 6). The greedy pass decides which parts continue;
+// among the pairs it made between parts of one shape (self_similar across the frames), which twin
+// continues into which is then re-decided by an optimal assignment of the least total centroid
+// motion, over each connected set of same-shape pairs: one moved twin of four is one move, not a
+// chain of swaps, and a twin turned in place stays itself (turning costs nothing). Only a
+// permutation: no pair is made or broken, so a twin that was resized, and left its shape, keeps
+// the partner the greedy pass gave it. Sets of more than kMaxTwinSet pairs keep the greedy choice.
+// Aligned frames only: across a model transform, absolute positions do not compare.
+constexpr size_t kMaxTwinSet = 64;
+
+void reassign_twins(const FramePair& pair, Assignment& assignment) {
+  if (!pair.aligned) return;
+  const double tolerance = pair.epsilon * pair.scale;
+  std::vector<std::pair<uint32_t, uint32_t>> twins;  // (prev, cur) of same shape
+  for (uint32_t c = 0; c < assignment.prev_of.size(); ++c) {
+    const int32_t p = assignment.prev_of[c];
+    if (p < 0) continue;
+    if (self_similar(pair.cur.components[c], pair.prev.components[uint32_t(p)], tolerance))
+      twins.push_back({uint32_t(p), c});
+  }
+  if (twins.size() < 2) return;
+  // Sets: pairs whose parts are all of one shape, found by sorting on the prev part's group (a
+  // self-similarity group of the frame) and checking across.
+  std::stable_sort(twins.begin(), twins.end(), [&](const auto& x, const auto& y) {
+    return pair.prev.components[x.first].group < pair.prev.components[y.first].group;
+  });
+  for (size_t begin = 0; begin < twins.size();) {
+    const uint32_t group = pair.prev.components[twins[begin].first].group;
+    size_t end = begin;
+    while (end < twins.size() && pair.prev.components[twins[end].first].group == group) ++end;
+    const size_t n = end - begin;
+    if (n >= 2 && n <= kMaxTwinSet) {
+      const double none = 1e300;
+      std::vector<std::vector<double>> cost(n, std::vector<double>(n, none));
+      for (size_t r = 0; r < n; ++r) {
+        const Component& b = pair.prev.components[twins[begin + r].first];
+        for (size_t k = 0; k < n; ++k) {
+          const Component& a = pair.cur.components[twins[begin + k].second];
+          if (self_similar(a, b, tolerance)) cost[r][k] = (a.centroid - b.centroid).norm();
+        }
+      }
+      const std::vector<int> column = assign_optimally(cost);
+      double before = 0, after = 0;
+      for (size_t r = 0; r < n; ++r) {
+        before += cost[r][r];
+        after += column[r] >= 0 ? cost[r][size_t(column[r])] : none;
+      }
+      if (after < before) {
+        for (size_t r = 0; r < n; ++r) {
+          if (column[r] < 0) continue;
+          const uint32_t p = twins[begin + r].first, c = twins[begin + size_t(column[r])].second;
+          assignment.prev_of[c] = int32_t(p);
+          assignment.cur_of[p] = int32_t(c);
+        }
+      }
+    }
+    begin = end;
   }
 }
 
@@ -402,19 +544,82 @@ void enforce_group_votes(const FramePair& pair, Assignment& assignment) {
   }
 }
 
-// Matches frame `cur` to `prev`: for each part of `cur`, its part in `prev` or -1.
-std::vector<int32_t> match_frames(const Keyframe& cur, const Keyframe& prev,
-                                  const AnalysisOptions& options, double alpha, double epsilon) {
+// A part that would be "added" (unmatched, and no other part of its shape in its frame continues
+// an old one, which would make it a duplicate) while it is an exact translated copy of an old part
+// (the same box and the same place of its centroid in it) that the greedy pass gave to a part of
+// another shape nearby: the old part moved, as it is, up to twice the usual allowance away, and the part of
+// another shape is the new one. Only translated copies: print plates and assemblies lay twins
+// out turned against each other, so a turned twin far away is the other twin, not this one
+// moved, and an edit in place is kept where every part has one.
+constexpr double kTwinMoveAllowance = 2 * kMoveAllowance;
+
+bool translated_twin(const Component& a, const Component& b, double tolerance) {
+  const Vec3 size_a = a.bounds_max - a.bounds_min, size_b = b.bounds_max - b.bounds_min;
+  return (size_a - size_b).norm() <= tolerance &&
+         ((a.centroid - a.bounds_min) - (b.centroid - b.bounds_min)).norm() <= tolerance;
+}
+
+// See kTwinMoveAllowance. Runs after the greedy pass and the group vote.
+void rescue_moved_twins(const FramePair& pair, Assignment& assignment) {
+  if (!pair.aligned) return;
+  const double tolerance = pair.epsilon * pair.scale;
+  const double allowance = kTwinMoveAllowance * pair.scale;
+  std::vector<double> coordinates;
+  std::vector<uint32_t> prev;
+  for (uint32_t p = 0; p < pair.prev.components.size(); ++p) {
+    const Component& b = pair.prev.components[p];
+    if (!finite(b)) continue;
+    prev.push_back(p);
+    coordinates.insert(coordinates.end(), {b.extents.x(), b.extents.y(), b.extents.z()});
+  }
+  if (prev.empty()) return;
+  const KdTree shapes(std::move(coordinates), 3);
+  // Groups of the current frame with a member that continues an old part: a new member of such a
+  // group is a duplicate of it.
+  std::vector<uint32_t> continuing;
+  for (uint32_t c = 0; c < assignment.prev_of.size(); ++c)
+    if (assignment.prev_of[c] >= 0) continuing.push_back(pair.cur.components[c].group);
+  std::sort(continuing.begin(), continuing.end());
+  for (uint32_t c = 0; c < assignment.prev_of.size(); ++c) {
+    if (assignment.prev_of[c] >= 0) continue;
+    const Component& a = pair.cur.components[c];
+    if (!finite(a) || std::binary_search(continuing.begin(), continuing.end(), a.group)) continue;
+    const double query[3] = {a.extents.x(), a.extents.y(), a.extents.z()};
+    const double radius = 1.001 * std::max(tolerance, 1e-4 * a.extents.norm());
+    int64_t best = -1;
+    double best_distance = allowance;
+    for (const Neighbor& n : shapes.within(query, radius, kTwinLimit * 2)) {
+      const uint32_t p = prev[n.index];
+      const Component& b = pair.prev.components[p];
+      if (b.polygons != a.polygons || !self_similar(a, b, tolerance) ||
+          !translated_twin(a, b, tolerance))
+        continue;
+      const int32_t other = assignment.cur_of[p];
+      if (other >= 0 && self_similar(pair.cur.components[uint32_t(other)], b, tolerance)) continue;
+      const double distance = (a.centroid - b.centroid).norm();
+      if (distance <= best_distance) {
+        best = p;
+        best_distance = distance;
+      }
+    }
+    if (best < 0) continue;
+    const int32_t other = assignment.cur_of[uint32_t(best)];
+    if (other >= 0) assignment.prev_of[uint32_t(other)] = -1;
+    assignment.link(c, uint32_t(best));
+  }
+}
+
+// One matching of `cur` to `prev` with the given mode.
+std::vector<int32_t> match_with(const Keyframe& cur, const Keyframe& prev, bool aligned,
+                                double alpha, double epsilon) {
   const size_t n = cur.components.size();
   const size_t m = prev.components.size();
-  assert(n < size_t{INT32_MAX} && m < size_t{INT32_MAX});
-  if (n == 0 || m == 0) return std::vector<int32_t>(n, -1);
   const double larger = std::max(safe_scale(cur.scale), safe_scale(prev.scale));
   // Both frames degenerate to a point: any unit will do, every shape error is 0 anyway.
   const FramePair pair{.cur = cur,
                        .prev = prev,
                        .scale = larger > 0 ? larger : 1.0,
-                       .aligned = frames_aligned(cur, prev, options),
+                       .aligned = aligned,
                        .alpha = alpha,
                        .epsilon = epsilon,
                        .cur_offset = offsets_to_parent(cur),
@@ -424,7 +629,75 @@ std::vector<int32_t> match_frames(const Keyframe& cur, const Keyframe& prev,
   match_identical(pair, assignment);
   match_nearest(pair, assignment);
   enforce_group_votes(pair, assignment);
+  reassign_twins(pair, assignment);
+  rescue_moved_twins(pair, assignment);
   return assignment.prev_of;
+}
+
+// `frame`'s part descriptors mapped through a similarity (surfaces are not copied: matching reads
+// descriptors only).
+Keyframe mapped_descriptors(const Keyframe& frame, const Similarity& t) {
+  Keyframe out;
+  out.components = frame.components;
+  out.names = frame.names;
+  out.polygons = frame.polygons;
+  out.groups = frame.groups;
+  auto map = [&](const Vec3& p) { return Vec3(t.scale * (t.rotation * p) + t.translation); };
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (Component& c : out.components) {
+    c.centroid = map(c.centroid);
+    c.box_center = map(c.box_center);
+    c.axes = t.rotation * c.axes;
+    c.extents *= t.scale;
+    c.area *= t.scale * t.scale;
+    c.volume *= t.scale * t.scale * t.scale;
+    Vec3 blo = Vec3::Constant(std::numeric_limits<double>::infinity()), bhi = -blo;
+    for (int corner = 0; corner < 8; ++corner) {
+      Vec3 x;
+      for (int k = 0; k < 3; ++k) x[k] = (corner >> k & 1) ? c.bounds_max[k] : c.bounds_min[k];
+      blo = blo.cwiseMin(map(x));
+      bhi = bhi.cwiseMax(map(x));
+    }
+    c.bounds_min = blo;
+    c.bounds_max = bhi;
+    lo = lo.cwiseMin(blo);
+    hi = hi.cwiseMax(bhi);
+  }
+  out.bbox_min = lo;
+  out.bbox_max = hi;
+  out.scale = t.scale * frame.scale;
+  return out;
+}
+
+// Matches frame `cur` to `prev`: for each part of `cur`, its part in `prev` or -1. Frames that
+// do not look aligned are matched rotation-blind (eq. 3) first; when the pairs found share one
+// model transform (fit_model_transform), `prev` is mapped through it and matched again in aligned
+// mode, so twins are told apart across a turned-over model too; when they share none, the parts
+// moved each on its own and aligned mode is right after all (keyframes without surfaces, where no
+// turn can be registered, keep the rotation-blind matching).
+std::vector<int32_t> match_frames(const Keyframe& cur, const Keyframe& prev,
+                                  const AnalysisOptions& options, double alpha, double epsilon) {
+  const size_t n = cur.components.size();
+  const size_t m = prev.components.size();
+  assert(n < size_t{INT32_MAX} && m < size_t{INT32_MAX});
+  if (n == 0 || m == 0) return std::vector<int32_t>(n, -1);
+  const double larger = std::max(safe_scale(cur.scale), safe_scale(prev.scale));
+  const double tolerance = shape_tolerance(larger, options.tolerance);
+  // frames_aligned alone says "aligned" when no part kept its shape, as after a scaling of the
+  // whole model: only a model that stayed in place skips the model-transform pass.
+  const bool aligned = frames_aligned(cur, prev, options);
+  if (aligned && model_in_place(prev, cur, tolerance))
+    return match_with(cur, prev, true, alpha, epsilon);
+  const std::vector<int32_t> blind = match_with(cur, prev, false, alpha, epsilon);
+  std::vector<std::pair<uint32_t, uint32_t>> pairs;
+  for (uint32_t c = 0; c < n; ++c)
+    if (blind[c] >= 0) pairs.push_back({static_cast<uint32_t>(blind[c]), c});
+  const std::optional<Similarity> model = fit_model_transform(prev, cur, pairs, tolerance);
+  // Without surfaces (keyframes built from descriptors) a turn of the model cannot be registered,
+  // so "no transform found" is no evidence of alignment, and the paper's matching stands.
+  const bool registrable = !cur.triangles.empty() && !prev.triangles.empty();
+  if (!model) return aligned || registrable ? match_with(cur, prev, true, alpha, epsilon) : blind;
+  return match_with(cur, mapped_descriptors(prev, *model), true, alpha, epsilon);
 }
 
 // The parts of one later frame that still have no predecessor, indexed for frame skipping.

@@ -10,10 +10,13 @@
 //   neither can be the source of a copy.
 // - A duplicate's translation relative to its template is only reported when it is beyond
 //   epsilon (the paper: "iff there is a difference T").
-// - Size: a box changed when any extent changed by more than size_tolerance relative to it (with
-//   an absolute floor of epsilon * scale). Increase or decrease follows the volume; for flat or
-//   linear parts, whose volume is ~0, the product of the extents that are not negligible (area,
-//   length), then the sum of the extents when that product is unchanged.
+// - Changes of a matched pair come from compare_parts (registration, surface distance): a move
+//   and a turn only from the rigid motion, a size change from the boxes a user sees (the model's
+//   axes; turned with the part when it turned), `reshaped` when the surface changed inside the
+//   same box. Increase or decrease follows the axes that changed; when some grew and some shrank,
+//   the volume, for flat or thin parts the product of the sides that are not negligible.
+// - The whole model's transform is found first (fit_model_transform) and every part of that step
+//   is compared after it, so parts that only went along with the model report nothing.
 // - Instancing: a duplicate is instanced when, after its duplication, it is present at exactly
 //   the frames of its template (so it is deleted with it) and has the same operations there: the
 //   same polygon deltas, the same ratios of box extents, the same translation vectors. And at
@@ -30,8 +33,11 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <utility>
 
+#include "analysis/compare_parts.hpp"
+#include "analysis/fit_model_transform.hpp"
 #include "analysis/repeated_copies.hpp"
 
 namespace meshlog {
@@ -55,6 +61,10 @@ struct Context {
   double scale(uint32_t a, uint32_t b) const {
     return std::max(frames[a].scale, frames[b].scale);
   }
+  double tolerance(uint32_t a, uint32_t b) const {
+    return shape_tolerance(scale(a, b), options.tolerance);
+  }
+  std::vector<std::optional<Similarity>> model;  // [frame j]: the model's transform from j - 1
 };
 
 // Drops entries that point outside the frames, sorts by frame and keeps one component per frame
@@ -62,7 +72,7 @@ struct Context {
 // range whatever build_flows handed over.
 Context validate(const std::vector<Keyframe>& frames, const Timeline& timeline,
                  const AnalysisOptions& options) {
-  Context context{frames, options, {}, {}, {}};
+  Context context{frames, options, {}, {}, {}, {}};
   context.flow_at.resize(frames.size());
   for (size_t j = 0; j < frames.size(); ++j) {
     context.flow_at[j].assign(frames[j].components.size(), -1);
@@ -91,39 +101,28 @@ Context validate(const std::vector<Keyframe>& frames, const Timeline& timeline,
 
 bool negligible(double extent, double floor) { return !(extent > floor); }
 
-// +1 grew, -1 shrank, 0 unchanged (or changed in a way with no size order, which a sorted PCA
-// box practically never gives).
-int size_change(const Component& before, const Component& after, double floor,
-                double tolerance) {
-  bool changed = false;
+// +1 grew, -1 shrank, 0 unchanged: the boxes a user sees (see PartComparison::size_*), an axis
+// changed when it moved by more than the tolerance. When some axes grew and others shrank, the
+// measure of the axes that are not negligible decides (the volume; the area of a flat part, the
+// length of a thin one), then the sum of the sides.
+int size_change(const Vec3& before, const Vec3& after, double tolerance) {
+  int up = 0, down = 0;
   for (int axis = 0; axis < 3; ++axis) {
-    const double a = before.extents[axis];
-    const double b = after.extents[axis];
-    if (std::abs(b - a) > std::max(tolerance * std::max(a, b), floor)) changed = true;
+    const double d = after[axis] - before[axis];
+    up += d > tolerance;
+    down += d < -tolerance;
   }
-  if (!changed) return 0;
-  const double largest = std::max(before.extents.maxCoeff(), after.extents.maxCoeff());
-  const double small = std::max(floor, tolerance * largest);
-  // An axis counts when it is not negligible in either box, so a flat part that gains thickness
-  // goes from measure 0 to a positive one.
-  double measure_a = 1;
-  double measure_b = 1;
-  bool any_axis = false;
+  if (up == 0 && down == 0) return 0;
+  if (down == 0) return 1;
+  if (up == 0) return -1;
+  double measure_a = 1, measure_b = 1;
   for (int axis = 0; axis < 3; ++axis) {
-    if (negligible(before.extents[axis], small) && negligible(after.extents[axis], small)) continue;
-    measure_a *= std::max(before.extents[axis], 0.0);
-    measure_b *= std::max(after.extents[axis], 0.0);
-    any_axis = true;
+    if (negligible(before[axis], tolerance) && negligible(after[axis], tolerance)) continue;
+    measure_a *= std::max(before[axis], 0.0);
+    measure_b *= std::max(after[axis], 0.0);
   }
-  auto compare = [tolerance](double a, double b) {
-    if (std::abs(b - a) <= tolerance * std::max(std::abs(a), std::abs(b))) return 0;
-    return b > a ? 1 : -1;
-  };
-  if (any_axis) {
-    if (int order = compare(measure_a, measure_b)) return order;
-  }
-  if (int order = compare(before.extents.sum(), after.extents.sum())) return order;
-  return compare(before.extents.maxCoeff(), after.extents.maxCoeff());
+  if (measure_a != measure_b) return measure_b > measure_a ? 1 : -1;
+  return after.sum() >= before.sum() ? 1 : -1;
 }
 
 Event make_event(uint32_t frame, Op op, uint32_t flow, const Vec3& centroid) {
@@ -135,35 +134,49 @@ Event make_event(uint32_t frame, Op op, uint32_t flow, const Vec3& centroid) {
   return event;
 }
 
-// Changes of one flow from its previous presence p to frame j.
+// Changes of one flow from its previous presence p to frame j, from the comparison of the two
+// surfaces (compare_parts) in the frame of the model's own transform when there was one.
 void detect_changes(const Context& context, size_t flow, std::vector<Event>& events) {
   const Presence& at = context.presence[flow];
-  const AnalysisOptions& options = context.options;
   for (size_t i = 1; i < at.size(); ++i) {
     const auto [p, cp] = at[i - 1];
     const auto [j, cj] = at[i];
     const Component& before = context.component(p, cp);
     const Component& after = context.component(j, cj);
-    const double floor = options.epsilon * context.scale(p, j);
     const uint32_t id = context.ids[flow];
+    CompareOptions options;
+    options.tolerance = context.tolerance(p, j);
+    const Similarity model = p + 1 == j && context.model[j] ? *context.model[j] : Similarity{};
+    const PartComparison cmp = compare_parts(context.frames[p].surface(cp), before,
+                                             context.frames[j].surface(cj), after, options, model);
+    if (cmp.identical) continue;
 
     if (after.polygons != before.polygons) {
       Event event = make_event(j, after.polygons > before.polygons ? Op::polycount_increased
                                                                    : Op::polycount_decreased,
                                id, after.centroid);
       event.polygons = {before.polygons, after.polygons};
+      event.same_shape = cmp.same_shape;
       events.push_back(event);
     }
-    if (int order = size_change(before, after, floor, options.size_tolerance)) {
-      Event event =
-          make_event(j, order > 0 ? Op::size_increased : Op::size_decreased, id, after.centroid);
-      event.volume = {before.volume, after.volume};
+    if (!cmp.same_shape) {
+      const int order = size_change(cmp.size_before, cmp.size_after, options.tolerance);
+      const Op op = order > 0 ? Op::size_increased : order < 0 ? Op::size_decreased : Op::reshaped;
+      Event event = make_event(j, op, id, after.centroid);
+      event.size = {cmp.size_before, cmp.size_after};
+      event.volume = {cmp.size_before.prod(), cmp.size_after.prod()};
+      event.regions = cmp.regions;
       events.push_back(event);
     }
-    const Vec3 move = after.centroid - before.centroid;
-    if (move.norm() > floor) {
+    if (cmp.degrees > 0) {
+      Event event = make_event(j, Op::rotated, id, after.centroid);
+      event.rotation_axis = cmp.axis;
+      event.rotation_degrees = cmp.degrees;
+      events.push_back(event);
+    }
+    if (cmp.translation.norm() > 0) {
       Event event = make_event(j, Op::translated, id, after.centroid);
-      event.translation = move;
+      event.translation = cmp.translation;
       events.push_back(event);
     }
   }
@@ -171,6 +184,27 @@ void detect_changes(const Context& context, size_t flow, std::vector<Event>& eve
   if (last + 1 < context.frames.size()) {
     events.push_back(make_event(last + 1, Op::deleted, context.ids[flow],
                                 context.component(last, c).centroid));
+  }
+}
+
+// The model's own transform of every step (fit_model_transform over the parts present in both
+// frames), reported once as model_transformed.
+void detect_model_transforms(Context& context, std::vector<Event>& events) {
+  const size_t n = context.frames.size();
+  context.model.assign(n, std::nullopt);
+  std::vector<std::vector<std::pair<uint32_t, uint32_t>>> pairs(n);
+  for (const Presence& at : context.presence) {
+    for (size_t i = 1; i < at.size(); ++i) {
+      if (at[i - 1].first + 1 == at[i].first) pairs[at[i].first].push_back({at[i - 1].second, at[i].second});
+    }
+  }
+  for (uint32_t j = 1; j < n; ++j) {
+    context.model[j] = fit_model_transform(context.frames[j - 1], context.frames[j], pairs[j],
+                                           context.tolerance(j - 1, j));
+    if (!context.model[j]) continue;
+    Event event = make_event(j, Op::model_transformed, 0, Vec3::Zero());
+    event.transform = *context.model[j];
+    events.push_back(event);
   }
 }
 
@@ -321,36 +355,25 @@ bool is_birth_op(Op op) {
 
 bool is_shape_op(Op op) {
   return op == Op::polycount_increased || op == Op::polycount_decreased ||
-         op == Op::size_increased || op == Op::size_decreased;
+         op == Op::size_increased || op == Op::size_decreased || op == Op::reshaped;
 }
 
-// The extents of `flow` at frame j over those at its previous presence, per axis; axes that are
-// negligible in both boxes give 1 (a flat part has no thickness to scale).
-Vec3 extent_ratio(const Context& context, size_t flow, uint32_t j) {
-  const Presence& at = context.presence[flow];
-  for (size_t i = 1; i < at.size(); ++i) {
-    if (at[i].first != j) continue;
-    const Component& before = context.component(at[i - 1].first, at[i - 1].second);
-    const Component& after = context.component(j, at[i].second);
-    const double small =
-        std::max(context.options.epsilon * context.scale(at[i - 1].first, j),
-                 context.options.size_tolerance *
-                     std::max(before.extents.maxCoeff(), after.extents.maxCoeff()));
-    Vec3 ratio = Vec3::Ones();
-    for (int axis = 0; axis < 3; ++axis) {
-      if (negligible(before.extents[axis], small)) {
-        ratio[axis] = negligible(after.extents[axis], small) ? 1 : 0;
-      } else {
-        ratio[axis] = after.extents[axis] / before.extents[axis];
-      }
+// The box of a size event after over before, per axis; axes negligible in both boxes give 1 (a
+// flat part has no thickness to scale).
+Vec3 size_ratio(const Event& e, double small) {
+  Vec3 ratio = Vec3::Ones();
+  for (int axis = 0; axis < 3; ++axis) {
+    const double before = e.size[0][axis], after = e.size[1][axis];
+    if (negligible(before, small)) {
+      ratio[axis] = negligible(after, small) ? 1 : 0;
+    } else {
+      ratio[axis] = after / before;
     }
-    return ratio;
   }
-  return Vec3::Ones();
+  return ratio;
 }
 
-bool same_change(const Context& context, const Event& a, size_t flow_a, const Event& b,
-                 size_t flow_b) {
+bool same_change(const Context& context, const Event& a, const Event& b) {
   if (a.frame != b.frame || a.op != b.op) return false;
   switch (a.op) {
     case Op::polycount_increased:
@@ -359,8 +382,9 @@ bool same_change(const Context& context, const Event& a, size_t flow_a, const Ev
              static_cast<int64_t>(b.polygons[1]) - b.polygons[0];
     case Op::size_increased:
     case Op::size_decreased: {
-      const Vec3 ra = extent_ratio(context, flow_a, a.frame);
-      const Vec3 rb = extent_ratio(context, flow_b, b.frame);
+      const double small = context.tolerance(a.frame, a.frame);
+      const Vec3 ra = size_ratio(a, small);
+      const Vec3 rb = size_ratio(b, small);
       for (int axis = 0; axis < 3; ++axis) {
         if (!(std::abs(ra[axis] - rb[axis]) <=
               context.options.size_tolerance * std::max(std::abs(ra[axis]), std::abs(rb[axis]))))
@@ -369,9 +393,12 @@ bool same_change(const Context& context, const Event& a, size_t flow_a, const Ev
       return true;
     }
     case Op::translated: {
-      const double floor = context.options.epsilon * context.frames[a.frame].scale;
+      const double floor = context.tolerance(a.frame, a.frame);
       return (a.translation - b.translation).norm() <= floor;
     }
+    case Op::rotated:
+      return std::abs(a.rotation_degrees - b.rotation_degrees) <= 0.5 &&
+             a.rotation_axis.dot(b.rotation_axis) >= std::cos(M_PI / 180);
     default:
       return true;
   }
@@ -410,7 +437,7 @@ bool shares_life(const Context& context, const std::vector<Event>& events,
   if (mine.size() != theirs.size()) return false;
   bool evidence = false;
   for (size_t i = 0; i < mine.size(); ++i) {
-    if (!same_change(context, *mine[i], d, *theirs[i], t)) return false;
+    if (!same_change(context, *mine[i], *theirs[i])) return false;
     evidence = evidence || is_shape_op(mine[i]->op);
   }
   return evidence;
@@ -449,8 +476,9 @@ void detect_instances(const Context& context, const std::vector<int64_t>& templa
 
 void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
                        const AnalysisOptions& options) {
-  const Context context = validate(frames, timeline, options);
+  Context context = validate(frames, timeline, options);
   std::vector<Event> events;
+  detect_model_transforms(context, events);
   std::vector<int64_t> templates(context.presence.size(), -1);
   std::vector<std::vector<size_t>> twins(context.presence.size());
   // Parts of the first frame are where the history starts, not additions.

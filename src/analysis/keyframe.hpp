@@ -3,7 +3,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,17 @@ struct Component {
   int32_t parent = -1;                       // index of the parent component, -1 for a root
   uint32_t group = 0;                        // self-similarity group, an index within the frame
   int32_t name = -1;                         // index into Keyframe::names, -1 when unnamed
+  Vec3 bounds_min = Vec3::Zero();            // the axis-aligned box a user sees, in the file's
+  Vec3 bounds_max = Vec3::Zero();            // own axes
+  uint64_t hash = 0;  // of the surface as a set of triangles, in any order (0: no surface kept)
+};
+
+// The surface of one part: its welded points and its non-degenerate triangles, indices local to
+// the part. Empty for keyframes built from descriptors alone (tests).
+struct PartSurface {
+  std::span<const Vec3> positions;
+  std::span<const std::array<uint32_t, 3>> triangles;
+  bool empty() const { return triangles.empty(); }
 };
 
 struct Keyframe {
@@ -32,6 +45,22 @@ struct Keyframe {
   Vec3 bbox_min = Vec3::Zero();
   Vec3 bbox_max = Vec3::Zero();
   double scale = 0;                   // bbox diagonal; every tolerance is relative to it
+
+  // The surfaces of the parts, for comparing matched pairs (compare_parts): part c owns
+  // positions [vertex_begin[c], vertex_begin[c + 1]) and triangles [triangle_begin[c],
+  // triangle_begin[c + 1]). All empty when the keyframe was built from descriptors alone.
+  std::vector<Vec3> positions;
+  std::vector<std::array<uint32_t, 3>> triangles;
+  std::vector<uint32_t> vertex_begin;
+  std::vector<uint32_t> triangle_begin;
+  uint64_t geometry_hash = 0;  // of all parts' surfaces, independent of their order in the file
+
+  PartSurface surface(uint32_t c) const {
+    if (c + 1 >= vertex_begin.size() || c + 1 >= triangle_begin.size()) return {};
+    return {std::span(positions).subspan(vertex_begin[c], vertex_begin[c + 1] - vertex_begin[c]),
+            std::span(triangles).subspan(triangle_begin[c],
+                                         triangle_begin[c + 1] - triangle_begin[c])};
+  }
 };
 
 }  // namespace meshlog

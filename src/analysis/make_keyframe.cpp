@@ -5,14 +5,46 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "analysis/connected_components.hpp"
 #include "analysis/part_hierarchy.hpp"
 #include "analysis/pca_box.hpp"
 #include "analysis/self_similarity_groups.hpp"
 #include "analysis/weld_positions.hpp"
+#include "util/hash.hpp"
 
 namespace meshlog {
+
+namespace {
+
+// Of the surface as a set of oriented triangles, independent of the order of the triangles and
+// of the vertices (an exporter that writes the same facets in another order makes the same
+// hash): the sum of one hash per triangle, each taken from its smallest corner on in winding
+// order, over the exact bit patterns (-0.0 as 0.0).
+uint64_t surface_hash(const std::vector<Vec3>& points,
+                      const std::vector<std::array<uint32_t, 3>>& triangles) {
+  auto less = [&](uint32_t a, uint32_t b) {
+    const Vec3& p = points[a];
+    const Vec3& q = points[b];
+    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
+  };
+  uint64_t sum = 0;
+  for (const auto& t : triangles) {
+    int first = 0;
+    if (less(t[1], t[first])) first = 1;
+    if (less(t[2], t[first])) first = 2;
+    double corners[9];
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& p = points[t[(first + k) % 3]];
+      for (int d = 0; d < 3; ++d) corners[3 * k + d] = p[d] + 0.0;
+    }
+    sum += hash_bytes(corners, sizeof corners);
+  }
+  return hash_bytes(&sum, sizeof sum, triangles.size());
+}
+
+}  // namespace
 
 Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options) {
   Keyframe frame;
@@ -69,6 +101,10 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options) {
       part_triangles.push_back(t);
     }
     const PcaBox box = pca_box(points, part_triangles);
+    frame.vertex_begin.push_back(static_cast<uint32_t>(frame.positions.size()));
+    frame.triangle_begin.push_back(static_cast<uint32_t>(frame.triangles.size()));
+    frame.positions.insert(frame.positions.end(), points.begin(), points.end());
+    frame.triangles.insert(frame.triangles.end(), part_triangles.begin(), part_triangles.end());
     Component& part = frame.components[c];
     part.polygons = start[c + 1] - start[c];
     part.area = box.area;
@@ -77,10 +113,15 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options) {
     part.extents = box.extents;
     part.box_center = box.box_center;
     part.volume = box.volume;
+    part.bounds_min = Vec3::Constant(std::numeric_limits<double>::infinity());
+    part.bounds_max = -part.bounds_min;
     for (const Vec3& p : points) {
-      frame.bbox_min = frame.bbox_min.cwiseMin(p);
-      frame.bbox_max = frame.bbox_max.cwiseMax(p);
+      part.bounds_min = part.bounds_min.cwiseMin(p);
+      part.bounds_max = part.bounds_max.cwiseMax(p);
     }
+    frame.bbox_min = frame.bbox_min.cwiseMin(part.bounds_min);
+    frame.bbox_max = frame.bbox_max.cwiseMax(part.bounds_max);
+    part.hash = surface_hash(points, part_triangles);
     if (named) {
       // The name with most triangles; ties go to the lowest name index.
       for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
@@ -104,7 +145,15 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options) {
     }
     frame.polygons += part.polygons;
   }
+  frame.vertex_begin.push_back(static_cast<uint32_t>(frame.positions.size()));
+  frame.triangle_begin.push_back(static_cast<uint32_t>(frame.triangles.size()));
   frame.scale = (frame.bbox_max - frame.bbox_min).norm();
+  // Order-independent: the sorted part hashes, so a file that lists its parts in another order
+  // still restores an earlier version.
+  std::vector<uint64_t> hashes;
+  for (const Component& part : frame.components) hashes.push_back(part.hash);
+  std::sort(hashes.begin(), hashes.end());
+  frame.geometry_hash = hash_bytes(hashes.data(), hashes.size() * sizeof(uint64_t));
 
   const double tolerance = options.epsilon * frame.scale;
   const std::vector<int32_t> parents = part_hierarchy(frame.components, tolerance);

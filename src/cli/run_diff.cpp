@@ -142,10 +142,8 @@ std::string render_step(const Report& report, const Style& style, bool& changed)
   for (const Event& e : report.timeline.events)
     if (e.frame == 1) by_flow[e.flow].push_back(&e);
   std::string out;
-  for (const auto& [flow, events] : by_flow)
-    for (const std::string& line :
-         describe_part_events(report.timeline, events, report.scale(), style))
-      out += "    " + line + "\n";
+  for (const std::string& line : describe_step(report.timeline, by_flow, report.scale(), style))
+    out += "    " + line + "\n";
   changed = !out.empty();
   if (!changed) out = "    no part changed\n";
   return out;

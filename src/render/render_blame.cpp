@@ -84,6 +84,10 @@ static std::string change_word(Op op) {
       return "refined";
     case Op::polycount_decreased:
       return "coarsened";
+    case Op::rotated:
+      return "turned";
+    case Op::reshaped:
+      return "reshaped";
     default:
       return std::string(op_name(op));
   }

@@ -12,7 +12,8 @@ namespace meshlog {
 
 std::string count_operations(const std::vector<const Event*>& events) {
   // Each part counts once per kind, however many of its ops fall in that kind.
-  std::set<uint32_t> added, deleted, moved, resized, refined, coarsened, copied;
+  std::set<uint32_t> added, deleted, moved, turned, resized, reshaped, refined, coarsened, copied;
+  bool model = false;
   std::map<std::pair<int32_t, std::array<double, 3>>, int> rows;  // (template, step) -> copies
   std::set<uint32_t> in_rows, duplicates;
   for (const Event* e : events) {
@@ -21,6 +22,9 @@ std::string count_operations(const std::vector<const Event*>& events) {
       case Op::duplicated: duplicates.insert(e->flow); break;
       case Op::deleted: deleted.insert(e->flow); break;
       case Op::translated: moved.insert(e->flow); break;
+      case Op::rotated: turned.insert(e->flow); break;
+      case Op::reshaped: reshaped.insert(e->flow); break;
+      case Op::model_transformed: model = true; break;
       case Op::size_increased:
       case Op::size_decreased: resized.insert(e->flow); break;
       case Op::polycount_increased: refined.insert(e->flow); break;
@@ -38,12 +42,15 @@ std::string count_operations(const std::vector<const Event*>& events) {
   }
   for (uint32_t f : in_rows) moved.erase(f);
   std::vector<std::string> parts;
+  if (model) parts.push_back("model transformed");
   if (!added.empty()) parts.push_back(fmt::format("+{} part{}", added.size(),
                                                   added.size() == 1 ? "" : "s"));
   if (!copied.empty()) parts.push_back(fmt::format("{} copied", copied.size()));
   if (!deleted.empty()) parts.push_back(fmt::format("-{}", deleted.size()));
   if (!moved.empty()) parts.push_back(fmt::format("{} moved", moved.size()));
+  if (!turned.empty()) parts.push_back(fmt::format("{} turned", turned.size()));
   if (!resized.empty()) parts.push_back(fmt::format("{} resized", resized.size()));
+  if (!reshaped.empty()) parts.push_back(fmt::format("{} reshaped", reshaped.size()));
   if (!refined.empty()) parts.push_back(fmt::format("{} refined", refined.size()));
   if (!coarsened.empty()) parts.push_back(fmt::format("{} coarsened", coarsened.size()));
   std::map<int, int> rows_by_length;
@@ -94,6 +101,12 @@ std::string render_history(const Report& report, const HistoryOptions& options,
     if (!f.renamed_from.empty()) {
       note += (note.empty() ? "" : "; ") + fmt::format("renamed from {}", f.renamed_from);
     }
+    if (has_step && size_t(k) < report.timeline.restores.size() &&
+        report.timeline.restores[size_t(k)] >= 0) {
+      const FrameInfo& old = report.frames[report.analysed[size_t(report.timeline.restores[size_t(k)])]];
+      note += (note.empty() ? "" : "; ") +
+              fmt::format("restores the version of {}", old.short_id.empty() ? old.name : old.short_id);
+    }
 
     if (options.view == HistoryView::oneline) {
       std::string what = has_step ? count_operations(events) : "";
@@ -129,9 +142,8 @@ std::string render_history(const Report& report, const HistoryOptions& options,
     }
     if (has_step) {
       if (by_frame[k].empty()) out += "    no part changed\n";
-      for (const auto& [flow, list] : by_frame[k])
-        for (const std::string& line : describe_part_events(report.timeline, list, scale, style))
-          out += "    " + line + "\n";
+      for (const std::string& line : describe_step(report.timeline, by_frame[k], scale, style))
+        out += "    " + line + "\n";
     }
     out += "\n";
   }

@@ -11,6 +11,12 @@ static void write_vec(JsonWriter& w, const Vec3& v) {
 }
 
 static void write_frames(JsonWriter& w, const Report& report) {
+  // The frame (report index) whose geometry each frame restores, -1 for none.
+  std::vector<int64_t> restores(report.frames.size(), -1);
+  for (size_t k = 0; k < report.timeline.restores.size() && k < report.analysed.size(); ++k) {
+    if (report.timeline.restores[k] >= 0)
+      restores[report.analysed[k]] = report.analysed[size_t(report.timeline.restores[k])];
+  }
   w.key("frames").begin_array();
   for (size_t i = 0; i < report.frames.size(); ++i) {
     const FrameInfo& f = report.frames[i];
@@ -38,6 +44,7 @@ static void write_frames(JsonWriter& w, const Report& report) {
       if (f.segment_start) w.key("segment_start").value(true);
       if (f.context) w.key("context").value(true);
     }
+    if (restores[i] >= 0) w.key("restores").value(uint64_t(restores[i]));
     w.end_object();
   }
   w.end_array();
@@ -75,14 +82,65 @@ static void write_flows(JsonWriter& w, const Report& report) {
   w.end_array();
 }
 
+static void write_regions(JsonWriter& w, const std::vector<Region>& regions) {
+  w.key("regions").begin_array();
+  for (const Region& r : regions) {
+    w.begin_object();
+    w.key("box").begin_array();
+    write_vec(w, r.box_min);
+    write_vec(w, r.box_max);
+    w.end_array();
+    w.key("centroid");
+    write_vec(w, r.centroid);
+    w.key("area_added").value(r.area_added);
+    w.key("area_removed").value(r.area_removed);
+    w.key("max_deviation").value(r.max_deviation);
+    w.end_object();
+  }
+  w.end_array();
+}
+
+static void write_size(JsonWriter& w, const Event& e) {
+  w.key("size").begin_array();
+  write_vec(w, e.size[0]);
+  write_vec(w, e.size[1]);
+  w.end_array();
+}
+
 static void write_event(JsonWriter& w, const Report& report, const Event& e) {
   w.begin_object();
   w.key("frame").value(report.analysed[e.frame]);
   w.key("op").value(op_name(e.op));
-  w.key("flow").value(e.flow);
+  w.key("flow");
+  if (e.op == Op::model_transformed) {
+    w.null();
+  } else {
+    w.value(e.flow);
+  }
   w.key("centroid");
   write_vec(w, e.centroid);
   switch (e.op) {
+    case Op::rotated:
+      w.key("rotation").begin_object();
+      w.key("axis");
+      write_vec(w, e.rotation_axis);
+      w.key("degrees").value(e.rotation_degrees);
+      w.end_object();
+      break;
+    case Op::reshaped:
+      write_size(w, e);
+      write_regions(w, e.regions);
+      break;
+    case Op::model_transformed:
+      w.key("transform").begin_object();
+      w.key("rotation").begin_array();
+      for (int r = 0; r < 3; ++r) write_vec(w, e.transform.rotation.row(r).transpose());
+      w.end_array();
+      w.key("scale").value(e.transform.scale);
+      w.key("translation");
+      write_vec(w, e.transform.translation);
+      w.end_object();
+      break;
     case Op::translated:
       w.key("translation");
       write_vec(w, e.translation);
@@ -93,6 +151,7 @@ static void write_event(JsonWriter& w, const Report& report, const Event& e) {
       w.value(e.polygons[0]);
       w.value(e.polygons[1]);
       w.end_array();
+      w.key("same_shape").value(e.same_shape);
       break;
     case Op::size_increased:
     case Op::size_decreased:
@@ -100,6 +159,8 @@ static void write_event(JsonWriter& w, const Report& report, const Event& e) {
       w.value(e.volume[0]);
       w.value(e.volume[1]);
       w.end_array();
+      write_size(w, e);
+      write_regions(w, e.regions);
       break;
     case Op::repeated_copy:
       w.key("step");

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <Eigen/Geometry>
+#include <cmath>
 #include <map>
 
 #include "analysis/compress_timeline.hpp"
@@ -19,16 +21,86 @@ std::string part_label(const Timeline& timeline, uint32_t flow_id, const Style& 
   return style.flow(label, flow_id);
 }
 
-static std::string format_volume(double v) { return fmt::format("{:.4g}", v); }
+namespace {
 
-static std::string describe(const Timeline& timeline, const Event& e, bool duplicate,
-                            double scale, const Style& style) {
-  std::string glyph = style.op(op_glyph(e.op), e.op);
-  std::string part = part_label(timeline, e.flow, style);
+// One described event: the glyph, the text after the part label, and detail lines (regions).
+struct Described {
+  std::string glyph;
+  std::string text;
+  std::vector<std::string> details;
+};
+
+// "z", "-x", or the axis as a vector when it is none of the model's axes (within 0.5°).
+std::string axis_name(const Vec3& axis, double scale) {
+  static constexpr const char* kNames[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(axis[k]) >= std::cos(0.5 * M_PI / 180)) {
+      return fmt::format("{}{}", axis[k] < 0 ? "−" : "", kNames[k]);
+    }
+  }
+  (void)scale;
+  return fmt::format("({:.3f}, {:.3f}, {:.3f})", axis.x(), axis.y(), axis.z());
+}
+
+std::string degrees_text(double degrees) {
+  if (degrees < 1) return fmt::format("{:.2g}°", degrees);
+  std::string s = fmt::format("{:.1f}", degrees);
+  if (s.size() > 2 && s.substr(s.size() - 2) == ".0") s.resize(s.size() - 2);
+  return s + "°";
+}
+
+std::string box_text(const Vec3& size, double scale) {
+  return fmt::format("{} × {} × {}", format_length(size.x(), scale),
+                     format_length(size.y(), scale), format_length(size.z(), scale));
+}
+
+// "+1 in x, −0.5 in z": the sides that changed by more than the printed precision.
+std::string size_delta_text(const Vec3& before, const Vec3& after, double scale) {
+  static constexpr const char* kNames[3] = {"x", "y", "z"};
+  std::string out;
+  for (int k = 0; k < 3; ++k) {
+    const std::string d = format_length(after[k] - before[k], scale);
+    if (d == "0") continue;
+    if (!out.empty()) out += ", ";
+    out += fmt::format("{}{} in {}", d[0] == '-' ? "−" : "+", d[0] == '-' ? d.substr(1) : d,
+                       kNames[k]);
+  }
+  return out;
+}
+
+// Areas: whole units from 100 up (with thousands separators), else three significant digits.
+std::string area_text(double x) {
+  if (x >= 100) return format_count(uint64_t(std::llround(x)));
+  return fmt::format("{:.3g}", x);
+}
+
+std::vector<std::string> region_lines(const std::vector<Region>& regions, double scale) {
+  constexpr size_t kShown = 3;
+  std::vector<std::string> out;
+  for (size_t i = 0; i < regions.size() && i < kShown; ++i) {
+    const Region& r = regions[i];
+    std::string area;
+    if (r.area_added > 0) area += "+" + area_text(r.area_added);
+    if (r.area_removed > 0) area += std::string(area.empty() ? "" : " ") + "−" + area_text(r.area_removed);
+    out.push_back(fmt::format("changed near {}: {}, surface {}, by up to {}",
+                              format_vec(r.centroid, scale), box_text(r.box_max - r.box_min, scale),
+                              area.empty() ? "0" : area, format_length(r.max_deviation, scale)));
+  }
+  if (regions.size() > kShown) {
+    out.push_back(fmt::format("and {} smaller region{}", regions.size() - kShown,
+                              regions.size() - kShown == 1 ? "" : "s"));
+  }
+  return out;
+}
+
+Described describe(const Timeline& timeline, const Event& e, bool duplicate, double scale,
+                   const Style& style) {
+  Described d{style.op(op_glyph(e.op), e.op), {}, {}};
   auto template_label = [&] { return part_label(timeline, uint32_t(e.template_flow), style); };
   switch (e.op) {
     case Op::added:
-      return fmt::format("{} {} added at {}", glyph, part, format_vec(e.centroid, scale));
+      d.text = fmt::format("added at {}", format_vec(e.centroid, scale));
+      break;
     case Op::deleted: {
       // The life-span of §5.1: versions from the part's first to its last.
       uint32_t lived = 0;
@@ -36,36 +108,73 @@ static std::string describe(const Timeline& timeline, const Event& e, bool dupli
         const auto& c = timeline.flows[e.flow - 1].components;
         if (!c.empty()) lived = c.back().first - c.front().first + 1;
       }
-      return fmt::format("{} {} deleted after {} version{} (was at {})", glyph, part, lived,
-                         lived == 1 ? "" : "s", format_vec(e.centroid, scale));
+      d.text = fmt::format("deleted after {} version{} (was at {})", lived, lived == 1 ? "" : "s",
+                           format_vec(e.centroid, scale));
+      break;
     }
     case Op::duplicated:
-      return fmt::format("{} {} duplicated from {}, offset {}", glyph, part, template_label(),
-                         format_vec(e.translation, scale));
+      d.text = fmt::format("duplicated from {}, offset {}", template_label(),
+                           format_vec(e.translation, scale));
+      break;
     case Op::instanced:
-      return fmt::format("{} {} is an instance of {}", glyph, part, template_label());
+      d.text = fmt::format("is an instance of {}", template_label());
+      break;
     case Op::repeated_copy:
-      return fmt::format("{} {} repeated copy ×{} of {}, step {}", glyph, part, e.multiple,
-                         template_label(), format_vec(e.step, scale));
+      d.text = fmt::format("repeated copy ×{} of {}, step {}", e.multiple, template_label(),
+                           format_vec(e.step, scale));
+      break;
     case Op::translated:
       if (duplicate) return {};
-      return fmt::format("{} {} moved by {}", glyph, part, format_vec(e.translation, scale));
+      d.text = fmt::format("moved by {}", format_vec(e.translation, scale));
+      break;
+    case Op::rotated:
+      d.text = fmt::format("turned {} about {}", degrees_text(e.rotation_degrees),
+                           axis_name(e.rotation_axis, scale));
+      break;
     case Op::polycount_increased:
     case Op::polycount_decreased:
-      return fmt::format("{} {} polycount {} → {}", glyph, part, format_count(e.polygons[0]),
-                         format_count(e.polygons[1]));
+      d.text = fmt::format("polycount {} → {}{}", format_count(e.polygons[0]),
+                           format_count(e.polygons[1]), e.same_shape ? ", same surface" : "");
+      break;
     case Op::size_increased:
-    case Op::size_decreased:
-      return fmt::format("{} {} {}, box volume {} → {}", glyph, part,
-                         e.op == Op::size_increased ? "grew" : "shrank", format_volume(e.volume[0]),
-                         format_volume(e.volume[1]));
+    case Op::size_decreased: {
+      const std::string delta = size_delta_text(e.size[0], e.size[1], scale);
+      d.text = fmt::format("{} {} → {}{}", e.op == Op::size_increased ? "grew" : "shrank",
+                           box_text(e.size[0], scale), box_text(e.size[1], scale),
+                           delta.empty() ? "" : ", " + delta);
+      d.details = region_lines(e.regions, scale);
+      break;
+    }
+    case Op::reshaped:
+      d.text = fmt::format("reshaped within its box {}", box_text(e.size[1], scale));
+      d.details = region_lines(e.regions, scale);
+      break;
+    case Op::model_transformed: {
+      std::vector<std::string> what;
+      const Eigen::AngleAxisd turn(e.transform.rotation);
+      if (turn.angle() > 1e-9) {
+        Vec3 axis = turn.axis();
+        double degrees = turn.angle() * 180 / M_PI;
+        if (degrees > 180) {
+          degrees = 360 - degrees;
+          axis = -axis;
+        }
+        what.push_back(fmt::format("turned {} about {}", degrees_text(degrees), axis_name(axis, scale)));
+      }
+      if (e.transform.scale != 1) what.push_back(fmt::format("scaled ×{:.4g}", e.transform.scale));
+      if (what.empty()) what.push_back(fmt::format("moved by {}", format_vec(e.transform.translation, scale)));
+      std::string text;
+      for (size_t i = 0; i < what.size(); ++i) text += (i ? ", " : "") + what[i];
+      d.text = text + "; parts compared after it";
+      break;
+    }
   }
-  return {};
+  return d;
 }
 
-std::vector<std::string> describe_part_events(const Timeline& timeline,
-                                              const std::vector<const Event*>& events,
-                                              double scale, const Style& style) {
+std::vector<Described> describe_events(const Timeline& timeline,
+                                       const std::vector<const Event*>& events, double scale,
+                                       const Style& style) {
   bool duplicate = false, repeated = false;
   Vec3 offset = Vec3::Zero();
   for (const Event* e : events) {
@@ -73,13 +182,87 @@ std::vector<std::string> describe_part_events(const Timeline& timeline,
     if (e->op == Op::repeated_copy) repeated = true;
     if (e->op == Op::translated) offset = e->translation;
   }
-  std::vector<std::string> lines;
+  std::vector<Described> out;
   for (const Event* e : events) {
     if (e->op == Op::duplicated && repeated) continue;
     Event shown = *e;
     if (e->op == Op::duplicated) shown.translation = offset;
-    std::string line = describe(timeline, shown, duplicate, scale, style);
-    if (!line.empty()) lines.push_back(std::move(line));
+    Described d = describe(timeline, shown, duplicate, scale, style);
+    if (!d.text.empty()) out.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::string subject_of(const Timeline& timeline, uint32_t flow, const Style& style) {
+  return flow == 0 ? std::string("model") : part_label(timeline, flow, style);
+}
+
+}  // namespace
+
+std::vector<std::string> describe_part_events(const Timeline& timeline,
+                                              const std::vector<const Event*>& events,
+                                              double scale, const Style& style) {
+  std::vector<std::string> lines;
+  const uint32_t flow = events.empty() ? 0 : events.front()->flow;
+  for (const Described& d : describe_events(timeline, events, scale, style)) {
+    lines.push_back(fmt::format("{} {} {}", d.glyph, subject_of(timeline, flow, style), d.text));
+    for (const std::string& detail : d.details) lines.push_back("    " + detail);
+  }
+  return lines;
+}
+
+std::vector<std::string> describe_step(const Timeline& timeline,
+                                       const std::map<uint32_t, std::vector<const Event*>>& by_flow,
+                                       double scale, const Style& style) {
+  // Parts whose whole description in this step is the same (and has no details, which name
+  // places) and that share a name are folded into one line: "16 × "link" (parts 3, 4, …)".
+  struct Entry {
+    uint32_t flow;
+    std::vector<Described> lines;
+  };
+  std::vector<Entry> entries;
+  for (const auto& [flow, events] : by_flow) {
+    entries.push_back({flow, describe_events(timeline, events, scale, style)});
+  }
+  auto key_of = [&](const Entry& e) {
+    std::string key;
+    if (e.flow == 0) return key;
+    for (const Described& d : e.lines) {
+      if (!d.details.empty() || d.text.find("added") == 0 || d.text.find("deleted") == 0 ||
+          d.text.find("duplicated") == 0 || d.text.find("repeated") == 0)
+        return std::string();
+      key += d.glyph + d.text + "\n";
+    }
+    if (key.empty()) return key;
+    const std::string& name = timeline.flows[e.flow - 1].name;
+    return name + "\x1f" + key;
+  };
+  std::map<std::string, std::vector<uint32_t>> folds;
+  std::vector<std::string> keys;
+  for (const Entry& e : entries) {
+    keys.push_back(e.flow >= 1 && e.flow <= timeline.flows.size() ? key_of(e) : std::string());
+    if (!keys.back().empty()) folds[keys.back()].push_back(e.flow);
+  }
+  std::vector<std::string> lines;
+  for (size_t i = 0; i < entries.size(); ++i) {
+    const Entry& e = entries[i];
+    std::string subject = subject_of(timeline, e.flow, style);
+    if (!keys[i].empty()) {
+      const std::vector<uint32_t>& members = folds[keys[i]];
+      if (members.size() >= 2) {
+        if (members.front() != e.flow) continue;  // shown with the first member
+        const std::string& name = timeline.flows[e.flow - 1].name;
+        std::string ids;
+        for (size_t m = 0; m < members.size(); ++m) ids += (m ? ", " : "") + std::to_string(members[m]);
+        subject = name.empty() ? fmt::format("{} parts ({})", members.size(), ids)
+                               : fmt::format("{} × \"{}\" (parts {})", members.size(), name, ids);
+        subject = style.flow(subject, e.flow);
+      }
+    }
+    for (const Described& d : e.lines) {
+      lines.push_back(fmt::format("{} {} {}", d.glyph, subject, d.text));
+      for (const std::string& detail : d.details) lines.push_back("    " + detail);
+    }
   }
   return lines;
 }
@@ -105,14 +288,16 @@ std::string render_log(const Report& report, const Style& style) {
                        format_count(f.polygons));
     int32_t k = analysed_index[i];
     if (k <= 0) continue;  // the first analysed frame has no step before it
+    if (size_t(k) < report.timeline.restores.size() && report.timeline.restores[size_t(k)] >= 0) {
+      out += fmt::format("    restores frame {}\n",
+                         report.analysed[size_t(report.timeline.restores[size_t(k)])]);
+    }
     if (by_frame[k].empty()) {
       out += "    no part changed\n";
       continue;
     }
-    for (const auto& [flow, events] : by_frame[k]) {
-      for (const std::string& line : describe_part_events(report.timeline, events, scale, style))
-        out += "    " + line + "\n";
-    }
+    for (const std::string& line : describe_step(report.timeline, by_frame[k], scale, style))
+      out += "    " + line + "\n";
   }
   return out;
 }
@@ -145,9 +330,8 @@ std::string render_compressed_log(const Report& report, const Style& style) {
                             : fmt::format("{} → {} ({} steps)", a.name, b.name, col.to - col.from);
     out += style.paint(fmt::format("step {}", c + 1), "33") + " " + range + "\n";
     if (by_column[c].empty()) out += "    no part changed\n";
-    for (const auto& [flow, events] : by_column[c])
-      for (const std::string& line : describe_part_events(report.timeline, events, scale, style))
-        out += "    " + line + "\n";
+    for (const std::string& line : describe_step(report.timeline, by_column[c], scale, style))
+      out += "    " + line + "\n";
   }
   return out;
 }

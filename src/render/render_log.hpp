@@ -2,6 +2,8 @@
 // that led to it, one line each, grouped by part.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,12 @@ std::string part_label(const Timeline& timeline, uint32_t flow_id, const Style& 
 std::vector<std::string> describe_part_events(const Timeline& timeline,
                                               const std::vector<const Event*>& events,
                                               double scale, const Style& style);
+
+// The lines of one step: describe_part_events of every part (flow 0: the model itself), parts
+// with the same name and the same description folded into one line.
+std::vector<std::string> describe_step(const Timeline& timeline,
+                                       const std::map<uint32_t, std::vector<const Event*>>& by_flow,
+                                       double scale, const Style& style);
 
 // The log of every frame in report order, newline-terminated lines.
 std::string render_log(const Report& report, const Style& style);

@@ -26,7 +26,9 @@ namespace {
 
 // What a cell shows, most telling first: a part's birth or death outranks a resize, which
 // outranks a move.
-enum Cell : uint8_t { absent, present, moved, refined, coarsened, resized, copied, added, deleted };
+enum Cell : uint8_t {
+  absent, present, moved, turned, refined, coarsened, reshaped, resized, copied, added, deleted
+};
 
 Cell cell_for(Op op) {
   switch (op) {
@@ -40,21 +42,28 @@ Cell cell_for(Op op) {
     case Op::polycount_decreased: return coarsened;
     case Op::size_increased:
     case Op::size_decreased: return resized;
+    case Op::rotated: return turned;
+    case Op::reshaped: return reshaped;
+    case Op::model_transformed: return present;
   }
   return present;
 }
 
+// The log's glyph of the operation a cell stands for (style.cpp's op_glyph: one table for both).
 std::string glyph(Cell c, const Style& style) {
+  auto of = [&](Op op) { return style.op(op_glyph(op), op); };
   switch (c) {
     case absent: return " ";
     case present: return style.dim("·");
-    case moved: return style.op("→", Op::translated);
-    case refined: return style.op("▲", Op::polycount_increased);
-    case coarsened: return style.op("▼", Op::polycount_decreased);
-    case resized: return style.op("⤢", Op::size_increased);
-    case copied: return style.op("⧉", Op::duplicated);
-    case added: return style.op("+", Op::added);
-    case deleted: return style.op("×", Op::deleted);
+    case moved: return of(Op::translated);
+    case turned: return of(Op::rotated);
+    case refined: return of(Op::polycount_increased);
+    case coarsened: return of(Op::polycount_decreased);
+    case reshaped: return of(Op::reshaped);
+    case resized: return of(Op::size_increased);
+    case copied: return of(Op::duplicated);
+    case added: return of(Op::added);
+    case deleted: return of(Op::deleted);
   }
   return "?";
 }
@@ -159,11 +168,11 @@ std::string render_timeline(const Report& report, const TimelineViewOptions& opt
     out += fmt::format("{:>3}  {}\n", c, what);
   }
   out += fmt::format(
-      "\n{} {} present  {} added  {} deleted  {} copied  {} moved  {} resized  {} refined  {} "
-      "coarsened\n",
+      "\n{} {} present  {} added  {} deleted  {} copied  {} moved  {} turned  {} resized  {} "
+      "reshaped  {} refined  {} coarsened\n",
       style.dim("legend:"), glyph(present, style), glyph(added, style), glyph(deleted, style),
-      glyph(copied, style), glyph(moved, style), glyph(resized, style), glyph(refined, style),
-      glyph(coarsened, style));
+      glyph(copied, style), glyph(moved, style), glyph(turned, style), glyph(resized, style),
+      glyph(reshaped, style), glyph(refined, style), glyph(coarsened, style));
   return out;
 }
 

@@ -30,7 +30,10 @@ std::string Style::op(std::string_view text, Op op) const {
     case Op::polycount_increased:
     case Op::polycount_decreased: return paint(text, "35");
     case Op::size_increased:
-    case Op::size_decreased: return paint(text, "33");
+    case Op::size_decreased:
+    case Op::reshaped: return paint(text, "33");
+    case Op::rotated: return paint(text, "36");
+    case Op::model_transformed: return paint(text, "1;36");
   }
   return std::string(text);
 }
@@ -47,6 +50,9 @@ std::string_view op_glyph(Op op) {
     case Op::polycount_decreased: return "▼";
     case Op::size_increased: return "⤢";
     case Op::size_decreased: return "⤡";
+    case Op::rotated: return "↻";
+    case Op::reshaped: return "✎";
+    case Op::model_transformed: return "⟲";
   }
   return "?";
 }

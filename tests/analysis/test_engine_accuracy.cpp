@@ -330,7 +330,7 @@ std::string report(const Tally& tally) {
   std::string details = fmt::format("misses ({}):\n", tally.misses.size());
   for (size_t i = 0; i < tally.misses.size() && i < 20; ++i) details += "  " + tally.misses[i] + "\n";
   details += fmt::format("false reports ({}):\n", tally.false_reports.size());
-  for (size_t i = 0; i < tally.false_reports.size() && i < 20; ++i) {
+  for (size_t i = 0; i < tally.false_reports.size() && i < (std::getenv("MESHLOG_ALL") ? tally.false_reports.size() : 20); ++i) {
     details += "  " + tally.false_reports[i] + "\n";
   }
   return table + details;
@@ -396,6 +396,10 @@ TEST_CASE("analyze: finds the injected edits of generated sequences", "[accuracy
     const Score& k = tally.per_op[op];
     INFO("op " << op_name(static_cast<Op>(op)));
     if (static_cast<Op>(op) < Op::rotated) CHECK(k.truth > 0);  // every operation of the paper
+    // The ops of issue 7 have no truth here (their suite is below): their few reports in this
+    // suite are false by definition and count against the overall precision above, but a
+    // per-op ratio of a handful of events says nothing.
+    if (k.truth == 0) continue;
     CHECK(ratio(k.matched, k.reported) >= 0.9);
     CHECK(ratio(k.matched, k.truth) >= 0.9);
   }

@@ -1,0 +1,553 @@
+// Beyond the paper, which compares a matched pair by its PCA box alone (§5.1): registration and
+// surface distance, so a turned part is not a move, a reshaped body says where it changed, and a
+// re-export that only rounds coordinates is no change at all (issue 7).
+//
+// Choices:
+// - The turn is reported about the old part's area centroid, and the move is how far that centre
+//   went: a part turned in place has no move, a part carried along a circle has both.
+// - Selection by overlap (the share of sampled surface that lies within reach of the other
+//   version, both ways), not by mean distance: a part with one new boss is still best aligned
+//   where the rest of it did not change, although the mean distance would pull it towards the
+//   boss. When nothing overlaps (a part scaled about its centre), the smallest mean distance.
+// - Overlap ties (within 3%) go to the smaller motion, and a motion that moves no point of the
+//   part by more than the tolerance is no motion: a symmetric part, or ICP's sub-tolerance drift
+//   on a reshaped one, is not reported as turned or moved.
+#include "analysis/compare_parts.hpp"
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "analysis/changed_regions.hpp"
+#include "util/triangle_tree.hpp"
+
+namespace meshlog {
+
+namespace {
+
+constexpr uint32_t kFitSamples = 320;     // area samples per side for ICP and the overlap score
+constexpr uint32_t kCoarseSamples = 48;   // for ranking the 24 PCA candidates
+constexpr uint32_t kVertexSamples = 4096; // vertices per side for the verdict's largest distance
+constexpr int kIcpIterations = 20;
+constexpr size_t kRegionFaceBudget = 500000;  // faces per side beyond which no regions are made
+constexpr size_t kMaxRegions = 16;
+
+// Deterministic area-weighted points on a surface: stratified over the cumulative area, with
+// barycentric coordinates from two golden-ratio sequences.
+std::vector<Vec3> area_samples(std::span<const Vec3> positions,
+                               std::span<const std::array<uint32_t, 3>> triangles, uint32_t n) {
+  std::vector<double> cumulative(triangles.size());
+  double total = 0;
+  for (size_t f = 0; f < triangles.size(); ++f) {
+    const auto& t = triangles[f];
+    total += 0.5 * (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]).norm();
+    cumulative[f] = total;
+  }
+  std::vector<Vec3> out;
+  if (!(total > 0)) return out;
+  out.reserve(n);
+  constexpr double kPhi1 = 0.7548776662466927, kPhi2 = 0.5698402909980532;  // plastic number
+  for (uint32_t i = 0; i < n; ++i) {
+    const double at = (i + 0.5) / n * total;
+    const size_t f = std::min<size_t>(
+        std::lower_bound(cumulative.begin(), cumulative.end(), at) - cumulative.begin(),
+        triangles.size() - 1);
+    double u = std::fmod(0.5 + kPhi1 * i, 1.0), v = std::fmod(0.5 + kPhi2 * i, 1.0);
+    if (u + v > 1) {
+      u = 1 - u;
+      v = 1 - v;
+    }
+    const auto& t = triangles[f];
+    out.push_back(positions[t[0]] + u * (positions[t[1]] - positions[t[0]]) +
+                  v * (positions[t[2]] - positions[t[0]]));
+  }
+  return out;
+}
+
+std::vector<Vec3> vertex_samples(std::span<const Vec3> positions) {
+  std::vector<Vec3> out;
+  const size_t stride = std::max<size_t>(1, (positions.size() + kVertexSamples - 1) / kVertexSamples);
+  for (size_t i = 0; i < positions.size(); i += stride) out.push_back(positions[i]);
+  return out;
+}
+
+Vec3 extents_of(std::span<const Vec3> points, const Eigen::Matrix3d& rotation) {
+  if (points.empty()) return Vec3::Zero();
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const Vec3& p : points) {
+    const Vec3 q = rotation * p;
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  return hi - lo;
+}
+
+// One side of the pair, prepared once.
+struct Side {
+  std::vector<Vec3> positions;  // the old side: mapped through the model transform
+  std::span<const std::array<uint32_t, 3>> triangles;
+  Vec3 centroid = Vec3::Zero();
+  Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  TriangleTree tree;
+  std::vector<Vec3> samples;   // area samples
+  std::vector<Vec3> vertices;  // vertex samples
+};
+
+Side make_side(std::vector<Vec3> positions, const PartSurface& surface, const Vec3& centroid,
+               const Eigen::Matrix3d& axes) {
+  Side side;
+  side.positions = std::move(positions);
+  side.triangles = surface.triangles;
+  side.centroid = centroid;
+  side.axes = axes;
+  side.tree = TriangleTree(side.positions, side.triangles);
+  side.samples = area_samples(side.positions, side.triangles, kFitSamples);
+  side.vertices = vertex_samples(side.positions);
+  return side;
+}
+
+RigidMotion inverse(const RigidMotion& m) {
+  RigidMotion out;
+  out.rotation = m.rotation.transpose();
+  out.translation = -(out.rotation * m.translation);
+  return out;
+}
+
+struct Score {
+  double overlap = 0;  // share of samples within `reach` of the other surface, both ways
+  double mean = 0;     // mean distance, each capped at `cap`, both ways
+};
+
+Score score(const Side& from, const Side& to, const RigidMotion& motion, double reach, double cap,
+            size_t limit) {
+  const RigidMotion back = inverse(motion);
+  size_t within = 0, count = 0;
+  double sum = 0;
+  auto run = [&](const std::vector<Vec3>& samples, const TriangleTree& tree, const RigidMotion& m) {
+    const size_t n = std::min(limit, samples.size());
+    const size_t stride = std::max<size_t>(1, samples.size() / std::max<size_t>(1, n));
+    for (size_t i = 0; i < samples.size(); i += stride) {
+      const double d = std::min(tree.closest(m.apply(samples[i]), cap).distance, cap);
+      within += d <= reach;
+      sum += d;
+      ++count;
+    }
+  };
+  run(from.samples, to.tree, motion);
+  run(to.samples, from.tree, back);
+  if (count == 0) return {};
+  return {double(within) / double(count), sum / double(count)};
+}
+
+// Trimmed point-to-plane ICP from `start`, old samples against the new surface. The trimming
+// distance starts at `reach_start` and shrinks to three times the median residual (not below
+// `reach`), so a changed region stops pulling once the unchanged surface has locked in.
+RigidMotion icp(const Side& from, const Side& to, RigidMotion motion, double reach,
+                double reach_start, double radius, double tolerance) {
+  double trim = reach_start;
+  std::vector<double> residuals;
+  for (int iteration = 0; iteration < kIcpIterations; ++iteration) {
+    Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
+    residuals.clear();
+    size_t used = 0;
+    for (const Vec3& s : from.samples) {
+      const Vec3 p = motion.apply(s);
+      const SurfaceHit hit = to.tree.closest(p, trim);
+      if (!std::isfinite(hit.distance)) continue;
+      residuals.push_back(hit.distance);
+      Vec3 n = to.tree.normal(hit.triangle);
+      if (n.isZero()) continue;
+      const Vec3 local = p - to.centroid;
+      Eigen::Matrix<double, 6, 1> row;
+      row << local.cross(n), n;
+      const double b = (hit.point - p).dot(n);
+      normal += row * row.transpose();
+      rhs += row * b;
+      ++used;
+    }
+    if (used < 6) break;
+    // Damping keeps directions the surface does not constrain (sliding along a plane) where they
+    // are; the rotation rows are scaled by the part's radius to match the translation rows.
+    const double damping = 1e-9 * normal.trace() + 1e-300;
+    for (int k = 0; k < 3; ++k) normal(k, k) += damping * radius * radius;
+    for (int k = 3; k < 6; ++k) normal(k, k) += damping;
+    const Eigen::Matrix<double, 6, 1> x = normal.ldlt().solve(rhs);
+    if (!x.allFinite()) break;
+    const Vec3 omega = x.head<3>(), v = x.tail<3>();
+    const double angle = omega.norm();
+    const Eigen::Matrix3d turn =
+        angle > 0 ? Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix()
+                  : Eigen::Matrix3d::Identity();
+    motion.rotation = turn * motion.rotation;
+    motion.translation = turn * (motion.translation - to.centroid) + to.centroid + v;
+    // Re-orthonormalise against drift.
+    Eigen::JacobiSVD<Eigen::Matrix3d> svd(motion.rotation, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    motion.rotation = svd.matrixU() * svd.matrixV().transpose();
+    std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
+    trim = std::clamp(3 * residuals[residuals.size() / 2], reach, trim);
+    if (angle * radius + v.norm() < 0.01 * tolerance) break;
+  }
+  return motion;
+}
+
+// The rotations that map one PCA frame onto another: every permutation of the axes with every
+// sign, right-handed ones only (24).
+std::vector<Eigen::Matrix3d> frame_rotations(const Eigen::Matrix3d& from, const Eigen::Matrix3d& to) {
+  std::vector<Eigen::Matrix3d> out;
+  int perm[3] = {0, 1, 2};
+  do {
+    for (int signs = 0; signs < 8; ++signs) {
+      Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
+      for (int k = 0; k < 3; ++k) s(perm[k], k) = (signs >> k & 1) ? -1 : 1;
+      if (s.determinant() < 0) continue;
+      Eigen::Matrix3d r = to * s * from.transpose();
+      if (r.determinant() < 0) continue;  // a left-handed PCA frame on either side
+      out.push_back(r);
+    }
+  } while (std::next_permutation(perm, perm + 3));
+  return out;
+}
+
+// The least-squares rigid motion of equal-length point lists (Kabsch), or nothing useful when
+// they are degenerate.
+RigidMotion kabsch(std::span<const Vec3> from, std::span<const Vec3> to) {
+  RigidMotion m;
+  if (from.empty() || from.size() != to.size()) return m;
+  Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+  for (size_t i = 0; i < from.size(); ++i) {
+    a += from[i];
+    b += to[i];
+  }
+  a /= double(from.size());
+  b /= double(from.size());
+  Eigen::Matrix3d h = Eigen::Matrix3d::Zero();
+  for (size_t i = 0; i < from.size(); ++i) h += (from[i] - a) * (to[i] - b).transpose();
+  Eigen::JacobiSVD<Eigen::Matrix3d> svd(h, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d d = Eigen::Matrix3d::Identity();
+  if ((svd.matrixV() * svd.matrixU().transpose()).determinant() < 0) d(2, 2) = -1;
+  m.rotation = svd.matrixV() * d * svd.matrixU().transpose();
+  m.translation = b - m.rotation * a;
+  return m;
+}
+
+// How far the motion moves the part at most: the centre's shift plus the turn at the radius.
+double motion_size(const RigidMotion& m, const Vec3& centre, double radius) {
+  const double angle = Eigen::AngleAxisd(m.rotation).angle();
+  return (m.apply(centre) - centre).norm() + angle * radius;
+}
+
+double largest_distance(const Side& from, const Side& to, const RigidMotion& motion) {
+  const RigidMotion back = inverse(motion);
+  double worst = 0;
+  for (const auto* list : {&from.samples, &from.vertices}) {
+    for (const Vec3& p : *list) worst = std::max(worst, to.tree.closest(motion.apply(p)).distance);
+  }
+  for (const auto* list : {&to.samples, &to.vertices}) {
+    for (const Vec3& p : *list) worst = std::max(worst, from.tree.closest(back.apply(p)).distance);
+  }
+  return worst;
+}
+
+// The changed faces of `side` against `other`, as regions in the new frame. `motion` maps `side`
+// into the new frame, `query` maps new-frame points into `other`'s frame.
+std::vector<Region> regions_of(const Side& side, const RigidMotion& motion, const Side& other,
+                               const RigidMotion& query, double tolerance, bool added) {
+  std::vector<Region> out;
+  if (side.triangles.size() > kRegionFaceBudget) return out;
+  std::vector<Vec3> moved(side.positions.size());
+  std::vector<double> deviation(side.positions.size());
+  for (size_t v = 0; v < moved.size(); ++v) {
+    moved[v] = motion.apply(side.positions[v]);
+    deviation[v] = other.tree.closest(query.apply(moved[v])).distance;
+  }
+  std::vector<uint8_t> changed(side.triangles.size(), 0);
+  std::vector<double> face_deviation(side.triangles.size(), 0);
+  for (size_t f = 0; f < side.triangles.size(); ++f) {
+    const auto& t = side.triangles[f];
+    const Vec3 centre = (moved[t[0]] + moved[t[1]] + moved[t[2]]) / 3;
+    const double d = std::max({deviation[t[0]], deviation[t[1]], deviation[t[2]],
+                               other.tree.closest(query.apply(centre)).distance});
+    face_deviation[f] = d;
+    changed[f] = d > tolerance;
+  }
+  const PartSurface surface{moved, side.triangles};
+  for (const FaceRegion& faces : changed_regions(surface, changed)) {
+    Region r;
+    r.box_min = Vec3::Constant(std::numeric_limits<double>::infinity());
+    r.box_max = -r.box_min;
+    double area = 0;
+    Vec3 weighted = Vec3::Zero();
+    for (uint32_t f : faces.faces) {
+      const auto& t = side.triangles[f];
+      const double a = 0.5 * (moved[t[1]] - moved[t[0]]).cross(moved[t[2]] - moved[t[0]]).norm();
+      for (uint32_t v : t) {
+        r.box_min = r.box_min.cwiseMin(moved[v]);
+        r.box_max = r.box_max.cwiseMax(moved[v]);
+      }
+      weighted += a * (moved[t[0]] + moved[t[1]] + moved[t[2]]) / 3;
+      area += a;
+      r.max_deviation = std::max(r.max_deviation, face_deviation[f]);
+    }
+    r.centroid = area > 0 ? Vec3(weighted / area) : Vec3((r.box_min + r.box_max) / 2);
+    (added ? r.area_added : r.area_removed) = area;
+    out.push_back(r);
+  }
+  return out;
+}
+
+// Added and removed regions that touch (boxes within `gap`) are one change: a boss that grew
+// has its old top removed and its new top added at nearly the same place.
+std::vector<Region> merge_regions(std::vector<Region> regions, double gap) {
+  auto touch = [gap](const Region& a, const Region& b) {
+    return ((a.box_min.array() - gap) <= b.box_max.array()).all() &&
+           ((b.box_min.array() - gap) <= a.box_max.array()).all();
+  };
+  bool merged = true;
+  while (merged) {
+    merged = false;
+    for (size_t i = 0; i < regions.size() && !merged; ++i) {
+      for (size_t j = i + 1; j < regions.size(); ++j) {
+        if (!touch(regions[i], regions[j])) continue;
+        Region& a = regions[i];
+        const Region& b = regions[j];
+        const double wa = a.area_added + a.area_removed, wb = b.area_added + b.area_removed;
+        a.centroid = wa + wb > 0 ? Vec3((wa * a.centroid + wb * b.centroid) / (wa + wb))
+                                 : Vec3((a.centroid + b.centroid) / 2);
+        a.box_min = a.box_min.cwiseMin(b.box_min);
+        a.box_max = a.box_max.cwiseMax(b.box_max);
+        a.area_added += b.area_added;
+        a.area_removed += b.area_removed;
+        a.max_deviation = std::max(a.max_deviation, b.max_deviation);
+        regions.erase(regions.begin() + ptrdiff_t(j));
+        merged = true;
+        break;
+      }
+    }
+  }
+  std::stable_sort(regions.begin(), regions.end(), [](const Region& a, const Region& b) {
+    return a.area_added + a.area_removed > b.area_added + b.area_removed;
+  });
+  if (regions.size() > kMaxRegions) regions.resize(kMaxRegions);
+  return regions;
+}
+
+void describe_motion(PartComparison& out, const RigidMotion& motion) {
+  out.motion = motion;
+  out.translation = motion.apply(out.centre) - out.centre;
+  const Eigen::AngleAxisd turn(motion.rotation);
+  out.degrees = turn.angle() * 180 / M_PI;
+  out.axis = turn.axis();
+  if (out.degrees > 180) {
+    out.degrees = 360 - out.degrees;
+    out.axis = -out.axis;
+  }
+  if (out.degrees == 0) out.axis = Vec3::UnitZ();
+  // At exactly 180° both axis signs are the same turn: the one whose first non-zero component is
+  // positive, so equal turns print alike.
+  if (std::abs(out.degrees - 180) < 1e-9) {
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(out.axis[k]) > 1e-9) {
+        if (out.axis[k] < 0) out.axis = -out.axis;
+        break;
+      }
+    }
+  }
+}
+
+PartComparison compare_descriptors(const Component& a, const Component& b, double tolerance) {
+  PartComparison out;
+  out.centre = a.centroid;
+  RigidMotion m;
+  m.translation = b.centroid - a.centroid;
+  if (m.translation.norm() <= tolerance) m.translation.setZero();
+  describe_motion(out, m);
+  out.size_before = a.extents;
+  out.size_after = b.extents;
+  out.distance = (a.extents - b.extents).cwiseAbs().maxCoeff();
+  out.same_shape = out.distance <= tolerance && a.polygons == b.polygons;
+  if (a.polygons != b.polygons && out.distance <= tolerance) out.same_shape = true;
+  return out;
+}
+
+}  // namespace
+
+double shape_tolerance(double scale, double relative) {
+  const double size = std::isfinite(scale) && scale > 0 ? scale : 0;
+  const double r = std::isfinite(relative) && relative >= 0 ? relative : 0;
+  return std::max(r * size, std::min(1e-3, 1e-2 * size));
+}
+
+PartComparison compare_parts(const PartSurface& before, const Component& old_part,
+                             const PartSurface& after, const Component& new_part,
+                             const CompareOptions& options, const Similarity& model) {
+  const double tolerance = options.tolerance;
+  const bool model_moved = !model.rotation.isIdentity(0) || model.scale != 1 ||
+                           !model.translation.isZero(0);
+  auto map = [&](const Vec3& p) { return Vec3(model.scale * (model.rotation * p) + model.translation); };
+  if (before.empty() || after.empty()) {
+    Component mapped = old_part;
+    mapped.centroid = map(old_part.centroid);
+    mapped.extents = model.scale * old_part.extents;
+    return compare_descriptors(mapped, new_part, tolerance);
+  }
+
+  PartComparison out;
+  if (!model_moved && old_part.hash == new_part.hash && old_part.hash != 0 &&
+      std::equal(before.positions.begin(), before.positions.end(), after.positions.begin(),
+                 after.positions.end()) &&
+      std::equal(before.triangles.begin(), before.triangles.end(), after.triangles.begin(),
+                 after.triangles.end())) {
+    out.identical = true;
+    out.centre = old_part.centroid;
+    out.size_before = out.size_after = new_part.bounds_max - new_part.bounds_min;
+    return out;
+  }
+
+  std::vector<Vec3> old_positions(before.positions.begin(), before.positions.end());
+  for (Vec3& p : old_positions) p = map(p);
+  const Side from = make_side(std::move(old_positions), before, map(old_part.centroid),
+                              model.rotation * old_part.axes);
+  const Side to = make_side(std::vector<Vec3>(after.positions.begin(), after.positions.end()), after,
+                            new_part.centroid, new_part.axes);
+  out.centre = from.centroid;
+
+  const double diag = std::max((new_part.bounds_max - new_part.bounds_min).norm(),
+                               model.scale * (old_part.bounds_max - old_part.bounds_min).norm());
+  const double radius = std::max(0.5 * diag, tolerance);
+  const double reach = std::max(2 * tolerance, 0.005 * diag);
+  const double cap = std::max(0.25 * diag, reach);
+
+  // Candidates. The unrefined identity is the baseline every other motion must beat by more than
+  // the tie margin; when it already lays nearly all surface within reach, nothing can, and the
+  // search is skipped (the common case of a part edited in place).
+  constexpr double kTie = 0.03;
+  std::vector<RigidMotion> candidates;
+  std::vector<Score> scores;
+  auto consider = [&](const RigidMotion& m) {
+    candidates.push_back(m);
+    scores.push_back(score(from, to, m, reach, cap, kFitSamples));
+    return scores.back();
+  };
+  const bool same_mesh = before.triangles.size() == after.triangles.size() &&
+                         from.positions.size() == to.positions.size() &&
+                         std::equal(before.triangles.begin(), before.triangles.end(),
+                                    after.triangles.begin());
+  bool settled = consider(RigidMotion{}).overlap >= 1 - kTie;
+  if (!settled && same_mesh) {
+    // The same triangulation: vertex i is vertex i, and the fit is exact for a rigid motion.
+    const RigidMotion fit = kabsch(from.positions, to.positions);
+    double worst = 0;
+    for (size_t v = 0; v < from.positions.size(); ++v)
+      worst = std::max(worst, (fit.apply(from.positions[v]) - to.positions[v]).norm());
+    consider(fit);
+    settled = worst <= tolerance;
+  }
+  if (!settled) {
+    RigidMotion shift;
+    shift.translation = to.centroid - from.centroid;
+    consider(shift);
+    std::vector<RigidMotion> starts = {RigidMotion{}, shift};
+    std::vector<std::pair<double, RigidMotion>> ranked;
+    for (const Eigen::Matrix3d& r : frame_rotations(from.axes, to.axes)) {
+      RigidMotion m;
+      m.rotation = r;
+      m.translation = to.centroid - r * from.centroid;
+      ranked.push_back({score(from, to, m, reach, cap, kCoarseSamples).mean, m});
+    }
+    std::stable_sort(ranked.begin(), ranked.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
+    // The best frame candidates, and only those not far behind the best of them.
+    for (size_t i = 0; i < std::min<size_t>(3, ranked.size()); ++i) {
+      if (i > 0 && ranked[i].first > 2 * ranked[0].first + reach) break;
+      starts.push_back(ranked[i].second);
+    }
+    for (const RigidMotion& start : starts) consider(icp(from, to, start, reach, cap, radius, tolerance));
+  }
+
+  // Choose (see the file comment).
+  double best_overlap = 0;
+  for (const Score& sc : scores) best_overlap = std::max(best_overlap, sc.overlap);
+  size_t chosen = 0;
+  if (best_overlap >= 0.5) {
+    double chosen_size = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      if (scores[i].overlap < best_overlap - kTie) continue;
+      const double size = motion_size(candidates[i], from.centroid, radius);
+      if (size < chosen_size) {
+        chosen = i;
+        chosen_size = size;
+      }
+    }
+  } else if (candidates.size() >= 2 && scores.size() >= 2) {
+    // Too little of the surface is shared for a turn to be evidence of anything (a part scaled
+    // about its centre, or remodelled): no turn; the centroid's shift only when the part went
+    // elsewhere (its old and new boxes mostly apart) and the shift explains the surface clearly
+    // better than staying put. A part remodelled in place shifts its centroid without moving.
+    const size_t shift_index = same_mesh ? 2 : 1;
+    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (const Vec3& p : from.positions) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const Vec3 inter = (hi.cwiseMin(new_part.bounds_max) - lo.cwiseMax(new_part.bounds_min)).cwiseMax(0.0);
+    const Vec3 smaller = (hi - lo).cwiseMin(new_part.bounds_max - new_part.bounds_min);
+    double shared = 1, whole = 1;
+    for (int k = 0; k < 3; ++k) {
+      if (!(smaller[k] > tolerance)) continue;
+      shared *= inter[k];
+      whole *= smaller[k];
+    }
+    const bool apart = whole > 0 && shared < 0.5 * whole;
+    if (apart && shift_index < scores.size() && scores[shift_index].mean < 0.8 * scores[0].mean)
+      chosen = shift_index;
+  }
+  RigidMotion motion = candidates[chosen];
+  if (best_overlap >= 0.5) {
+    // A turn, or a move, that the fit does not need is drift, not an edit: without it the
+    // surface overlaps as well (within the tie margin).
+    const double kept = scores[chosen].overlap;
+    const Vec3 centre_shift = motion.apply(from.centroid) - from.centroid;
+    RigidMotion unturned;
+    unturned.translation = centre_shift;
+    if (!motion.rotation.isIdentity(0) &&
+        score(from, to, unturned, reach, cap, kFitSamples).overlap >= kept - kTie) {
+      motion = unturned;
+    }
+    RigidMotion unmoved = motion;
+    unmoved.translation = from.centroid - motion.rotation * from.centroid;
+    if (centre_shift.norm() > 0 &&
+        score(from, to, unmoved, reach, cap, kFitSamples).overlap >= kept - kTie) {
+      motion = unmoved;
+    }
+  }
+
+  // Below tolerance, no turn and no move.
+  const double angle = Eigen::AngleAxisd(motion.rotation).angle();
+  if (angle * radius <= tolerance) {
+    const Vec3 shift_of_centre = motion.apply(from.centroid) - from.centroid;
+    motion.rotation.setIdentity();
+    motion.translation = shift_of_centre;
+  }
+  if ((motion.apply(from.centroid) - from.centroid).norm() <= tolerance) {
+    motion.translation = from.centroid - motion.rotation * from.centroid;
+  }
+  describe_motion(out, motion);
+
+  out.distance = largest_distance(from, to, motion);
+  out.same_shape = out.distance <= tolerance;
+  out.size_before = extents_of(from.positions, motion.rotation);
+  out.size_after = extents_of(to.positions, Eigen::Matrix3d::Identity());
+  if (!out.same_shape && options.regions) {
+    std::vector<Region> regions =
+        regions_of(to, RigidMotion{}, from, inverse(motion), tolerance, true);
+    std::vector<Region> removed = regions_of(from, motion, to, RigidMotion{}, tolerance, false);
+    regions.insert(regions.end(), removed.begin(), removed.end());
+    out.regions = merge_regions(std::move(regions), reach);
+  }
+  return out;
+}
+
+}  // namespace meshlog

@@ -1,0 +1,163 @@
+// Based on: Ericson, "Real-Time Collision Detection" (2005), §5.1.5 (closest point on a triangle)
+// and §6 (bounding volume hierarchies, top-down median split).
+#include "util/triangle_tree.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace meshlog {
+
+Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const Vec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const Vec3 bp = p - b;
+  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
+    const double den = d1 - d3;
+    return den > 0 ? Vec3(a + (d1 / den) * ab) : a;
+  }
+  const Vec3 cp = p - c;
+  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
+    const double den = d2 - d6;
+    return den > 0 ? Vec3(a + (d2 / den) * ac) : a;
+  }
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
+    const double den = (d4 - d3) + (d5 - d6);
+    return den > 0 ? Vec3(b + ((d4 - d3) / den) * (c - b)) : b;
+  }
+  const double sum = va + vb + vc;
+  if (!(sum > 0)) {
+    // Degenerate (collinear) triangle that fell through: the nearest of its three edges.
+    auto on_segment = [&](const Vec3& s, const Vec3& e) {
+      const Vec3 d = e - s;
+      const double len = d.squaredNorm();
+      const double t = len > 0 ? std::clamp((p - s).dot(d) / len, 0.0, 1.0) : 0.0;
+      return Vec3(s + t * d);
+    };
+    Vec3 best = on_segment(a, b);
+    for (const Vec3& q : {on_segment(b, c), on_segment(c, a)}) {
+      if ((q - p).squaredNorm() < (best - p).squaredNorm()) best = q;
+    }
+    return best;
+  }
+  const double v = vb / sum, w = vc / sum;
+  return a + ab * v + ac * w;
+}
+
+TriangleTree::TriangleTree(std::span<const Vec3> positions,
+                           std::span<const std::array<uint32_t, 3>> triangles) {
+  triangles_.reserve(triangles.size());
+  std::vector<Vec3> centres;
+  centres.reserve(triangles.size());
+  for (const auto& t : triangles) {
+    triangles_.push_back({positions[t[0]], positions[t[1]], positions[t[2]]});
+    centres.push_back((positions[t[0]] + positions[t[1]] + positions[t[2]]) / 3);
+  }
+  order_.resize(triangles_.size());
+  for (uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  if (triangles_.empty()) return;
+  nodes_.reserve(2 * triangles_.size() / 4 + 2);
+  nodes_.emplace_back();
+  build(0, static_cast<uint32_t>(order_.size()), centres);
+}
+
+// Fills the node at the back of nodes_ with slots [begin, end) and returns its index.
+uint32_t TriangleTree::build(uint32_t begin, uint32_t end, std::vector<Vec3>& centres) {
+  constexpr uint32_t kLeaf = 4;
+  const uint32_t self = static_cast<uint32_t>(nodes_.size() - 1);
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  Vec3 clo = lo, chi = hi;
+  for (uint32_t s = begin; s < end; ++s) {
+    for (const Vec3& v : triangles_[order_[s]]) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+    clo = clo.cwiseMin(centres[order_[s]]);
+    chi = chi.cwiseMax(centres[order_[s]]);
+  }
+  nodes_[self].lo = lo;
+  nodes_[self].hi = hi;
+  if (end - begin <= kLeaf) {
+    nodes_[self].a = begin;
+    nodes_[self].b = end - begin;
+    nodes_[self].leaf = true;
+    return self;
+  }
+  int axis = 0;
+  (chi - clo).maxCoeff(&axis);
+  const uint32_t mid = begin + (end - begin) / 2;
+  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+                   [&](uint32_t a, uint32_t b) { return centres[a][axis] < centres[b][axis]; });
+  nodes_.emplace_back();
+  const uint32_t left = build(begin, mid, centres);
+  nodes_.emplace_back();
+  const uint32_t right = build(mid, end, centres);
+  nodes_[self].a = left;
+  nodes_[self].b = right;
+  return self;
+}
+
+static double box_distance_squared(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+  const Vec3 d = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
+  return d.squaredNorm();
+}
+
+SurfaceHit TriangleTree::closest(const Vec3& query, double max_distance) const {
+  SurfaceHit hit;
+  if (nodes_.empty()) return hit;
+  double best = max_distance * max_distance;
+  if (!std::isfinite(best)) best = std::numeric_limits<double>::infinity();
+  uint32_t stack[128];
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& node = nodes_[stack[--top]];
+    if (box_distance_squared(query, node.lo, node.hi) > best) continue;
+    if (node.leaf) {
+      for (uint32_t s = node.a; s < node.a + node.b; ++s) {
+        const auto& t = triangles_[order_[s]];
+        const Vec3 q = closest_point_on_triangle(query, t[0], t[1], t[2]);
+        const double d = (q - query).squaredNorm();
+        if (d <= best) {
+          best = d;
+          hit.triangle = order_[s];
+          hit.point = q;
+          hit.distance = d;
+        }
+      }
+      continue;
+    }
+    // Nearer child last on the stack, so it is searched first.
+    const uint32_t a = node.a;
+    const uint32_t b = node.b;
+    const double da = box_distance_squared(query, nodes_[a].lo, nodes_[a].hi);
+    const double db = box_distance_squared(query, nodes_[b].lo, nodes_[b].hi);
+    if (top + 2 > 128) continue;  // depth is logarithmic; never reached for < 2^60 triangles
+    if (da < db) {
+      stack[top++] = b;
+      stack[top++] = a;
+    } else {
+      stack[top++] = a;
+      stack[top++] = b;
+    }
+  }
+  if (std::isfinite(hit.distance)) hit.distance = std::sqrt(hit.distance);
+  return hit;
+}
+
+Vec3 TriangleTree::normal(uint32_t triangle) const {
+  const auto& t = triangles_[triangle];
+  const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
+  const double len = n.norm();
+  return len > 0 ? Vec3(n / len) : Vec3::Zero();
+}
+
+}  // namespace meshlog

@@ -1,0 +1,60 @@
+// TriangleTree: a bounding-volume hierarchy over the triangles of one surface, answering "the
+// closest point of the surface to a query point". compare_parts measures how far one version of
+// a part lies from the other with it; distances to a cloud of samples would overestimate by the
+// sample spacing, which on the large thin triangles of CAD exports is far above any tolerance.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <span>
+#include <vector>
+
+#include "io/mesh.hpp"
+
+namespace meshlog {
+
+struct SurfaceHit {
+  double distance = std::numeric_limits<double>::infinity();  // to `point`; inf when none found
+  uint32_t triangle = 0;                                       // index into the input triangles
+  Vec3 point = Vec3::Zero();                                   // closest point on that triangle
+};
+
+// The closest point of triangle (a, b, c) to p (Ericson, "Real-Time Collision Detection", 5.1.5);
+// a degenerate triangle gives the closest point of its edges.
+Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
+class TriangleTree {
+ public:
+  TriangleTree() = default;
+
+  // positions: #V points; triangles: #F index triples, each < #V (the caller's own data, not
+  // untrusted input: keyframes only hold checked parts). The tree copies what it needs.
+  // Build: O(F log F), median splits on the longest axis of the triangle centres, 4 per leaf.
+  TriangleTree(std::span<const Vec3> positions, std::span<const std::array<uint32_t, 3>> triangles);
+
+  bool empty() const { return triangles_.empty(); }
+
+  // The closest surface point to `query` within `max_distance` (a hit with infinite distance when
+  // there is none or the tree is empty). Branch and bound over the boxes.
+  SurfaceHit closest(const Vec3& query,
+                     double max_distance = std::numeric_limits<double>::infinity()) const;
+
+  // The unit normal of a triangle (zero for a degenerate one).
+  Vec3 normal(uint32_t triangle) const;
+
+ private:
+  struct Node {
+    Vec3 lo, hi;     // bounds of the node's triangles
+    uint32_t a = 0;  // leaf: first slot in order_; inner: index of the left child
+    uint32_t b = 0;  // leaf: number of triangles; inner: index of the right child
+    bool leaf = false;
+  };
+  uint32_t build(uint32_t begin, uint32_t end, std::vector<Vec3>& centres);
+
+  std::vector<std::array<Vec3, 3>> triangles_;
+  std::vector<uint32_t> order_;  // slot -> input triangle index
+  std::vector<Node> nodes_;
+};
+
+}  // namespace meshlog
