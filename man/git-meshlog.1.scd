@@ -31,8 +31,8 @@ copied in a row, moved, resized, refined or coarsened. It is a *git log* for par
 Only commits where the file's content differs from the first parent are versions (as with
 *git log -- *_path_). Renames are followed. A commit that deletes the file ends a history
 segment; a later re-add starts a new one. A version that cannot be read (a truncated export, a
-Git LFS pointer whose object is missing) is shown with the reason and the analysis goes on
-around it.
+Git LFS pointer whose object is not in the local LFS store) is shown with the reason and the
+analysis goes on around it. Models in Git LFS are read from the local LFS store; see GIT LFS.
 
 With *--no-index*, the keyframes are files given on the command line, oldest first (the "disk
 full of models" case); no repository is needed.
@@ -141,8 +141,9 @@ _revision-range_
 	A stable, line-oriented description of a model for *diff.*_driver_*.textconv*: format,
 	parts, polygons and bounding box, then one sorted line per part (name, polygons, centroid
 	and box rounded relative to the model size). A file that is not a readable model prints
-	*unreadable:* and the reason, and exits 0, since git stops the whole diff when a textconv
-	fails.
+	*unreadable:* and the reason, a Git LFS pointer whose object is not in the store
+	*lfs-pointer:* and the object's id, and exits 0, since git stops the whole diff when a
+	textconv fails.
 
 *blame* _path_ [_rev_]
 	For every part of the file at _rev_ (default HEAD): the commit that added it (through its
@@ -174,8 +175,28 @@ git bisect run git meshlog check model.obj --part leg --against good
 *meshlog.compress*
 	Default for *--compress*.
 
+*lfs.storage*
+	Where git-lfs keeps its store, as git-lfs reads it (see GIT LFS).
+
 *color.meshlog*, *color.ui*, *core.pager*
 	As for git.
+
+# GIT LFS
+
+A version committed through Git LFS is a small pointer in the object database. *git meshlog*
+reads its object straight from the local LFS store, git-lfs's documented layout
+_store_*/objects/*_oid[0:2]_*/*_oid[2:4]_*/*_oid_, where _store_ is *lfs.storage* (absolute,
+or relative to the common git directory) or *lfs* in the common git directory, which linked
+worktrees share; then the store of a repository whose objects this one borrows
+(*objects/info/alternates*). The object is used only when its size and SHA-256 are the
+pointer's. git-lfs is never run to read, so reading writes nothing, with or without git-lfs
+installed. This holds for every subcommand: the log, *blame*, *check*, *diff* (_rev_:_path_,
+and files that are pointers, as git's external diff passes them) and *summary* (git hands a
+textconv driver the pointer when git-lfs's filter is not configured; the object comes from
+the store of the repository it is run in).
+
+A version whose object is not in the store is a frame with status *lfs-pointer* and the hint
+to run *git lfs fetch* (or *git lfs pull*).
 
 # EXIT STATUS
 

@@ -3,7 +3,7 @@
 # Idempotent: packages already present are left alone and apt-get is not called.
 set -euo pipefail
 packages=(build-essential cmake git libgit2-dev libassimp-dev libeigen3-dev libopenmesh-dev
-          libfmt-dev catch2 scdoc bash-completion zsh)
+          libfmt-dev catch2 scdoc bash-completion zsh git-lfs)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

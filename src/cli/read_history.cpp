@@ -6,7 +6,6 @@
 
 #include "cli/analyze_report.hpp"
 #include "cli/load_frames.hpp"
-#include "git/lfs.hpp"
 #include "git/read_blob.hpp"
 #include "git/read_tree_file.hpp"
 
@@ -22,12 +21,24 @@ std::string iso_date(int64_t time, int offset_minutes) {
                      offset_minutes < 0 ? '-' : '+', off / 60, off % 60);
 }
 
-std::string resolve_lfs(std::string bytes, const std::string& workdir) {
-  if (!is_lfs_pointer(bytes)) return bytes;
-  if (auto content = lfs_smudge(workdir, bytes)) return *content;
+std::string resolve_lfs(std::string bytes, const LfsStore& store) {
+  std::optional<LfsPointer> pointer = parse_lfs_pointer(bytes);
+  if (!pointer) return bytes;
+  LfsObject object = read_lfs_object(store, *pointer);
+  if (object.bytes) return std::move(*object.bytes);
+  // The oid and size make pointers to different objects read differently (a textconv summary).
   throw FrameStatus{"lfs-pointer",
-                    "a Git LFS pointer whose object is not here; install git-lfs and run "
-                    "`git lfs pull` to fetch it"};
+                    fmt::format("a Git LFS pointer (object {}…, {} bytes): {}; run `git lfs fetch` "
+                                "(or `git lfs pull`) to bring it here",
+                                pointer->oid.substr(0, 12), pointer->size, object.problem)};
+}
+
+LfsStore lfs_store_here() {
+  try {
+    return lfs_store(open_repository("", git_environment_from_process()));
+  } catch (const FatalError&) {
+    return {};
+  }
 }
 
 SiblingReader tree_siblings(const Repository& repo, std::mutex& git_lock, std::string commit,
@@ -43,10 +54,10 @@ SiblingReader tree_siblings(const Repository& repo, std::mutex& git_lock, std::s
 Report read_history(const Repository& repo, const WalkOptions& walk,
                     const AnalysisOptions& options, Progress* progress) {
   std::vector<Version> versions = walk_history(repo, walk);
+  LfsStore store = lfs_store(repo);
   // libgit2 objects may be read from several threads, but one lock keeps the reads simple and
   // they are a small part of the time next to segmentation.
   std::mutex git_lock;
-  std::string workdir = repo.workdir.empty() ? repo.git_dir : repo.workdir;
   std::vector<FrameSource> sources;
   for (const Version& v : versions) {
     FrameSource src;
@@ -57,13 +68,13 @@ Report read_history(const Repository& repo, const WalkOptions& walk,
       src.error = "the commit removed the file";
     } else {
       src.key = v.blob_id;
-      src.read = [&repo, &git_lock, &workdir, blob = v.blob_id] {
+      src.read = [&repo, &git_lock, &store, blob = v.blob_id] {
         std::string bytes;
         {
           std::lock_guard lock(git_lock);
           bytes = read_blob(repo, blob);
         }
-        return resolve_lfs(std::move(bytes), workdir);
+        return resolve_lfs(std::move(bytes), store);
       };
       src.read_sibling = tree_siblings(repo, git_lock, v.commit_id, v.path);
     }

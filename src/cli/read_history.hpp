@@ -7,6 +7,7 @@
 
 #include "analysis/options.hpp"
 #include "cli/progress.hpp"
+#include "git/lfs.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
 #include "io/load_mesh.hpp"
@@ -15,14 +16,20 @@
 namespace meshlog {
 
 // Frames carry their commit, blob, path, author, date and subject; a commit that deleted the
-// file is a frame with status "deleted". progress, when given, is told after each version.
+// file is a frame with status "deleted". Versions stored in Git LFS are read from the local LFS
+// store. progress, when given, is told after each version.
 Report read_history(const Repository& repo, const WalkOptions& walk,
                     const AnalysisOptions& options, Progress* progress = nullptr);
 
-// A version's bytes as the user means them: a Git LFS pointer is resolved through `git lfs
-// smudge` in `workdir` when it can be; otherwise throws FrameStatus {"lfs-pointer", how to
-// fetch it}.
-std::string resolve_lfs(std::string bytes, const std::string& workdir);
+// A version's bytes as the user means them: a Git LFS pointer is replaced by its object from
+// `store` (checked against the pointer's size and SHA-256). When that cannot be, throws
+// FrameStatus {"lfs-pointer", why and how to fetch it}.
+std::string resolve_lfs(std::string bytes, const LfsStore& store);
+
+// The LFS store of the repository the current directory is in (GIT_DIR honoured), or no store
+// outside a repository: for files handed over by git (textconv, external diff) that may be
+// pointers.
+LfsStore lfs_store_here();
 
 // Reads files that the model at `path` refers to from `commit`'s tree (never the file system),
 // holding `git_lock` around libgit2.

@@ -265,7 +265,7 @@ int run_check(const std::vector<std::string>& args) {
   };
   if (!tested) return skip(fmt::format("'{}' does not exist in {}", path, o.rev));
 
-  std::string workdir = repo.workdir.empty() ? repo.git_dir : repo.workdir;
+  LfsStore store = lfs_store(repo);
   std::mutex git_lock;  // load_frames runs each version on its own thread
   std::vector<FrameSource> sources;
   for (const FileAtRevision* f : {&*good, &*tested}) {
@@ -274,7 +274,7 @@ int run_check(const std::vector<std::string>& args) {
     src.file_name = path;
     src.key = f->blob_id;
     // The bytes are already here; libgit2 is touched only for files the model refers to.
-    src.read = [f, &workdir] { return resolve_lfs(f->bytes, workdir); };
+    src.read = [f, &store] { return resolve_lfs(f->bytes, store); };
     src.read_sibling = tree_siblings(repo, git_lock, f->commit_id, path);
     sources.push_back(std::move(src));
   }

@@ -16,6 +16,7 @@
 #include "cli/analyze_report.hpp"
 #include "cli/command.hpp"
 #include "cli/load_frames.hpp"
+#include "cli/read_history.hpp"
 #include "git/read_file_at.hpp"
 #include "git/repository.hpp"
 #include "render/format_number.hpp"
@@ -85,7 +86,11 @@ std::string read_disk(const std::string& path) {
   uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size > kMaxFileBytes)
     throw FrameStatus{"unreadable", fmt::format("{} bytes, over the 4 GiB limit", size)};
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // A Git LFS pointer on disk (git's temporary copy of a blob in an external diff, or a work
+  // tree file never smudged) stands for its object in the store of the repository we are in.
+  if (!parse_lfs_pointer(bytes)) return bytes;
+  return resolve_lfs(std::move(bytes), lfs_store_here());
 }
 
 FrameSource disk_source(const std::string& name, const std::string& path,
@@ -106,7 +111,10 @@ std::string current_dir() {
 // One keyframe named on the command line: a file on disk, or else `<rev>:<path>` read from the
 // object database (the repository is opened only then). The path of `<rev>:<path>` is from the
 // top of the tree, as in `git show`; one starting with ./ or ../ is from the current directory.
-FrameSource keyframe_source(const std::string& spec, std::optional<Repository>& repo) {
+// A version stored in Git LFS is read from `store`, which the caller fills once the repository
+// is open and before the source is read.
+FrameSource keyframe_source(const std::string& spec, std::optional<Repository>& repo,
+                            const LfsStore& store) {
   if (on_disk(spec)) return disk_source(spec, spec, spec);
   size_t colon = spec.find(':');
   if (colon == std::string::npos)
@@ -126,7 +134,7 @@ FrameSource keyframe_source(const std::string& spec, std::optional<Repository>& 
   src.name = spec;
   src.file_name = tree_path;
   src.key = file->blob_id;
-  src.read = [bytes = std::move(file->bytes)] { return bytes; };
+  src.read = [bytes = std::move(file->bytes), &store] { return resolve_lfs(bytes, store); };
   return src;
 }
 
@@ -178,6 +186,7 @@ int run_diff(const std::vector<std::string>& args) {
   }
 
   std::vector<FrameSource> sources;
+  LfsStore store;  // of the repository, for <rev>:<path> versions stored in Git LFS
   std::string header;
   bool added = false, deleted = false;
   if (external) {
@@ -197,8 +206,9 @@ int run_diff(const std::vector<std::string>& args) {
     }
   } else {
     std::optional<Repository> repo;
-    sources.push_back(keyframe_source(ops[0], repo));
-    sources.push_back(keyframe_source(ops[1], repo));
+    sources.push_back(keyframe_source(ops[0], repo, store));
+    sources.push_back(keyframe_source(ops[1], repo, store));
+    if (repo) store = lfs_store(*repo);
   }
 
   Report report;

@@ -10,6 +10,8 @@
 #include <iterator>
 
 #include "analysis/make_keyframe.hpp"
+#include "cli/load_frames.hpp"
+#include "cli/read_history.hpp"
 #include "io/load_mesh.hpp"
 #include "render/render_summary.hpp"
 #include "util/errors.hpp"
@@ -58,14 +60,21 @@ int run_summary(const std::vector<std::string>& args) {
     out = fmt::format("unreadable: {} bytes, over the 4 GiB limit\n", size);
   } else {
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    // git hands a textconv driver a temporary file that keeps the extension, so the name picks
-    // the reader.
-    LoadResult loaded = load_mesh(bytes, path);
-    bytes = std::string();
-    if (!loaded.ok()) {
-      out = fmt::format("unreadable: {}\n", loaded.error);
-    } else {
-      out = render_summary(make_keyframe(loaded.mesh), loaded.mesh.format);
+    try {
+      // Without git-lfs's filter configured, git hands us a blob stored in LFS as its pointer:
+      // the object comes from the store of the repository we are run in.
+      if (parse_lfs_pointer(bytes)) bytes = resolve_lfs(std::move(bytes), lfs_store_here());
+      // git hands a textconv driver a temporary file that keeps the extension, so the name picks
+      // the reader.
+      LoadResult loaded = load_mesh(bytes, path);
+      bytes = std::string();
+      if (!loaded.ok()) {
+        out = fmt::format("unreadable: {}\n", loaded.error);
+      } else {
+        out = render_summary(make_keyframe(loaded.mesh), loaded.mesh.format);
+      }
+    } catch (const FrameStatus& s) {
+      out = fmt::format("{}: {}\n", s.status, s.error);
     }
   }
   std::fwrite(out.data(), 1, out.size(), stdout);

@@ -1,224 +1,150 @@
 #include "git/lfs.hpp"
 
-#include <errno.h>
-#include <fcntl.h>
-#include <poll.h>
-#include <pthread.h>
+#include <fmt/format.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
-#include <algorithm>
+#include <charconv>
 #include <cstring>
-#include <vector>
+#include <filesystem>
+#include <fstream>
 
-extern char** environ;
+#include "util/sha256.hpp"
 
 namespace meshlog {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr std::string_view kPointerVersion = "version https://git-lfs.github.com/spec/v1";
+constexpr size_t kMaxPointerBytes = 1024;
 
-struct ProcessResult {
-  int status = -1;  // exit status, -1 when killed or not run
-  std::string output;
-};
-
-class Fd {
- public:
-  explicit Fd(int fd = -1) : fd_(fd) {}
-  ~Fd() { reset(); }
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  int get() const { return fd_; }
-  void reset() {
-    if (fd_ >= 0) {
-      close(fd_);
-    }
-    fd_ = -1;
-  }
-
- private:
-  int fd_;
-};
-
-int64_t now_ms() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return int64_t(ts.tv_sec) * 1000 + ts.tv_nsec / 1000000;
+std::optional<std::string> config_value(const Repository& repo, const std::string& key) {
+  git_config* raw = nullptr;
+  if (git_repository_config_snapshot(&raw, repo.get()) < 0) return std::nullopt;
+  ConfigHandle config(raw);
+  git_buf buf = GIT_BUF_INIT;
+  if (git_config_get_string_buf(&buf, config.get(), key.c_str()) < 0) return std::nullopt;
+  std::string value(buf.ptr, buf.size);
+  git_buf_dispose(&buf);
+  return value;
 }
 
-// Runs argv (looked up in PATH) with input on stdin, stdout captured, stderr discarded.
-// Never blocks past timeout_ms: stdin and stdout are serviced together with poll, so a child
-// that writes before reading cannot deadlock us, and a stuck child is killed.
-ProcessResult run_process(const std::vector<std::string>& argv, std::string_view input,
-                          int timeout_ms, std::size_t max_bytes) {
-  ProcessResult result;
-  int in_pipe[2], out_pipe[2];
-  if (pipe2(in_pipe, O_CLOEXEC) != 0) {
-    return result;
-  }
-  Fd in_read(in_pipe[0]), in_write(in_pipe[1]);
-  if (pipe2(out_pipe, O_CLOEXEC) != 0) {
-    return result;
-  }
-  Fd out_read(out_pipe[0]), out_write(out_pipe[1]);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in_read.get(), 0);
-  posix_spawn_file_actions_adddup2(&actions, out_write.get(), 1);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-
-  std::vector<std::string> env_strings;
-  for (char** e = environ; e != nullptr && *e != nullptr; ++e) {
-    if (std::strncmp(*e, "GIT_TERMINAL_PROMPT=", 20) != 0) {
-      env_strings.emplace_back(*e);
-    }
-  }
-  env_strings.emplace_back("GIT_TERMINAL_PROMPT=0");
-  std::vector<char*> envp;
-  for (std::string& s : env_strings) {
-    envp.push_back(s.data());
-  }
-  envp.push_back(nullptr);
-  std::vector<std::string> args = argv;
-  std::vector<char*> argp;
-  for (std::string& s : args) {
-    argp.push_back(s.data());
-  }
-  argp.push_back(nullptr);
-
-  pid_t pid = -1;
-  int spawned = posix_spawnp(&pid, argp[0], &actions, nullptr, argp.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) {
-    return result;
-  }
-  in_read.reset();
-  out_write.reset();
-  fcntl(in_write.get(), F_SETFL, O_NONBLOCK);
-
-  // A child that exits without reading its stdin would make our write raise SIGPIPE; block it
-  // in this thread and swallow a pending one afterwards instead of changing the process's
-  // signal disposition.
-  sigset_t pipe_set, old_set;
-  sigemptyset(&pipe_set);
-  sigaddset(&pipe_set, SIGPIPE);
-  pthread_sigmask(SIG_BLOCK, &pipe_set, &old_set);
-
-  std::size_t written = 0;
-  if (input.empty()) {
-    in_write.reset();
-  }
-  bool killed = false;
-  const int64_t deadline = now_ms() + timeout_ms;
-  char buffer[65536];
-  while (out_read.get() >= 0) {
-    int64_t left = deadline - now_ms();
-    if (left <= 0) {
-      killed = true;
-      break;
-    }
-    pollfd fds[2];
-    nfds_t count = 0;
-    fds[count++] = {out_read.get(), POLLIN, 0};
-    if (in_write.get() >= 0) {
-      fds[count++] = {in_write.get(), POLLOUT, 0};
-    }
-    int ready = poll(fds, count, static_cast<int>(std::min<int64_t>(left, 1000)));
-    if (ready < 0 && errno != EINTR) {
-      killed = true;
-      break;
-    }
-    if (ready <= 0) {
-      continue;
-    }
-    if (count == 2 && (fds[1].revents & (POLLOUT | POLLERR | POLLHUP))) {
-      ssize_t n = write(in_write.get(), input.data() + written, input.size() - written);
-      if (n > 0) {
-        written += static_cast<std::size_t>(n);
-      }
-      if ((n < 0 && errno != EAGAIN && errno != EINTR) || written == input.size()) {
-        in_write.reset();  // done, or the child stopped reading: either way send EOF
-      }
-    }
-    if (fds[0].revents & (POLLIN | POLLERR | POLLHUP)) {
-      ssize_t n = read(out_read.get(), buffer, sizeof buffer);
-      if (n > 0) {
-        if (result.output.size() + static_cast<std::size_t>(n) > max_bytes) {
-          killed = true;
-          break;
-        }
-        result.output.append(buffer, static_cast<std::size_t>(n));
-      } else if (n == 0 || (errno != EAGAIN && errno != EINTR)) {
-        out_read.reset();
-      }
-    }
-  }
-  in_write.reset();
-  out_read.reset();
-  // The child may close stdout and keep running: wait for it only until the deadline.
-  int status = -1;  // not WIFEXITED: a child we failed to reap does not count as success
-  while (!killed) {
-    pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid || (done < 0 && errno != EINTR)) {
-      break;
-    }
-    if (now_ms() >= deadline) {
-      killed = true;
-      break;
-    }
-    timespec pause = {0, 10 * 1000 * 1000};
-    nanosleep(&pause, nullptr);
-  }
-  if (killed) {
-    kill(pid, SIGKILL);
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-  }
-  timespec zero = {0, 0};
-  while (sigtimedwait(&pipe_set, nullptr, &zero) > 0) {
-  }
-  pthread_sigmask(SIG_SETMASK, &old_set, nullptr);
-  result.status = !killed && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+bool file_has_size(const std::string& path, uint64_t size) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec) && fs::file_size(path, ec) == size && !ec;
 }
 
 }  // namespace
 
-bool is_lfs_pointer(std::string_view bytes) {
-  if (bytes.size() >= 1024 || bytes.substr(0, kPointerVersion.size()) != kPointerVersion) {
-    return false;
-  }
+std::optional<LfsPointer> parse_lfs_pointer(std::string_view bytes) {
+  if (bytes.size() >= kMaxPointerBytes || !bytes.starts_with(kPointerVersion)) return std::nullopt;
   std::string_view rest = bytes.substr(kPointerVersion.size());
-  if (rest.empty() || (rest[0] != '\n' && rest.substr(0, 2) != "\r\n")) {
-    return false;
+  if (!rest.starts_with("\n") && !rest.starts_with("\r\n")) return std::nullopt;
+  LfsPointer pointer;
+  bool has_oid = false, has_size = false;
+  while (!rest.empty()) {
+    size_t end = rest.find('\n');
+    std::string_view line = rest.substr(0, end);
+    rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
+    if (line.ends_with('\r')) line.remove_suffix(1);
+    if (line.empty()) continue;
+    if (line.starts_with("oid sha256:")) {
+      std::string_view hex = line.substr(11);
+      if (hex.size() != 64 || hex.find_first_not_of("0123456789abcdef") != std::string_view::npos)
+        return std::nullopt;
+      pointer.oid = hex;
+      has_oid = true;
+    } else if (line.starts_with("size ")) {
+      std::string_view digits = line.substr(5);
+      auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), pointer.size);
+      if (ec != std::errc() || p != digits.data() + digits.size()) return std::nullopt;
+      has_size = true;
+    } else if (line.starts_with("ext-")) {
+      pointer.extensions = true;
+    }
   }
-  return rest.find("\noid ") != std::string_view::npos &&
-         rest.find("\nsize ") != std::string_view::npos;
+  if (!has_oid || !has_size) return std::nullopt;
+  return pointer;
 }
 
-bool lfs_available(const LfsOptions& options) {
-  ProcessResult result =
-      run_process({options.git, "lfs", "version"}, {}, options.timeout_ms, 1 << 16);
-  return result.status == 0;
+LfsStore lfs_store(const Repository& repo) {
+  LfsStore store;
+  fs::path common = git_repository_commondir(repo.get());
+  fs::path storage = config_value(repo, "lfs.storage").value_or("lfs");
+  if (storage.empty()) storage = "lfs";
+  store.object_dirs.push_back(((storage.is_absolute() ? storage : common / storage) / "objects")
+                                  .lexically_normal()
+                                  .string());
+  // git-lfs takes the first alternate only and looks for <its parent>/lfs/objects.
+  std::ifstream alternates(common / "objects" / "info" / "alternates");
+  std::string line;
+  if (std::getline(alternates, line) && !line.empty()) {
+    fs::path alternate = line;
+    if (alternate.is_relative()) alternate = common / "objects" / alternate;
+    store.object_dirs.push_back(
+        (alternate.lexically_normal().parent_path() / "lfs" / "objects").string());
+  }
+  return store;
 }
 
-std::optional<std::string> lfs_smudge(const std::string& workdir, std::string_view pointer,
-                                      const LfsOptions& options) {
-  if (!lfs_available(options)) {
-    return std::nullopt;
+std::string lfs_object_path(const std::string& objects_dir, const std::string& oid) {
+  return objects_dir + "/" + oid.substr(0, 2) + "/" + oid.substr(2, 2) + "/" + oid;
+}
+
+bool lfs_object_present(const LfsStore& store, const LfsPointer& pointer) {
+  for (const std::string& dir : store.object_dirs)
+    if (file_has_size(lfs_object_path(dir, pointer.oid), pointer.size)) return true;
+  return false;
+}
+
+LfsObject read_lfs_object(const LfsStore& store, const LfsPointer& pointer, uint64_t max_bytes) {
+  LfsObject result;
+  if (pointer.extensions) {
+    result.problem = "the pointer names LFS extensions, which only `git lfs smudge` undoes";
+    return result;
   }
-  ProcessResult result = run_process({options.git, "-C", workdir, "lfs", "smudge"}, pointer,
-                                     options.timeout_ms, options.max_bytes);
-  if (result.status != 0) {
-    return std::nullopt;
+  for (const std::string& dir : store.object_dirs) {
+    std::string path = lfs_object_path(dir, pointer.oid);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) continue;
+    uint64_t size = fs::file_size(path, ec);
+    // A copy of another size is a partial download; git-lfs would fetch it again.
+    if (ec || size != pointer.size) {
+      if (result.problem.empty())
+        result.problem = fmt::format(
+            "the local LFS store's copy has {} bytes, the pointer says {} (a partial download?)",
+            size, pointer.size);
+      continue;
+    }
+    if (size > max_bytes) {
+      result.problem =
+          fmt::format("the object has {} bytes, over the {} byte limit", size, max_bytes);
+      return result;
+    }
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes(size, '\0');
+    if (!in.read(bytes.data(), std::streamsize(size))) {
+      if (result.problem.empty()) result.problem = "the local LFS store's copy cannot be read";
+      continue;
+    }
+    if (sha256_hex(bytes) != pointer.oid) {
+      if (result.problem.empty())
+        result.problem =
+            "the local LFS store's copy is damaged (its SHA-256 is not the pointer's; "
+            "`git lfs fsck` moves it aside)";
+      continue;
+    }
+    result.bytes = std::move(bytes);
+    result.problem.clear();
+    return result;
   }
-  return std::move(result.output);
+  if (result.problem.empty()) result.problem = "its object is not in the local LFS store";
+  return result;
 }
 
 }  // namespace meshlog

@@ -1,34 +1,55 @@
-// Git LFS: recognising pointer files and asking the `git lfs` program for the real content.
-// A model stored with LFS shows up in history as a ~130-byte text pointer; without git-lfs the
-// caller keeps the frame and marks it `lfs-pointer`.
+// Git LFS: recognising pointer files and reading their objects straight from the local LFS
+// store (nothing is run, nothing is written). A model stored with LFS shows up in history as a
+// ~130-byte text pointer; when its object is not in the store the caller keeps the frame and
+// marks it `lfs-pointer`.
 #pragma once
 
-#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include "git/repository.hpp"
 
 namespace meshlog {
 
-// True when bytes are an LFS pointer: smaller than 1024 bytes (the spec's limit), starting with
-// the line "version https://git-lfs.github.com/spec/v1" and carrying "oid " and "size " lines.
-bool is_lfs_pointer(std::string_view bytes);
-
-struct LfsOptions {
-  std::string git = "git";  // the git program, looked up in PATH (tests pass a fake one)
-  int timeout_ms = 120000;  // a smudge may download; past this the child is killed
-  std::size_t max_bytes = std::size_t(1) << 31;  // larger content is refused, not truncated
+// What a pointer file names (spec v1): the object's SHA-256 and size.
+struct LfsPointer {
+  std::string oid;          // 64 lowercase hex digits
+  uint64_t size = 0;        // bytes of the object
+  bool extensions = false;  // "ext-<n>-<name>" lines: the object is stored as the extensions
+                            // left it, and only `git lfs smudge` can undo them
 };
 
-// True when `<git> lfs version` runs and exits 0.
-bool lfs_available(const LfsOptions& options = {});
+// The pointer in `bytes`: under 1024 bytes (the spec's limit), the line
+// "version https://git-lfs.github.com/spec/v1" first, then "<key> <value>" lines with
+// "oid sha256:<64 hex>" and "size <decimal>". nullopt for anything else (real content).
+std::optional<LfsPointer> parse_lfs_pointer(std::string_view bytes);
 
-// Runs `<git> -C <workdir> lfs smudge` with the pointer on stdin (no shell: arguments are passed
-// as they are) and returns its stdout when it exits 0. nullopt when git-lfs is not installed,
-// the smudge fails, times out or exceeds max_bytes. Prompts for credentials are disabled
-// (GIT_TERMINAL_PROMPT=0) so it cannot wait for a user. workdir: the repository's work tree (or
-// git directory when bare).
-std::optional<std::string> lfs_smudge(const std::string& workdir, std::string_view pointer,
-                                      const LfsOptions& options = {});
+// Where git-lfs keeps the objects of a repository, in the order it looks: `lfs.storage`
+// (absolute, or relative to the common git directory that linked worktrees share; default
+// "lfs") + "/objects", then the store of a repository whose objects this one borrows
+// (objects/info/alternates, as `git clone --reference` sets up). Directories may not exist.
+struct LfsStore {
+  std::vector<std::string> object_dirs;
+};
+LfsStore lfs_store(const Repository& repo);
+
+// git-lfs's documented layout: <objects_dir>/<oid[0:2]>/<oid[2:4]>/<oid>.
+std::string lfs_object_path(const std::string& objects_dir, const std::string& oid);
+
+// Whether the store holds a file of the pointer's size for its oid (the content is not hashed).
+bool lfs_object_present(const LfsStore& store, const LfsPointer& pointer);
+
+// The object's bytes when a copy in the store has the pointer's size and SHA-256; otherwise
+// `problem` says why not ("not in the local LFS store", or what is wrong with the copy there).
+// Objects over max_bytes are refused, not read.
+struct LfsObject {
+  std::optional<std::string> bytes;
+  std::string problem;
+};
+LfsObject read_lfs_object(const LfsStore& store, const LfsPointer& pointer,
+                          uint64_t max_bytes = uint64_t(4) << 30);
 
 }  // namespace meshlog

@@ -4,6 +4,7 @@
 
 #include "io/model_bytes.hpp"
 #include "support/git_repo.hpp"
+#include "support/lfs_fixture.hpp"
 #include "support/meshlog_runner.hpp"
 #include "support/run_process.hpp"
 #include "support/table_model.hpp"
@@ -116,16 +117,20 @@ TEST_CASE("log: an LFS pointer without git-lfs is a frame marked lfs-pointer", "
   GitRepo repo;
   repo.write("m.obj", table_obj());
   repo.commit("Real");
-  repo.write("m.obj",
-             "version https://git-lfs.github.com/spec/v1\n"
-             "oid sha256:4d7a214614ab2935c943f9e0ff69d22eadbb8f32b1258daaa5e2ca24d17e2393\n"
-             "size 12345\n");
+  // A pointer whose object is in no store here (the local one is empty).
+  repo.write("m.obj", lfs_pointer(table_obj({.lamp = true})));
   repo.commit("Moved to LFS");
-  ProcessResult r = git_meshlog(repo.dir(), {"--format=json", "m.obj"});
-  INFO(r.out << r.err);
-  CHECK(r.exit_code == 0);
-  // With git-lfs installed the object is still missing here, so the smudge fails either way.
-  CHECK(contains(r.out, "\"status\": \"lfs-pointer\""));
+  // git-lfs hidden from PATH, and then as the machine has it: reading runs no git-lfs, so the
+  // frame is the same either way, and the runner proves that nothing was written.
+  for (const std::vector<std::string>& env : {std::vector<std::string>{env_without_git_lfs()},
+                                             std::vector<std::string>{}}) {
+    ProcessResult r = git_meshlog(repo.dir(), {"--format=json", "m.obj"}, env);
+    INFO(r.out << r.err);
+    CHECK(r.exit_code == 0);
+    CHECK(contains(r.out, "\"status\": \"lfs-pointer\""));
+    CHECK(contains(r.out, "not in the local LFS store; run `git lfs fetch`"));
+    CHECK(count(r.out, "\"status\": \"ok\"") == 1);
+  }
 }
 
 TEST_CASE("log: errors are one fatal line with git's exit codes", "[cli]") {

@@ -1,98 +1,123 @@
-#include "git/lfs.hpp"
-
-#include <sys/stat.h>
-
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 
+#include "git/lfs.hpp"
 #include "support/git_repo.hpp"
+#include "support/lfs_fixture.hpp"
+#include "util/sha256.hpp"
 
 namespace meshlog {
 namespace {
 
-// A pointer as git-lfs writes it (spec v1): version, oid, size lines.
-std::string pointer_text() {
-  return "version https://git-lfs.github.com/spec/v1\n"
-         "oid sha256:4d7a214614ab2935c943f9e0ff69d22eadbb8f32b1258daaa5e2ca24d17e2393\n"
-         "size 12345\n";
-}
+namespace fs = std::filesystem;
 
-// A stand-in for git with an lfs subcommand, so smudge is tested without git-lfs installed.
-std::string write_fake_git(const std::string& dir, const std::string& smudge_body) {
-  std::string path = dir + "/fake-git";
-  std::ofstream(path) << "#!/bin/sh\n"
-                         "if [ \"$1\" = lfs ] && [ \"$2\" = version ]; then exit 0; fi\n"
-                         "if [ \"$1\" = -C ] && [ \"$3\" = lfs ] && [ \"$4\" = smudge ]; then\n"
-                         "  cd \"$2\" || exit 3\n"
-                      << smudge_body << "\nfi\nexit 1\n";
-  chmod(path.c_str(), 0755);
-  return path;
-}
+const std::string kModel = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
 
-TEST_CASE("is_lfs_pointer: recognises pointers and nothing else", "[git]") {
-  CHECK(is_lfs_pointer(pointer_text()));
-  CHECK_FALSE(is_lfs_pointer("v 0 0 0\nf 1 2 3\n"));
-  CHECK_FALSE(is_lfs_pointer(""));
+TEST_CASE("parse_lfs_pointer: reads pointers and nothing else", "[git]") {
+  std::optional<LfsPointer> p = parse_lfs_pointer(test::lfs_pointer(kModel));
+  REQUIRE(p);
+  CHECK(p->oid == sha256_hex(kModel));
+  CHECK(p->size == kModel.size());
+  CHECK_FALSE(p->extensions);
+  // Windows line ends, as a checkout with autocrlf may leave them.
+  std::string crlf =
+      "version https://git-lfs.github.com/spec/v1\r\noid sha256:" + sha256_hex(kModel) +
+      "\r\nsize 32\r\n";
+  CHECK(parse_lfs_pointer(crlf));
+
+  CHECK_FALSE(parse_lfs_pointer(kModel));
+  CHECK_FALSE(parse_lfs_pointer(""));
   // Only the version line: not a complete pointer.
-  CHECK_FALSE(is_lfs_pointer("version https://git-lfs.github.com/spec/v1\n"));
+  CHECK_FALSE(parse_lfs_pointer("version https://git-lfs.github.com/spec/v1\n"));
   // A large file that merely starts like a pointer is real content.
-  CHECK_FALSE(is_lfs_pointer(pointer_text() + std::string(2000, 'x')));
-  CHECK_FALSE(is_lfs_pointer("version https://git-lfs.github.com/spec/v10\noid x\nsize 1\n"));
+  CHECK_FALSE(parse_lfs_pointer(test::lfs_pointer(kModel) + std::string(2000, 'x')));
+  CHECK_FALSE(parse_lfs_pointer("version https://git-lfs.github.com/spec/v10\noid x\nsize 1\n"));
+  // An oid that is not 64 lowercase hex digits, or a size that is not a number.
+  CHECK_FALSE(
+      parse_lfs_pointer("version https://git-lfs.github.com/spec/v1\noid sha256:abc\n"
+                        "size 1\n"));
+  CHECK_FALSE(parse_lfs_pointer("version https://git-lfs.github.com/spec/v1\noid sha256:" +
+                                sha256_hex(kModel) + "\nsize 12x\n"));
+  // Extensions (spec: "ext-<n>-<name> sha256:<oid>" lines before oid) are recognised.
+  std::optional<LfsPointer> ext = parse_lfs_pointer(
+      "version https://git-lfs.github.com/spec/v1\next-0-foo sha256:" + sha256_hex("x") +
+      "\noid sha256:" + sha256_hex(kModel) + "\nsize 32\n");
+  REQUIRE(ext);
+  CHECK(ext->extensions);
 }
 
-TEST_CASE("lfs_smudge: nothing when git-lfs is missing", "[git]") {
-  LfsOptions missing;
-  missing.git = "/nonexistent/git";
-  CHECK_FALSE(lfs_available(missing));
-  CHECK(lfs_smudge("/tmp", pointer_text(), missing) == std::nullopt);
-  if (!lfs_available()) {  // this machine's git has no lfs: the real path must say nothing too
-    CHECK(lfs_smudge("/tmp", pointer_text()) == std::nullopt);
-  }
+TEST_CASE("lfs_store: .git/lfs/objects, lfs.storage, a linked worktree's common dir", "[git]") {
+  test::GitRepo repo;
+  repo.write("m.obj", kModel);
+  repo.commit("A model");
+  auto store_of = [](const std::string& dir) {
+    return lfs_store(open_repository(dir, GitEnvironment{})).object_dirs;
+  };
+  CHECK(store_of(repo.dir()) == std::vector<std::string>{repo.dir() + "/.git/lfs/objects"});
+
+  // A linked worktree has its own git dir but shares the common one, and so the store.
+  test::TempDir outside;
+  std::string linked = outside.dir() + "/linked";
+  repo.git("worktree add -q " + test::shell_quote(linked));
+  CHECK(store_of(linked) == std::vector<std::string>{repo.dir() + "/.git/lfs/objects"});
+
+  // lfs.storage: relative to the common git dir (from the linked worktree too), or absolute.
+  repo.git("config lfs.storage elsewhere/store");
+  CHECK(store_of(linked) == std::vector<std::string>{repo.dir() + "/.git/elsewhere/store/objects"});
+  repo.git("config lfs.storage " + test::shell_quote(outside.dir() + "/shared-lfs"));
+  CHECK(store_of(repo.dir()) == std::vector<std::string>{outside.dir() + "/shared-lfs/objects"});
 }
 
-TEST_CASE("lfs_smudge: passes the pointer on stdin in the work tree", "[git]") {
+TEST_CASE("lfs_store: a repository borrowing objects reads the lender's LFS store", "[git]") {
+  // `git clone --reference` (or -s) leaves objects/info/alternates; git-lfs then also looks in
+  // <lender's .git>/lfs/objects. The alternates file is written by hand: that is all it is.
+  test::GitRepo lender, borrower;
+  std::ofstream(borrower.dir() + "/.git/objects/info/alternates")
+      << lender.dir() << "/.git/objects\n";
+  LfsStore store = lfs_store(open_repository(borrower.dir(), GitEnvironment{}));
+  REQUIRE(store.object_dirs.size() == 2);
+  CHECK(store.object_dirs[1] == lender.dir() + "/.git/lfs/objects");
+  test::store_lfs_object(lender.dir() + "/.git/lfs/objects", kModel);
+  LfsObject object = read_lfs_object(store, *parse_lfs_pointer(test::lfs_pointer(kModel)));
+  CHECK(object.bytes == kModel);
+}
+
+TEST_CASE("read_lfs_object: the object when its size and SHA-256 are the pointer's", "[git]") {
   test::TempDir dir;
-  LfsOptions options;
-  options.git = write_fake_git(dir.dir(), "  pwd; cat; exit 0");
-  CHECK(lfs_available(options));
-  CHECK(lfs_smudge(dir.dir(), pointer_text(), options) == dir.dir() + "\n" + pointer_text());
-  // A work tree with a space and a quote: arguments reach git untouched, no shell in between.
-  std::string odd = dir.dir() + "/it's here";
-  std::filesystem::create_directory(odd);
-  CHECK(lfs_smudge(odd, pointer_text(), options) == odd + "\n" + pointer_text());
-}
+  LfsStore store{{dir.dir() + "/objects"}};
+  LfsPointer pointer = *parse_lfs_pointer(test::lfs_pointer(kModel));
 
-TEST_CASE("lfs_smudge: failures, stuck and oversized children give nothing", "[git]") {
-  test::TempDir dir;
-  LfsOptions failing;
-  failing.git = write_fake_git(dir.dir(), "  echo partial; exit 2");
-  CHECK(lfs_smudge(dir.dir(), pointer_text(), failing) == std::nullopt);
+  LfsObject missing = read_lfs_object(store, pointer);
+  CHECK_FALSE(missing.bytes);
+  CHECK(missing.problem == "its object is not in the local LFS store");
+  CHECK_FALSE(lfs_object_present(store, pointer));
 
-  test::TempDir stuck_dir;
-  LfsOptions stuck;
-  stuck.git = write_fake_git(stuck_dir.dir(), "  exec sleep 30");
-  stuck.timeout_ms = 200;
-  CHECK(lfs_smudge(stuck_dir.dir(), pointer_text(), stuck) == std::nullopt);
+  std::string path = test::store_lfs_object(dir.dir() + "/objects", kModel);
+  CHECK(path == dir.dir() + "/objects/" + pointer.oid.substr(0, 2) + "/" +
+                    pointer.oid.substr(2, 2) + "/" + pointer.oid);
+  CHECK(lfs_object_present(store, pointer));
+  CHECK(read_lfs_object(store, pointer).bytes == kModel);
+  CHECK_FALSE(read_lfs_object(store, pointer, 10).bytes);  // over max_bytes: refused
 
-  // Closing stdout is not the end: a child that then hangs is still killed at the deadline.
-  test::TempDir closed_dir;
-  LfsOptions closed;
-  closed.git = write_fake_git(closed_dir.dir(), "  exec >&- 0<&-; exec sleep 30");
-  closed.timeout_ms = 200;
-  CHECK(lfs_smudge(closed_dir.dir(), pointer_text(), closed) == std::nullopt);
+  // An interrupted download: the right name, fewer bytes.
+  std::ofstream(path, std::ios::binary) << kModel.substr(0, 10);
+  CHECK_FALSE(lfs_object_present(store, pointer));
+  LfsObject partial = read_lfs_object(store, pointer);
+  CHECK_FALSE(partial.bytes);
+  CHECK(partial.problem.find("has 10 bytes, the pointer says 32") != std::string::npos);
 
-  test::TempDir big_dir;
-  LfsOptions big;
-  big.git = write_fake_git(big_dir.dir(), "  head -c 100000 /dev/zero; exit 0");
-  big.max_bytes = 1000;
-  CHECK(lfs_smudge(big_dir.dir(), pointer_text(), big) == std::nullopt);
+  // Same size, other bytes: present by size, refused by the hash.
+  std::string damaged = kModel;
+  damaged[0] = 'w';
+  std::ofstream(path, std::ios::binary) << damaged;
+  CHECK(lfs_object_present(store, pointer));
+  LfsObject bad = read_lfs_object(store, pointer);
+  CHECK_FALSE(bad.bytes);
+  CHECK(bad.problem.find("damaged") != std::string::npos);
 
-  // A child that never reads its stdin must not kill us with SIGPIPE.
-  test::TempDir deaf_dir;
-  LfsOptions deaf;
-  deaf.git = write_fake_git(deaf_dir.dir(), "  exec 0<&-; echo ok; exit 0");
-  CHECK(lfs_smudge(deaf_dir.dir(), std::string(500000, 'p'), deaf) == "ok\n");
+  pointer.extensions = true;
+  CHECK(read_lfs_object(store, pointer).problem.find("extensions") != std::string::npos);
 }
 
 }  // namespace

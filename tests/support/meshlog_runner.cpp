@@ -14,10 +14,19 @@ std::vector<std::string> git_env(const std::string& home) {
           "GIT_CONFIG_GLOBAL=/dev/null", "HOME=" + home, "GIT_PAGER=cat", "PAGER=cat"};
 }
 
-ProcessResult git_meshlog(const std::string& cwd, std::vector<std::string> args) {
-  args.insert(args.begin(), {"git", "meshlog"});
+ProcessResult git_meshlog(const std::string& cwd, std::vector<std::string> args,
+                          const std::vector<std::string>& extra_env) {
+  args.insert(args.begin(), "meshlog");
+  return git_unchanged(cwd, std::move(args), extra_env);
+}
+
+ProcessResult git_unchanged(const std::string& cwd, std::vector<std::string> args,
+                            const std::vector<std::string>& extra_env) {
+  args.insert(args.begin(), "git");
+  std::vector<std::string> env = git_env(cwd);
+  env.insert(env.end(), extra_env.begin(), extra_env.end());
   auto before = hash_tree(cwd);
-  ProcessResult r = run_process(args, cwd, git_env(cwd));
+  ProcessResult r = run_process(args, cwd, env);
   CHECK(hash_tree(cwd) == before);
   return r;
 }
