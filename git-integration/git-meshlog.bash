@@ -15,12 +15,15 @@ __git_meshlog_log_opts="
 	--reverse --no-reverse --full-history --no-full-history --first-parent
 	--follow --no-follow --oneline --stat --timeline --part= --no-index
 	--format= --compress --no-compress --color --color= --no-color
-	--no-pager --paginate --quiet --no-quiet --alpha= --sigma= --version
+	--no-pager --paginate --quiet --no-quiet --lfs-fetch --no-lfs-fetch
+	--alpha= --sigma= --version
 "
-__git_meshlog_diff_opts="--format= --color --color= --no-color --exit-code --no-exit-code"
+__git_meshlog_diff_opts="--format= --color --color= --no-color --exit-code --no-exit-code
+	--lfs-fetch --no-lfs-fetch"
 __git_meshlog_summary_opts=""
-__git_meshlog_blame_opts="--format= --color --color= --no-color"
-__git_meshlog_check_opts="--part= --against= --rev= --tolerance= --polygons= --quiet"
+__git_meshlog_blame_opts="--format= --color --color= --no-color --lfs-fetch --no-lfs-fetch"
+__git_meshlog_check_opts="--part= --against= --rev= --tolerance= --polygons= --quiet
+	--lfs-fetch --no-lfs-fetch"
 __git_meshlog_setup_opts="--global --no-global"
 
 # Adds the model files (by extension, any case) and directories that start with $cur to

@@ -10,13 +10,13 @@ git-meshlog - the part-level history of a 3D model in git
 
 *git meshlog --no-index* [_options_] _file_...
 
-*git meshlog diff* [*--format*=_fmt_] [*--exit-code*] _old_ _new_
+*git meshlog diff* [*--format*=_fmt_] [*--exit-code*] [*--lfs-fetch*] _old_ _new_
 
 *git meshlog summary* _file_
 
-*git meshlog blame* [*--format*=_fmt_] _path_ [_rev_]
+*git meshlog blame* [*--format*=_fmt_] [*--lfs-fetch*] _path_ [_rev_]
 
-*git meshlog check* _path_ *--part* _selector_ [*--against* _rev_] [*--rev* _rev_]
+*git meshlog check* _path_ *--part* _selector_ [*--against* _rev_] [*--rev* _rev_] [*--lfs-fetch*]
 
 *git meshlog setup* [*--global*]
 
@@ -110,6 +110,11 @@ _revision-range_
 	No progress on standard error. Progress is otherwise shown when standard error is a
 	terminal and reading the versions takes over a second.
 
+*--lfs-fetch*, *--no-lfs-fetch*
+	Before reading, fetch the Git LFS objects that the versions to be read need and the local
+	LFS store lacks, with *git lfs fetch* (see GIT LFS). Also taken by *diff*, *blame* and
+	*check*. Default: *meshlog.lfsFetch*, else off.
+
 *--alpha*=_a_
 	Weight of the shape error against the location error when matching parts, between 0 and
 	1 (default 0.3, as in the paper). Also *meshlog.alpha*.
@@ -175,6 +180,9 @@ git bisect run git meshlog check model.obj --part leg --against good
 *meshlog.compress*
 	Default for *--compress*.
 
+*meshlog.lfsFetch*
+	Default for *--lfs-fetch* (a boolean).
+
 *lfs.storage*
 	Where git-lfs keeps its store, as git-lfs reads it (see GIT LFS).
 
@@ -196,7 +204,18 @@ textconv driver the pointer when git-lfs's filter is not configured; the object 
 the store of the repository it is run in).
 
 A version whose object is not in the store is a frame with status *lfs-pointer* and the hint
-to run *git lfs fetch* (or *git lfs pull*).
+to run *git lfs fetch* (or *git lfs pull*). With *--lfs-fetch*, the missing objects of the
+versions about to be read are fetched once, up front, one call per path:
+
+	git --git-dir=_dir_ --work-tree=_top_ -c lfs.fetchrecentalways=false lfs fetch --include=/_path_ --exclude= _remote_ _commit_...
+
+_remote_ is git-lfs's default (the current branch's remote, *remote.lfsdefault*, the only
+remote, or *origin*). *git lfs fetch* downloads into the LFS store only: it installs no hooks
+and touches neither the work tree nor the index, unlike *git lfs pull*, *git lfs checkout* or
+*git lfs smudge*, which are never run. The first time any git-lfs command runs in a
+repository, git-lfs itself records *lfs.repositoryformatversion = 0* in its config. When the
+fetch fails, a warning says so and the versions stay *lfs-pointer*. *summary* and the
+external-diff form of *diff* read temporary files, not commits, and never fetch.
 
 # EXIT STATUS
 

@@ -37,6 +37,8 @@ const char* const kUsage =
     "    --color[=<when>]      colour: always, never or auto (default); --no-color\n"
     "    --no-pager            do not pipe the output into a pager\n"
     "    -q, --quiet           no progress on stderr\n"
+    "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
+    "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
     "    --alpha=<a>           weight of shape against location in matching, 0..1 (0.3)\n"
     "    --sigma=<s>           repeated-copy tolerance, relative to model size (0.0001)\n"
     "    -C <dir>              run as if started in <dir>\n"
@@ -86,6 +88,12 @@ bool parse_output_option(const std::vector<std::string>& args, size_t& i, ColorW
     return true;
   }
   return false;
+}
+
+bool parse_lfs_option(std::string_view arg, std::optional<bool>& fetch) {
+  if (arg != "--lfs-fetch" && arg != "--no-lfs-fetch") return false;
+  fetch = arg == "--lfs-fetch";
+  return true;
 }
 
 // Reads a number option and checks that it lies in [lo, hi].
@@ -178,6 +186,8 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.pager = false;
     } else if (a == "--paginate") {
       cmd.pager = true;
+    } else if (parse_lfs_option(a, cmd.lfs_fetch)) {
+      // --lfs-fetch or --no-lfs-fetch, already applied
     } else if (a == "-q" || a == "--quiet") {
       cmd.quiet = true;
     } else if (a == "--no-quiet") {

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "analysis/options.hpp"
@@ -42,6 +43,7 @@ struct Command {
   std::string part;                    // --part selector, empty for all parts
   std::optional<bool> pager;           // --no-pager / --paginate; unset: when a terminal
   bool quiet = false;
+  std::optional<bool> lfs_fetch;  // --lfs-fetch / --no-lfs-fetch; unset: meshlog.lfsFetch
 };
 
 // Parses argv[1..]. Throws FatalError (exit 129) for bad usage.
@@ -54,6 +56,10 @@ Command parse_command(const std::vector<std::string>& args);
 // after the message.
 bool parse_output_option(const std::vector<std::string>& args, size_t& i, ColorWhen& color,
                          OutputFormat& format, const char* usage = nullptr);
+
+// `--lfs-fetch` and `--no-lfs-fetch`, taken by every command that reads versions from a
+// repository. Returns whether `arg` was one of them, after setting `fetch`.
+bool parse_lfs_option(std::string_view arg, std::optional<bool>& fetch);
 
 // Whether to colour stdout: --color, then NO_COLOR, TERM=dumb, and whether stdout is a terminal.
 bool use_color(ColorWhen when);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <ctime>
 
 #include "cli/analyze_report.hpp"
@@ -21,7 +22,35 @@ std::string iso_date(int64_t time, int offset_minutes) {
                      offset_minutes < 0 ? '-' : '+', off / 60, off % 60);
 }
 
-std::string resolve_lfs(std::string bytes, const LfsStore& store) {
+bool lfs_fetch_wanted(const Repository& repo, std::optional<bool> flag) {
+  if (flag) return *flag;
+  git_config* raw = nullptr;
+  check(git_repository_config_snapshot(&raw, repo.get()), "reading repository configuration");
+  ConfigHandle config(raw);
+  int value = 0;
+  int rc = git_config_get_bool(&value, config.get(), "meshlog.lfsfetch");
+  if (rc == GIT_ENOTFOUND) return false;
+  check(rc, "reading meshlog.lfsFetch");
+  return value != 0;
+}
+
+void fetch_lfs_objects(const Repository& repo, const LfsStore& store,
+                       const std::vector<LfsCandidate>& candidates) {
+  std::vector<LfsVersion> versions;
+  for (const LfsCandidate& c : candidates)
+    if (c.pointer && !lfs_object_present(store, *c.pointer)) versions.push_back(c.version);
+  if (versions.empty()) return;
+  std::fprintf(stderr, "Fetching the Git LFS objects of %zu version%s with `git lfs fetch`\n",
+               versions.size(), versions.size() == 1 ? "" : "s");
+  std::string error = lfs_fetch(repo, versions);
+  if (!error.empty())
+    std::fprintf(stderr,
+                 "warning: %s; versions whose object is still missing are marked "
+                 "lfs-pointer\n",
+                 error.c_str());
+}
+
+std::string resolve_lfs(std::string bytes, const LfsStore& store, bool offer_flag) {
   std::optional<LfsPointer> pointer = parse_lfs_pointer(bytes);
   if (!pointer) return bytes;
   LfsObject object = read_lfs_object(store, *pointer);
@@ -29,8 +58,9 @@ std::string resolve_lfs(std::string bytes, const LfsStore& store) {
   // The oid and size make pointers to different objects read differently (a textconv summary).
   throw FrameStatus{"lfs-pointer",
                     fmt::format("a Git LFS pointer (object {}…, {} bytes): {}; run `git lfs fetch` "
-                                "(or `git lfs pull`) to bring it here",
-                                pointer->oid.substr(0, 12), pointer->size, object.problem)};
+                                "(or `git lfs pull`) to bring it here{}",
+                                pointer->oid.substr(0, 12), pointer->size, object.problem,
+                                offer_flag ? ", or pass --lfs-fetch" : "")};
 }
 
 LfsStore lfs_store_here() {
@@ -51,10 +81,19 @@ SiblingReader tree_siblings(const Repository& repo, std::mutex& git_lock, std::s
   };
 }
 
-Report read_history(const Repository& repo, const WalkOptions& walk,
-                    const AnalysisOptions& options, Progress* progress) {
+Report read_history(const Repository& repo, const WalkOptions& walk, const AnalysisOptions& options,
+                    bool lfs_fetch, Progress* progress) {
   std::vector<Version> versions = walk_history(repo, walk);
   LfsStore store = lfs_store(repo);
+  if (lfs_fetch) {
+    // Once, up front, for exactly the versions walked: a pointer is read only when the blob is
+    // pointer-sized, so models not in LFS cost one object header each.
+    std::vector<LfsCandidate> candidates;
+    for (const Version& v : versions)
+      if (v.kind != VersionKind::deleted)
+        candidates.push_back({{v.commit_id, v.path}, blob_lfs_pointer(repo, v.blob_id)});
+    fetch_lfs_objects(repo, store, candidates);
+  }
   // libgit2 objects may be read from several threads, but one lock keeps the reads simple and
   // they are a small part of the time next to segmentation.
   std::mutex git_lock;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "analysis/options.hpp"
@@ -17,14 +18,34 @@ namespace meshlog {
 
 // Frames carry their commit, blob, path, author, date and subject; a commit that deleted the
 // file is a frame with status "deleted". Versions stored in Git LFS are read from the local LFS
-// store. progress, when given, is told after each version.
-Report read_history(const Repository& repo, const WalkOptions& walk,
-                    const AnalysisOptions& options, Progress* progress = nullptr);
+// store; with lfs_fetch, the objects of the walked versions that are missing there are fetched
+// first (fetch_lfs_objects). progress, when given, is told after each version.
+Report read_history(const Repository& repo, const WalkOptions& walk, const AnalysisOptions& options,
+                    bool lfs_fetch = false, Progress* progress = nullptr);
+
+// Whether to fetch missing LFS objects: --lfs-fetch / --no-lfs-fetch when given (`flag`), else
+// the repository's meshlog.lfsFetch (a git boolean), else no. A bad value is fatal.
+bool lfs_fetch_wanted(const Repository& repo, std::optional<bool> flag);
+
+// A version that may be stored in Git LFS: where it is, and its pointer (none when the version
+// is real content).
+struct LfsCandidate {
+  LfsVersion version;
+  std::optional<LfsPointer> pointer;
+};
+
+// Fetches the objects of the candidates that are pointers whose object is not in `store`, with
+// one `git lfs fetch` per path (lfs_fetch), telling the user on stderr, and warning (not
+// failing) when it cannot: the versions whose objects are still missing become lfs-pointer
+// frames. Runs nothing when no object is missing.
+void fetch_lfs_objects(const Repository& repo, const LfsStore& store,
+                       const std::vector<LfsCandidate>& candidates);
 
 // A version's bytes as the user means them: a Git LFS pointer is replaced by its object from
 // `store` (checked against the pointer's size and SHA-256). When that cannot be, throws
-// FrameStatus {"lfs-pointer", why and how to fetch it}.
-std::string resolve_lfs(std::string bytes, const LfsStore& store);
+// FrameStatus {"lfs-pointer", why and how to fetch it}; `offer_flag` adds "or pass --lfs-fetch"
+// for the commands that take it.
+std::string resolve_lfs(std::string bytes, const LfsStore& store, bool offer_flag = true);
 
 // The LFS store of the repository the current directory is in (GIT_DIR honoured), or no store
 // outside a repository: for files handed over by git (textconv, external diff) that may be

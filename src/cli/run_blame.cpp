@@ -20,6 +20,8 @@ const char* const kBlameUsage =
     "\n"
     "    --format=<fmt>        text (default) or json\n"
     "    --color[=<when>]      colour: always, never or auto (default); --no-color\n"
+    "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
+    "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
     "    -h                    show this help\n";
 
 static FatalError blame_usage(const std::string& message) {
@@ -29,10 +31,11 @@ static FatalError blame_usage(const std::string& message) {
 int run_blame(const std::vector<std::string>& args) {
   OutputFormat format = OutputFormat::text;
   ColorWhen color = ColorWhen::auto_;
+  std::optional<bool> lfs_fetch;
   std::vector<std::string> positional;
   bool options_done = false;
-  // Accepted: --format=text|json (or `--format json`), --color, --color=<when>, --no-color, -h,
-  // and `--` before a path that starts with '-'.
+  // Accepted: --format=text|json (or `--format json`), --color, --color=<when>, --no-color,
+  // --lfs-fetch, --no-lfs-fetch, -h, and `--` before a path that starts with '-'.
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (options_done || a.empty() || a[0] != '-' || a == "-") {
@@ -44,6 +47,8 @@ int run_blame(const std::vector<std::string>& args) {
       return 0;
     } else if (parse_output_option(args, i, color, format, kBlameUsage)) {
       // --color, --no-color or --format, already applied
+    } else if (parse_lfs_option(a, lfs_fetch)) {
+      // --lfs-fetch or --no-lfs-fetch, already applied
     } else {
       throw blame_usage(fmt::format("unknown option '{}'", a));
     }
@@ -62,7 +67,7 @@ int run_blame(const std::vector<std::string>& args) {
   walk.path = repository_path(repo, cwd, user_path);
   if (walk.path.empty()) throw fatal(fmt::format("'{}' is a directory", user_path));
 
-  Report report = read_history(repo, walk, AnalysisOptions{});
+  Report report = read_history(repo, walk, AnalysisOptions{}, lfs_fetch_wanted(repo, lfs_fetch));
   if (report.frames.empty() || report.frames.back().deleted)
     throw fatal(fmt::format("path '{}' does not exist in '{}'", walk.path, rev));
   const FrameInfo& newest = report.frames.back();

@@ -12,6 +12,7 @@
 #include <set>
 
 #include "cli/analyze_report.hpp"
+#include "cli/command.hpp"
 #include "cli/load_frames.hpp"
 #include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
@@ -38,6 +39,8 @@ const char* const kCheckUsage =
     "    --tolerance <rel>     allowed centroid shift and box-extent change, relative to the\n"
     "                          model size (bounding-box diagonal at --against); default 1e-4\n"
     "    --polygons <n>        allowed change of the polygon count; default 0\n"
+    "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
+    "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
     "    -q, --quiet           print nothing, only exit\n"
     "    -h                    show this help\n";
 
@@ -50,10 +53,12 @@ struct CheckOptions {
   double tolerance = 1e-4;
   uint64_t polygons = 0;
   bool quiet = false;
+  std::optional<bool> lfs_fetch;  // unset: meshlog.lfsFetch
 };
 
 // Accepted: `--opt value` and `--opt=value` for --part, --against, --rev, --tolerance,
-// --polygons; -q/--quiet; -h/--help; `--` before a path that starts with '-'.
+// --polygons; -q/--quiet; --lfs-fetch/--no-lfs-fetch; -h/--help; `--` before a path that
+// starts with '-'.
 static CheckOptions parse_check(const std::vector<std::string>& args, bool& help) {
   CheckOptions o;
   std::vector<std::string> positional;
@@ -78,6 +83,8 @@ static CheckOptions parse_check(const std::vector<std::string>& args, bool& help
       return o;
     } else if (a == "-q" || a == "--quiet") {
       o.quiet = true;
+    } else if (parse_lfs_option(a, o.lfs_fetch)) {
+      // --lfs-fetch or --no-lfs-fetch, already applied
     } else if (auto v = value("--part")) {
       if (v->empty()) throw check_usage("--part needs a selector");
       o.selector = *v;
@@ -157,7 +164,7 @@ static std::string component_label(const Keyframe& k, uint32_t c, double scale,
 
 static std::vector<Selected> select_components(const Repository& repo, const std::string& path,
                                                const CheckOptions& o, const Keyframe& good,
-                                               const std::string& good_blob) {
+                                               const std::string& good_blob, bool lfs_fetch) {
   std::vector<Selected> out;
   double scale = good.scale;
   if (o.selector.starts_with("@")) {
@@ -181,7 +188,7 @@ static std::vector<Selected> select_components(const Repository& repo, const std
     WalkOptions walk;
     walk.revisions = {o.against};
     walk.path = path;
-    Report history = read_history(repo, walk, AnalysisOptions{});
+    Report history = read_history(repo, walk, AnalysisOptions{}, lfs_fetch);
     // The newest keyframe must be the known-good version itself for its component indices to
     // be those of `good`.
     if (history.keyframes.empty() || history.frames.back().status != "ok" ||
@@ -266,6 +273,12 @@ int run_check(const std::vector<std::string>& args) {
   if (!tested) return skip(fmt::format("'{}' does not exist in {}", path, o.rev));
 
   LfsStore store = lfs_store(repo);
+  bool lfs_fetch = lfs_fetch_wanted(repo, o.lfs_fetch);
+  if (lfs_fetch) {
+    fetch_lfs_objects(repo, store,
+                      {{{good->commit_id, path}, parse_lfs_pointer(good->bytes)},
+                       {{tested->commit_id, path}, parse_lfs_pointer(tested->bytes)}});
+  }
   std::mutex git_lock;  // load_frames runs each version on its own thread
   std::vector<FrameSource> sources;
   for (const FileAtRevision* f : {&*good, &*tested}) {
@@ -287,7 +300,7 @@ int run_check(const std::vector<std::string>& args) {
     return skip(
         fmt::format("cannot read '{}' at {}: {}", path, tested_short, report.frames[1].error));
   const Keyframe& kg = report.keyframes[0];
-  std::vector<Selected> selected = select_components(repo, path, o, kg, good->blob_id);
+  std::vector<Selected> selected = select_components(repo, path, o, kg, good->blob_id, lfs_fetch);
 
   // The two versions as one sequence, so correspondence finds the part even where it moved.
   analyze_report(report, analysis);

@@ -40,12 +40,14 @@ struct DiffArgs {
   ColorWhen color = ColorWhen::auto_;
   bool exit_code = false;
   bool help = false;
+  std::optional<bool> lfs_fetch;  // unset: meshlog.lfsFetch
   std::vector<std::string> operands;
 };
 
 // Accepted spellings: --format=text|json (also `--format json`), --color, --color=<when>,
-// --no-color, --exit-code, --no-exit-code, -h/--help, and `--` before operands that start with
-// '-'. Options may come anywhere before `--`; git's external-diff call passes none.
+// --no-color, --exit-code, --no-exit-code, --lfs-fetch, --no-lfs-fetch, -h/--help, and `--`
+// before operands that start with '-'. Options may come anywhere before `--`; git's
+// external-diff call passes none.
 DiffArgs parse_diff_args(const std::vector<std::string>& args) {
   DiffArgs d;
   bool options_done = false;
@@ -63,6 +65,8 @@ DiffArgs parse_diff_args(const std::vector<std::string>& args) {
       d.exit_code = true;
     } else if (a == "--no-exit-code") {
       d.exit_code = false;
+    } else if (parse_lfs_option(a, d.lfs_fetch)) {
+      // --lfs-fetch or --no-lfs-fetch, already applied
     } else {
       throw diff_usage(fmt::format("unknown option '{}'", a));
     }
@@ -90,7 +94,7 @@ std::string read_disk(const std::string& path) {
   // A Git LFS pointer on disk (git's temporary copy of a blob in an external diff, or a work
   // tree file never smudged) stands for its object in the store of the repository we are in.
   if (!parse_lfs_pointer(bytes)) return bytes;
-  return resolve_lfs(std::move(bytes), lfs_store_here());
+  return resolve_lfs(std::move(bytes), lfs_store_here(), false);
 }
 
 FrameSource disk_source(const std::string& name, const std::string& path,
@@ -112,10 +116,14 @@ std::string current_dir() {
 // object database (the repository is opened only then). The path of `<rev>:<path>` is from the
 // top of the tree, as in `git show`; one starting with ./ or ../ is from the current directory.
 // A version stored in Git LFS is read from `store`, which the caller fills once the repository
-// is open and before the source is read.
-FrameSource keyframe_source(const std::string& spec, std::optional<Repository>& repo,
-                            const LfsStore& store) {
-  if (on_disk(spec)) return disk_source(spec, spec, spec);
+// is open and before the source is read; `lfs` names the version, to fetch its object.
+struct Operand {
+  FrameSource source;
+  std::optional<LfsCandidate> lfs;  // for <rev>:<path>
+};
+Operand keyframe_source(const std::string& spec, std::optional<Repository>& repo,
+                        const LfsStore& store) {
+  if (on_disk(spec)) return {disk_source(spec, spec, spec), std::nullopt};
   size_t colon = spec.find(':');
   if (colon == std::string::npos)
     throw fatal(fmt::format("cannot read '{}': No such file or directory", spec));
@@ -134,8 +142,9 @@ FrameSource keyframe_source(const std::string& spec, std::optional<Repository>& 
   src.name = spec;
   src.file_name = tree_path;
   src.key = file->blob_id;
+  LfsCandidate lfs{{file->commit_id, tree_path}, parse_lfs_pointer(file->bytes)};
   src.read = [bytes = std::move(file->bytes), &store] { return resolve_lfs(bytes, store); };
-  return src;
+  return {std::move(src), std::move(lfs)};
 }
 
 std::string parts_and_polygons(const FrameInfo& f) {
@@ -206,9 +215,16 @@ int run_diff(const std::vector<std::string>& args) {
     }
   } else {
     std::optional<Repository> repo;
-    sources.push_back(keyframe_source(ops[0], repo, store));
-    sources.push_back(keyframe_source(ops[1], repo, store));
-    if (repo) store = lfs_store(*repo);
+    Operand a = keyframe_source(ops[0], repo, store), b = keyframe_source(ops[1], repo, store);
+    if (repo) {
+      store = lfs_store(*repo);
+      std::vector<LfsCandidate> lfs;
+      for (const Operand* o : {&a, &b})
+        if (o->lfs) lfs.push_back(*o->lfs);
+      if (lfs_fetch_wanted(*repo, d.lfs_fetch)) fetch_lfs_objects(*repo, store, lfs);
+    }
+    sources.push_back(std::move(a.source));
+    sources.push_back(std::move(b.source));
   }
 
   Report report;

@@ -22,6 +22,8 @@ inline constexpr const char* kDiffUsage =
     "    --format=<fmt>        text (default) or json (the git-meshlog/1 document, two frames)\n"
     "    --color[=<when>]      colour: always, never or auto (default); --no-color\n"
     "    --exit-code           exit 1 when any part changed, 0 otherwise; --no-exit-code\n"
+    "    --lfs-fetch           fetch the Git LFS objects missing for <rev>:<path> versions\n"
+    "                          first (with `git lfs fetch`); also meshlog.lfsFetch\n"
     "    -h                    this help\n";
 
 // args: the words after "diff". Prints on stdout; returns the exit code: 0, or with --exit-code

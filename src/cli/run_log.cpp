@@ -101,7 +101,8 @@ int run_log(Command cmd) {
   Report report;
   try {
     Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
-    report = read_history(repo, walk, cmd.analysis, &progress);
+    report = read_history(repo, walk, cmd.analysis, lfs_fetch_wanted(repo, cmd.lfs_fetch),
+                          &progress);
   } catch (const FatalError& e) {
     // `git meshlog blam model.obj` reads "blam" as a revision: suggest the subcommand.
     const std::string_view what = e.what();

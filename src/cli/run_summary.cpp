@@ -63,7 +63,7 @@ int run_summary(const std::vector<std::string>& args) {
     try {
       // Without git-lfs's filter configured, git hands us a blob stored in LFS as its pointer:
       // the object comes from the store of the repository we are run in.
-      if (parse_lfs_pointer(bytes)) bytes = resolve_lfs(std::move(bytes), lfs_store_here());
+      if (parse_lfs_pointer(bytes)) bytes = resolve_lfs(std::move(bytes), lfs_store_here(), false);
       // git hands a textconv driver a temporary file that keeps the extension, so the name picks
       // the reader.
       LoadResult loaded = load_mesh(bytes, path);

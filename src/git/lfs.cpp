@@ -1,5 +1,7 @@
 #include "git/lfs.hpp"
 
+#include <errno.h>
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
 #include <spawn.h>
@@ -7,12 +9,16 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "util/sha256.hpp"
+
+extern char** environ;
 
 namespace meshlog {
 
@@ -22,6 +28,56 @@ namespace fs = std::filesystem;
 
 constexpr std::string_view kPointerVersion = "version https://git-lfs.github.com/spec/v1";
 constexpr size_t kMaxPointerBytes = 1024;
+constexpr size_t kCommitsPerFetch = 100;
+
+int64_t now_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return int64_t(ts.tv_sec) * 1000 + ts.tv_nsec / 1000000;
+}
+
+// Runs argv (looked up in PATH, no shell) with stdin from /dev/null, its stdout sent to our
+// stderr (our stdout is the command's output) and its stderr left as ours, and
+// GIT_TERMINAL_PROMPT=0 so that it cannot wait for a user. Returns its exit status; -1 when it
+// could not be started, was killed at the deadline or died of a signal.
+int run_child(const std::vector<std::string>& argv, int timeout_ms) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, 2, 1);
+
+  std::vector<std::string> env_strings;
+  for (char** e = environ; e != nullptr && *e != nullptr; ++e)
+    if (std::strncmp(*e, "GIT_TERMINAL_PROMPT=", 20) != 0) env_strings.emplace_back(*e);
+  env_strings.emplace_back("GIT_TERMINAL_PROMPT=0");
+  std::vector<char*> envp;
+  for (std::string& s : env_strings) envp.push_back(s.data());
+  envp.push_back(nullptr);
+  std::vector<std::string> args = argv;
+  std::vector<char*> argp;
+  for (std::string& s : args) argp.push_back(s.data());
+  argp.push_back(nullptr);
+
+  pid_t pid = -1;
+  int spawned = posix_spawnp(&pid, argp[0], &actions, nullptr, argp.data(), envp.data());
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0) return -1;
+
+  const int64_t deadline = now_ms() + timeout_ms;
+  int status = 0;
+  for (;;) {
+    pid_t done = waitpid(pid, &status, WNOHANG);
+    if (done == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (done < 0 && errno != EINTR) return -1;
+    if (now_ms() >= deadline) break;
+    timespec pause = {0, 20 * 1000 * 1000};
+    nanosleep(&pause, nullptr);
+  }
+  kill(pid, SIGKILL);
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return -1;
+}
 
 std::optional<std::string> config_value(const Repository& repo, const std::string& key) {
   git_config* raw = nullptr;
@@ -32,6 +88,40 @@ std::optional<std::string> config_value(const Repository& repo, const std::strin
   std::string value(buf.ptr, buf.size);
   git_buf_dispose(&buf);
   return value;
+}
+
+// The remote `git lfs fetch` uses when given none (git-lfs-config(1), remote.lfsdefault): the
+// current branch's remote, then remote.lfsdefault, then the only remote, then "origin".
+std::string default_remote(const Repository& repo) {
+  git_reference* head = nullptr;
+  if (git_repository_head(&head, repo.get()) == 0) {
+    std::unique_ptr<git_reference, Git2Free<git_reference_free>> owned(head);
+    if (git_reference_is_branch(head)) {
+      std::string branch = git_reference_shorthand(head);
+      if (auto remote = config_value(repo, "branch." + branch + ".remote")) return *remote;
+    }
+  }
+  if (auto remote = config_value(repo, "remote.lfsdefault")) return *remote;
+  git_strarray remotes{};
+  std::string only;
+  if (git_remote_list(&remotes, repo.get()) == 0) {
+    if (remotes.count == 1) only = remotes.strings[0];
+    git_strarray_dispose(&remotes);
+  }
+  return only.empty() ? "origin" : only;
+}
+
+// An --include pattern (gitignore syntax, ','-separated list) that matches `path` from the top
+// of the tree: a leading '/' anchors it; characters that mean something in a pattern or the
+// list, and spaces at either end (git-lfs trims them), match as '?' (any one character).
+std::string include_pattern(const std::string& path) {
+  std::string out = "/";
+  for (size_t i = 0; i < path.size(); ++i) {
+    char c = path[i];
+    bool edge_space = c == ' ' && (i == 0 || i + 1 == path.size());
+    out += std::strchr("*?[]\\,!#", c) != nullptr || edge_space ? '?' : c;
+  }
+  return out;
 }
 
 bool file_has_size(const std::string& path, uint64_t size) {
@@ -70,6 +160,22 @@ std::optional<LfsPointer> parse_lfs_pointer(std::string_view bytes) {
   }
   if (!has_oid || !has_size) return std::nullopt;
   return pointer;
+}
+
+std::optional<LfsPointer> blob_lfs_pointer(const Repository& repo, const std::string& blob_id) {
+  git_oid oid = parse_oid(blob_id, "reading blob");
+  git_odb* raw_odb = nullptr;
+  check(git_repository_odb(&raw_odb, repo.get()), "opening the object database");
+  std::unique_ptr<git_odb, Git2Free<git_odb_free>> odb(raw_odb);
+  size_t size = 0;
+  git_object_t type = GIT_OBJECT_INVALID;
+  check(git_odb_read_header(&size, &type, odb.get(), &oid), "reading blob");
+  if (size >= kMaxPointerBytes) return std::nullopt;
+  git_odb_object* raw_object = nullptr;
+  check(git_odb_read(&raw_object, odb.get(), &oid), "reading blob");
+  std::unique_ptr<git_odb_object, Git2Free<git_odb_object_free>> object(raw_object);
+  return parse_lfs_pointer(std::string_view(
+      static_cast<const char*>(git_odb_object_data(raw_object)), git_odb_object_size(raw_object)));
 }
 
 LfsStore lfs_store(const Repository& repo) {
@@ -145,6 +251,35 @@ LfsObject read_lfs_object(const LfsStore& store, const LfsPointer& pointer, uint
   }
   if (result.problem.empty()) result.problem = "its object is not in the local LFS store";
   return result;
+}
+
+std::string lfs_fetch(const Repository& repo, const std::vector<LfsVersion>& versions,
+                      const LfsFetchOptions& options) {
+  std::map<std::string, std::vector<std::string>> commits_by_path;
+  for (const LfsVersion& v : versions) {
+    std::vector<std::string>& commits = commits_by_path[v.path];
+    if (std::find(commits.begin(), commits.end(), v.commit) == commits.end())
+      commits.push_back(v.commit);
+  }
+  std::string remote = default_remote(repo);
+  std::vector<std::string> base = {options.git, "--git-dir=" + repo.git_dir};
+  if (!repo.workdir.empty()) base.push_back("--work-tree=" + repo.workdir);
+  for (const char* arg : {"-c", "lfs.fetchrecentalways=false", "lfs", "fetch"}) base.push_back(arg);
+  for (const auto& [path, commits] : commits_by_path) {
+    for (size_t from = 0; from < commits.size(); from += kCommitsPerFetch) {
+      std::vector<std::string> argv = base;
+      argv.push_back("--include=" + include_pattern(path));
+      argv.push_back("--exclude=");
+      argv.push_back(remote);
+      size_t to = std::min(commits.size(), from + kCommitsPerFetch);
+      argv.insert(argv.end(), commits.begin() + long(from), commits.begin() + long(to));
+      int status = run_child(argv, options.timeout_ms);
+      if (status != 0)
+        return status < 0 ? "`git lfs fetch` could not run or did not finish"
+                          : fmt::format("`git lfs fetch` exited with {}", status);
+    }
+  }
+  return "";
 }
 
 }  // namespace meshlog

@@ -1,9 +1,10 @@
 // End-to-end: models stored in Git LFS, read by every subcommand from the local LFS store
 // without writing anything, with git-lfs hidden from PATH and (where it is installed) present,
-// in repositories that never ran `git lfs install` and in ones that did.
+// in repositories that never ran `git lfs install` and in ones that did; and `--lfs-fetch`.
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "support/git_repo.hpp"
 #include "support/lfs_fixture.hpp"
@@ -104,6 +105,12 @@ TEST_CASE("resolve_lfs: every command reads the store and writes nothing, git-lf
     INFO("ran git lfs install: " << ran_install);
     LfsHistory h(ran_install);
     read_everything(h, {env_without_git_lfs()});
+    // Asked to fetch without git-lfs: a warning, the frame stays marked, nothing written.
+    ProcessResult fetch = git_meshlog(h.repo.dir(), {"--lfs-fetch", "--format=json", "gone.obj"},
+                                      {env_without_git_lfs()});
+    CHECK(fetch.exit_code == 0);
+    CHECK(contains(fetch.err, "warning: `git lfs fetch` exited with 1"));
+    CHECK(contains(fetch.out, "\"status\": \"lfs-pointer\""));
   }
 }
 
@@ -130,4 +137,100 @@ TEST_CASE("resolve_lfs: a linked worktree reads the store of the common git dir"
   INFO(r.out << r.err);
   CHECK(count(r.out, "\"status\": \"ok\"") == 2);
   CHECK(hash_tree(h.repo.dir()) == before);
+}
+
+namespace {
+
+// The files under `dir` that are new or changed since `before`.
+std::set<std::string> changed_files(const std::string& dir,
+                                    const std::vector<std::pair<std::string, uint64_t>>& before) {
+  std::set<std::pair<std::string, uint64_t>> old(before.begin(), before.end());
+  std::set<std::string> out;
+  for (const auto& file : hash_tree(dir))
+    if (!old.count(file)) out.insert(file.first);
+  return out;
+}
+
+std::string object_file(const std::string& content) {
+  std::string oid = meshlog::sha256_hex(content);
+  return ".git/lfs/objects/" + oid.substr(0, 2) + "/" + oid.substr(2, 2) + "/" + oid;
+}
+
+}  // namespace
+
+TEST_CASE("fetch_lfs_objects: --lfs-fetch brings exactly the objects read, into the store only",
+          "[cli]") {
+  if (!git_lfs_installed()) {
+    WARN("git-lfs is not installed (scripts/install-deps.sh installs it): skipped");
+    return;
+  }
+  // A real LFS history: the origin tracks *.obj through git-lfs's filter; a clone made without
+  // that filter (isolated from the user's config) has the pointers and an empty store, and
+  // fetches from the origin's store through git-lfs's file transfer.
+  GitRepo origin;
+  origin.git("lfs install --local >/dev/null");
+  origin.git("lfs track '*.obj' >/dev/null");
+  std::vector<std::string> versions = {table_obj(), table_obj({.lamp = true}),
+                                       table_obj({.drop_leg = true, .lamp = true})};
+  std::vector<std::string> commits;
+  for (const std::string& v : versions) {
+    origin.write("m.obj", v);
+    commits.push_back(origin.commit("version"));
+  }
+  origin.write("other.obj", table_obj({.top_lift = 1}));
+  origin.commit("another model");
+  GitRepo clone(origin.dir());
+  const std::string& dir = clone.dir();
+  REQUIRE(!fs::exists(dir + "/.git/lfs"));
+  std::ifstream config_in(dir + "/.git/config");
+  std::string config((std::istreambuf_iterator<char>(config_in)), {});
+
+  // -n 1 reads the newest version and the one before it: those two objects, nothing else.
+  auto before = hash_tree(dir);
+  ProcessResult r = run_process(
+      {"git", "meshlog", "--lfs-fetch", "-n", "1", "--format=json", "m.obj"}, dir, git_env(dir));
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(count(r.out, "\"status\": \"ok\"") == 2);
+  CHECK(contains(r.err, "Fetching the Git LFS objects of 2 versions with `git lfs fetch`"));
+  // git-lfs records its repository format in .git/config the first time it runs in a
+  // repository; that line and the store are all that changed: no hooks, no index, no work tree.
+  CHECK(changed_files(dir, before) ==
+        std::set<std::string>{".git/config", object_file(versions[1]), object_file(versions[2])});
+  std::ifstream config_after_in(dir + "/.git/config");
+  CHECK(std::string((std::istreambuf_iterator<char>(config_after_in)), {}) ==
+        config + "[lfs]\n\trepositoryformatversion = 0\n");
+  CHECK(!fs::exists(dir + "/.git/hooks/pre-push"));
+
+  // Read again without fetching: the objects are in the store now.
+  ProcessResult again = git_meshlog(dir, {"--format=json", "-n", "1", "m.obj"});
+  CHECK(count(again.out, "\"status\": \"ok\"") == 2);
+
+  // diff fetches its <rev>:<path> versions; only the first one is still missing.
+  before = hash_tree(dir);
+  ProcessResult diff = run_process({"git", "meshlog", "diff", "--lfs-fetch", "--color=never",
+                                    commits[0] + ":m.obj", "HEAD:m.obj"},
+                                   dir, git_env(dir));
+  INFO(diff.out << diff.err);
+  CHECK(diff.exit_code == 0);
+  CHECK(contains(diff.out, "\"lamp\" added"));
+  CHECK(changed_files(dir, before) == std::set<std::string>{object_file(versions[0])});
+
+  // meshlog.lfsFetch=true does the same for blame and check; other.obj is never fetched.
+  fs::remove_all(dir + "/.git/lfs/objects");
+  clone.git("config meshlog.lfsFetch true");
+  before = hash_tree(dir);
+  ProcessResult blame = run_process({"git", "meshlog", "blame", "m.obj"}, dir, git_env(dir));
+  CHECK(blame.exit_code == 0);
+  ProcessResult check =
+      run_process({"git", "meshlog", "check", "m.obj", "--part", "top", "--against", commits[0]},
+                  dir, git_env(dir));
+  CHECK(check.exit_code == 0);
+  CHECK(changed_files(dir, before) == std::set<std::string>{object_file(versions[0]),
+                                                            object_file(versions[1]),
+                                                            object_file(versions[2])});
+  // --no-lfs-fetch overrides the setting: nothing runs, nothing changes.
+  fs::remove_all(dir + "/.git/lfs/objects");
+  ProcessResult no = git_meshlog(dir, {"--no-lfs-fetch", "--format=json", "m.obj"});
+  CHECK(count(no.out, "\"status\": \"lfs-pointer\"") == 3);
 }

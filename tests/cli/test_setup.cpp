@@ -312,6 +312,9 @@ for w in "${COMPREPLY[@]}"; do printf '%s\n' "${w% }"; done
   CHECK(complete("git meshlog setup --g") == std::vector<std::string>{"--global"});
   CHECK(has(complete("git meshlog setup --"), "--no-global"));
   CHECK(has(complete("git meshlog check --ag"), "--against="));
+  for (const char* command : {"git meshlog --lfs", "git meshlog blame --lfs",
+                              "git meshlog check --lfs", "git meshlog diff --lfs"})
+    CHECK(complete(command) == std::vector<std::string>{"--lfs-fetch"});
   CHECK(has(complete("git meshlog diff --format="), "json"));
   auto models = complete("git meshlog diff ");
   CHECK(has(models, "model.obj"));
