@@ -2,8 +2,7 @@
 
 #include <errno.h>
 #include <fcntl.h>
-#include <poll.h>
-#include <pthread.h>
+#include <fmt/format.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -11,8 +10,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cstring>
-#include <vector>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "util/sha256.hpp"
 
 extern char** environ;
 
@@ -20,30 +24,11 @@ namespace meshlog {
 
 namespace {
 
+namespace fs = std::filesystem;
+
 constexpr std::string_view kPointerVersion = "version https://git-lfs.github.com/spec/v1";
-
-struct ProcessResult {
-  int status = -1;  // exit status, -1 when killed or not run
-  std::string output;
-};
-
-class Fd {
- public:
-  explicit Fd(int fd = -1) : fd_(fd) {}
-  ~Fd() { reset(); }
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  int get() const { return fd_; }
-  void reset() {
-    if (fd_ >= 0) {
-      close(fd_);
-    }
-    fd_ = -1;
-  }
-
- private:
-  int fd_;
-};
+constexpr size_t kMaxPointerBytes = 1024;
+constexpr size_t kCommitsPerFetch = 100;
 
 int64_t now_ms() {
   timespec ts;
@@ -51,174 +36,250 @@ int64_t now_ms() {
   return int64_t(ts.tv_sec) * 1000 + ts.tv_nsec / 1000000;
 }
 
-// Runs argv (looked up in PATH) with input on stdin, stdout captured, stderr discarded.
-// Never blocks past timeout_ms: stdin and stdout are serviced together with poll, so a child
-// that writes before reading cannot deadlock us, and a stuck child is killed.
-ProcessResult run_process(const std::vector<std::string>& argv, std::string_view input,
-                          int timeout_ms, std::size_t max_bytes) {
-  ProcessResult result;
-  int in_pipe[2], out_pipe[2];
-  if (pipe2(in_pipe, O_CLOEXEC) != 0) {
-    return result;
-  }
-  Fd in_read(in_pipe[0]), in_write(in_pipe[1]);
-  if (pipe2(out_pipe, O_CLOEXEC) != 0) {
-    return result;
-  }
-  Fd out_read(out_pipe[0]), out_write(out_pipe[1]);
-
+// Runs argv (looked up in PATH, no shell) with stdin from /dev/null, its stdout sent to our
+// stderr (our stdout is the command's output) and its stderr left as ours, and
+// GIT_TERMINAL_PROMPT=0 so that it cannot wait for a user. Returns its exit status; -1 when it
+// could not be started, was killed at the deadline or died of a signal.
+int run_child(const std::vector<std::string>& argv, int timeout_ms) {
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, in_read.get(), 0);
-  posix_spawn_file_actions_adddup2(&actions, out_write.get(), 1);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, 2, 1);
 
   std::vector<std::string> env_strings;
-  for (char** e = environ; e != nullptr && *e != nullptr; ++e) {
-    if (std::strncmp(*e, "GIT_TERMINAL_PROMPT=", 20) != 0) {
-      env_strings.emplace_back(*e);
-    }
-  }
+  for (char** e = environ; e != nullptr && *e != nullptr; ++e)
+    if (std::strncmp(*e, "GIT_TERMINAL_PROMPT=", 20) != 0) env_strings.emplace_back(*e);
   env_strings.emplace_back("GIT_TERMINAL_PROMPT=0");
   std::vector<char*> envp;
-  for (std::string& s : env_strings) {
-    envp.push_back(s.data());
-  }
+  for (std::string& s : env_strings) envp.push_back(s.data());
   envp.push_back(nullptr);
   std::vector<std::string> args = argv;
   std::vector<char*> argp;
-  for (std::string& s : args) {
-    argp.push_back(s.data());
-  }
+  for (std::string& s : args) argp.push_back(s.data());
   argp.push_back(nullptr);
 
   pid_t pid = -1;
   int spawned = posix_spawnp(&pid, argp[0], &actions, nullptr, argp.data(), envp.data());
   posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) {
-    return result;
-  }
-  in_read.reset();
-  out_write.reset();
-  fcntl(in_write.get(), F_SETFL, O_NONBLOCK);
+  if (spawned != 0) return -1;
 
-  // A child that exits without reading its stdin would make our write raise SIGPIPE; block it
-  // in this thread and swallow a pending one afterwards instead of changing the process's
-  // signal disposition.
-  sigset_t pipe_set, old_set;
-  sigemptyset(&pipe_set);
-  sigaddset(&pipe_set, SIGPIPE);
-  pthread_sigmask(SIG_BLOCK, &pipe_set, &old_set);
-
-  std::size_t written = 0;
-  if (input.empty()) {
-    in_write.reset();
-  }
-  bool killed = false;
   const int64_t deadline = now_ms() + timeout_ms;
-  char buffer[65536];
-  while (out_read.get() >= 0) {
-    int64_t left = deadline - now_ms();
-    if (left <= 0) {
-      killed = true;
-      break;
-    }
-    pollfd fds[2];
-    nfds_t count = 0;
-    fds[count++] = {out_read.get(), POLLIN, 0};
-    if (in_write.get() >= 0) {
-      fds[count++] = {in_write.get(), POLLOUT, 0};
-    }
-    int ready = poll(fds, count, static_cast<int>(std::min<int64_t>(left, 1000)));
-    if (ready < 0 && errno != EINTR) {
-      killed = true;
-      break;
-    }
-    if (ready <= 0) {
-      continue;
-    }
-    if (count == 2 && (fds[1].revents & (POLLOUT | POLLERR | POLLHUP))) {
-      ssize_t n = write(in_write.get(), input.data() + written, input.size() - written);
-      if (n > 0) {
-        written += static_cast<std::size_t>(n);
-      }
-      if ((n < 0 && errno != EAGAIN && errno != EINTR) || written == input.size()) {
-        in_write.reset();  // done, or the child stopped reading: either way send EOF
-      }
-    }
-    if (fds[0].revents & (POLLIN | POLLERR | POLLHUP)) {
-      ssize_t n = read(out_read.get(), buffer, sizeof buffer);
-      if (n > 0) {
-        if (result.output.size() + static_cast<std::size_t>(n) > max_bytes) {
-          killed = true;
-          break;
-        }
-        result.output.append(buffer, static_cast<std::size_t>(n));
-      } else if (n == 0 || (errno != EAGAIN && errno != EINTR)) {
-        out_read.reset();
-      }
-    }
-  }
-  in_write.reset();
-  out_read.reset();
-  // The child may close stdout and keep running: wait for it only until the deadline.
-  int status = -1;  // not WIFEXITED: a child we failed to reap does not count as success
-  while (!killed) {
+  int status = 0;
+  for (;;) {
     pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid || (done < 0 && errno != EINTR)) {
-      break;
-    }
-    if (now_ms() >= deadline) {
-      killed = true;
-      break;
-    }
-    timespec pause = {0, 10 * 1000 * 1000};
+    if (done == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    if (done < 0 && errno != EINTR) return -1;
+    if (now_ms() >= deadline) break;
+    timespec pause = {0, 20 * 1000 * 1000};
     nanosleep(&pause, nullptr);
   }
-  if (killed) {
-    kill(pid, SIGKILL);
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  kill(pid, SIGKILL);
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return -1;
+}
+
+std::optional<std::string> config_value(const Repository& repo, const std::string& key) {
+  git_config* raw = nullptr;
+  if (git_repository_config_snapshot(&raw, repo.get()) < 0) return std::nullopt;
+  ConfigHandle config(raw);
+  git_buf buf = GIT_BUF_INIT;
+  if (git_config_get_string_buf(&buf, config.get(), key.c_str()) < 0) return std::nullopt;
+  std::string value(buf.ptr, buf.size);
+  git_buf_dispose(&buf);
+  return value;
+}
+
+// The remote `git lfs fetch` uses when given none (git-lfs-config(1), remote.lfsdefault): the
+// current branch's remote, then remote.lfsdefault, then the only remote, then "origin".
+std::string default_remote(const Repository& repo) {
+  git_reference* head = nullptr;
+  if (git_repository_head(&head, repo.get()) == 0) {
+    std::unique_ptr<git_reference, Git2Free<git_reference_free>> owned(head);
+    if (git_reference_is_branch(head)) {
+      std::string branch = git_reference_shorthand(head);
+      if (auto remote = config_value(repo, "branch." + branch + ".remote")) return *remote;
     }
   }
-  timespec zero = {0, 0};
-  while (sigtimedwait(&pipe_set, nullptr, &zero) > 0) {
+  if (auto remote = config_value(repo, "remote.lfsdefault")) return *remote;
+  git_strarray remotes{};
+  std::string only;
+  if (git_remote_list(&remotes, repo.get()) == 0) {
+    if (remotes.count == 1) only = remotes.strings[0];
+    git_strarray_dispose(&remotes);
   }
-  pthread_sigmask(SIG_SETMASK, &old_set, nullptr);
-  result.status = !killed && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  return only.empty() ? "origin" : only;
+}
+
+// An --include pattern (gitignore syntax, ','-separated list) that matches `path` from the top
+// of the tree: a leading '/' anchors it; characters that mean something in a pattern or the
+// list, and spaces at either end (git-lfs trims them), match as '?' (any one character).
+std::string include_pattern(const std::string& path) {
+  std::string out = "/";
+  for (size_t i = 0; i < path.size(); ++i) {
+    char c = path[i];
+    bool edge_space = c == ' ' && (i == 0 || i + 1 == path.size());
+    out += std::strchr("*?[]\\,!#", c) != nullptr || edge_space ? '?' : c;
+  }
+  return out;
+}
+
+bool file_has_size(const std::string& path, uint64_t size) {
+  std::error_code ec;
+  return fs::is_regular_file(path, ec) && fs::file_size(path, ec) == size && !ec;
 }
 
 }  // namespace
 
-bool is_lfs_pointer(std::string_view bytes) {
-  if (bytes.size() >= 1024 || bytes.substr(0, kPointerVersion.size()) != kPointerVersion) {
-    return false;
-  }
+std::optional<LfsPointer> parse_lfs_pointer(std::string_view bytes) {
+  if (bytes.size() >= kMaxPointerBytes || !bytes.starts_with(kPointerVersion)) return std::nullopt;
   std::string_view rest = bytes.substr(kPointerVersion.size());
-  if (rest.empty() || (rest[0] != '\n' && rest.substr(0, 2) != "\r\n")) {
-    return false;
+  if (!rest.starts_with("\n") && !rest.starts_with("\r\n")) return std::nullopt;
+  LfsPointer pointer;
+  bool has_oid = false, has_size = false;
+  while (!rest.empty()) {
+    size_t end = rest.find('\n');
+    std::string_view line = rest.substr(0, end);
+    rest = end == std::string_view::npos ? std::string_view() : rest.substr(end + 1);
+    if (line.ends_with('\r')) line.remove_suffix(1);
+    if (line.empty()) continue;
+    if (line.starts_with("oid sha256:")) {
+      std::string_view hex = line.substr(11);
+      if (hex.size() != 64 || hex.find_first_not_of("0123456789abcdef") != std::string_view::npos)
+        return std::nullopt;
+      pointer.oid = hex;
+      has_oid = true;
+    } else if (line.starts_with("size ")) {
+      std::string_view digits = line.substr(5);
+      auto [p, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), pointer.size);
+      if (ec != std::errc() || p != digits.data() + digits.size()) return std::nullopt;
+      has_size = true;
+    } else if (line.starts_with("ext-")) {
+      pointer.extensions = true;
+    }
   }
-  return rest.find("\noid ") != std::string_view::npos &&
-         rest.find("\nsize ") != std::string_view::npos;
+  if (!has_oid || !has_size) return std::nullopt;
+  return pointer;
 }
 
-bool lfs_available(const LfsOptions& options) {
-  ProcessResult result =
-      run_process({options.git, "lfs", "version"}, {}, options.timeout_ms, 1 << 16);
-  return result.status == 0;
+std::optional<LfsPointer> blob_lfs_pointer(const Repository& repo, const std::string& blob_id) {
+  git_oid oid = parse_oid(blob_id, "reading blob");
+  git_odb* raw_odb = nullptr;
+  check(git_repository_odb(&raw_odb, repo.get()), "opening the object database");
+  std::unique_ptr<git_odb, Git2Free<git_odb_free>> odb(raw_odb);
+  size_t size = 0;
+  git_object_t type = GIT_OBJECT_INVALID;
+  check(git_odb_read_header(&size, &type, odb.get(), &oid), "reading blob");
+  if (size >= kMaxPointerBytes) return std::nullopt;
+  git_odb_object* raw_object = nullptr;
+  check(git_odb_read(&raw_object, odb.get(), &oid), "reading blob");
+  std::unique_ptr<git_odb_object, Git2Free<git_odb_object_free>> object(raw_object);
+  return parse_lfs_pointer(std::string_view(
+      static_cast<const char*>(git_odb_object_data(raw_object)), git_odb_object_size(raw_object)));
 }
 
-std::optional<std::string> lfs_smudge(const std::string& workdir, std::string_view pointer,
-                                      const LfsOptions& options) {
-  if (!lfs_available(options)) {
-    return std::nullopt;
+LfsStore lfs_store(const Repository& repo) {
+  LfsStore store;
+  fs::path common = git_repository_commondir(repo.get());
+  fs::path storage = config_value(repo, "lfs.storage").value_or("lfs");
+  if (storage.empty()) storage = "lfs";
+  store.object_dirs.push_back(((storage.is_absolute() ? storage : common / storage) / "objects")
+                                  .lexically_normal()
+                                  .string());
+  // git-lfs takes the first alternate only and looks for <its parent>/lfs/objects.
+  std::ifstream alternates(common / "objects" / "info" / "alternates");
+  std::string line;
+  if (std::getline(alternates, line) && !line.empty()) {
+    fs::path alternate = line;
+    if (alternate.is_relative()) alternate = common / "objects" / alternate;
+    store.object_dirs.push_back(
+        (alternate.lexically_normal().parent_path() / "lfs" / "objects").string());
   }
-  ProcessResult result = run_process({options.git, "-C", workdir, "lfs", "smudge"}, pointer,
-                                     options.timeout_ms, options.max_bytes);
-  if (result.status != 0) {
-    return std::nullopt;
+  return store;
+}
+
+std::string lfs_object_path(const std::string& objects_dir, const std::string& oid) {
+  return objects_dir + "/" + oid.substr(0, 2) + "/" + oid.substr(2, 2) + "/" + oid;
+}
+
+bool lfs_object_present(const LfsStore& store, const LfsPointer& pointer) {
+  for (const std::string& dir : store.object_dirs)
+    if (file_has_size(lfs_object_path(dir, pointer.oid), pointer.size)) return true;
+  return false;
+}
+
+LfsObject read_lfs_object(const LfsStore& store, const LfsPointer& pointer, uint64_t max_bytes) {
+  LfsObject result;
+  if (pointer.extensions) {
+    result.problem = "the pointer names LFS extensions, which only `git lfs smudge` undoes";
+    return result;
   }
-  return std::move(result.output);
+  for (const std::string& dir : store.object_dirs) {
+    std::string path = lfs_object_path(dir, pointer.oid);
+    std::error_code ec;
+    if (!fs::is_regular_file(path, ec)) continue;
+    uint64_t size = fs::file_size(path, ec);
+    // A copy of another size is a partial download; git-lfs would fetch it again.
+    if (ec || size != pointer.size) {
+      if (result.problem.empty())
+        result.problem = fmt::format(
+            "the local LFS store's copy has {} bytes, the pointer says {} (a partial download?)",
+            size, pointer.size);
+      continue;
+    }
+    if (size > max_bytes) {
+      result.problem =
+          fmt::format("the object has {} bytes, over the {} byte limit", size, max_bytes);
+      return result;
+    }
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes(size, '\0');
+    if (!in.read(bytes.data(), std::streamsize(size))) {
+      if (result.problem.empty()) result.problem = "the local LFS store's copy cannot be read";
+      continue;
+    }
+    if (sha256_hex(bytes) != pointer.oid) {
+      if (result.problem.empty())
+        result.problem =
+            "the local LFS store's copy is damaged (its SHA-256 is not the pointer's; "
+            "`git lfs fsck` moves it aside)";
+      continue;
+    }
+    result.bytes = std::move(bytes);
+    result.problem.clear();
+    return result;
+  }
+  if (result.problem.empty()) result.problem = "its object is not in the local LFS store";
+  return result;
+}
+
+std::string lfs_fetch(const Repository& repo, const std::vector<LfsVersion>& versions,
+                      const LfsFetchOptions& options) {
+  std::map<std::string, std::vector<std::string>> commits_by_path;
+  for (const LfsVersion& v : versions) {
+    std::vector<std::string>& commits = commits_by_path[v.path];
+    if (std::find(commits.begin(), commits.end(), v.commit) == commits.end())
+      commits.push_back(v.commit);
+  }
+  std::string remote = default_remote(repo);
+  std::vector<std::string> base = {options.git, "--git-dir=" + repo.git_dir};
+  if (!repo.workdir.empty()) base.push_back("--work-tree=" + repo.workdir);
+  for (const char* arg : {"-c", "lfs.fetchrecentalways=false", "lfs", "fetch"}) base.push_back(arg);
+  for (const auto& [path, commits] : commits_by_path) {
+    for (size_t from = 0; from < commits.size(); from += kCommitsPerFetch) {
+      std::vector<std::string> argv = base;
+      argv.push_back("--include=" + include_pattern(path));
+      argv.push_back("--exclude=");
+      argv.push_back(remote);
+      size_t to = std::min(commits.size(), from + kCommitsPerFetch);
+      argv.insert(argv.end(), commits.begin() + long(from), commits.begin() + long(to));
+      int status = run_child(argv, options.timeout_ms);
+      if (status != 0)
+        return status < 0 ? "`git lfs fetch` could not run or did not finish"
+                          : fmt::format("`git lfs fetch` exited with {}", status);
+    }
+  }
+  return "";
 }
 
 }  // namespace meshlog
