@@ -16,7 +16,7 @@ __git_meshlog_log_opts="
 	--follow --no-follow --oneline --stat --timeline --part= --no-index
 	--format= --compress --no-compress --color --color= --no-color
 	--no-pager --paginate --quiet --no-quiet --lfs-fetch --no-lfs-fetch
-	--alpha= --sigma= --version
+	--alpha= --sigma= --tolerance= --version
 "
 __git_meshlog_diff_opts="--format= --color --color= --no-color --exit-code --no-exit-code
 	--lfs-fetch --no-lfs-fetch"

@@ -26,7 +26,8 @@ git-meshlog - the part-level history of a 3D model in git
 the object database (no checkout, nothing written), splits each version into parts (connected
 components after joining exactly-equal positions), tracks every part across the versions, and
 prints, commit by commit, what happened to which part: added, deleted, duplicated, instanced,
-copied in a row, moved, resized, refined or coarsened. It is a *git log* for parts.
+copied in a row, moved, turned, resized, reshaped, refined or coarsened, and when the whole
+model was turned, scaled or shifted. It is a *git log* for parts.
 
 Only commits where the file's content differs from the first parent are versions (as with
 *git log -- *_path_). Renames are followed. A commit that deletes the file ends a history
@@ -123,6 +124,13 @@ _revision-range_
 	Tolerance of repeated-copy detection, relative to the model size (default 0.0001). Also
 	*meshlog.sigma*.
 
+*--tolerance*=_t_
+	Below this distance, relative to the model size (default 0.0001), two versions of a part
+	are the same shape, and a move or a turn is no move or turn; never below 0.001 in file
+	units (capped at 1% of the model size), where float storage and exporters' rounding live,
+	so a re-export that rounds coordinates to three decimals is no change. Also
+	*meshlog.tolerance*.
+
 *-C* _dir_
 	Run as if started in _dir_.
 
@@ -131,6 +139,59 @@ _revision-range_
 
 *--version*
 	Print the version.
+
+# OPERATIONS
+
+Every matched pair of parts is compared by registration: the rigid motion that best lays the
+old version onto the new one (turns by any angle, including exact quarter and half turns) is
+found from the parts' PCA frames and refined on their surfaces, then the surfaces are compared
+after it. One glyph per operation, the same in the log and the timeline:
+
+[[ *glyph*
+:< *operation*
+:< *meaning*
+|  +
+:  added
+:  a part with no predecessor and no copy source
+|  -
+:  deleted
+:  the part is gone; the line says how long it lived
+|  ⧉
+:  duplicated
+:  a copy of an older part of the same shape, with its offset
+|  ≡
+:  instanced
+:  a copy that shares every later edit with its template
+|  ⋯
+:  repeated_copy
+:  one of a row of equally spaced copies (§5.2)
+|  →
+:  translated
+:  the part moved: how far its centroid went under the registered motion (a reshape that
+   shifts the centroid is not a move)
+|  ↻
+:  rotated
+:  the part turned about its centroid: axis and degrees
+|  ▲ ▼
+:  polycount_increased, _decreased
+:  the triangle count changed; "same surface" when nothing else did (re-tessellation)
+|  ⤢ ⤡
+:  size_increased, _decreased
+:  the part's box grew or shrank: the box before and after in the model's axes (turned with
+   the part when it turned), and the sides that changed
+|  ✎
+:  reshaped
+:  the surface changed inside the same box
+|  ⟲
+:  model_transformed
+:  most parts share one turn, scale or shift: reported once, and the parts' own operations
+   are measured after it
+
+Resized and reshaped parts also say where they changed: the changed surface grouped into
+connected regions, the largest three named with their centre, box, surface added and removed,
+and the largest deviation. Parts with the same name and the same operations in one step are
+folded into one line ("16 × "link" (parts 3, 4, ...) turned 90° about z"); JSON stays per part.
+A version whose geometry equals an earlier one's says "restores the version of" that commit.
 
 # SUBCOMMANDS
 
@@ -174,8 +235,8 @@ git bisect run git meshlog check model.obj --part leg --against good
 
 # CONFIGURATION
 
-*meshlog.alpha*, *meshlog.sigma*
-	Defaults for *--alpha* and *--sigma*.
+*meshlog.alpha*, *meshlog.sigma*, *meshlog.tolerance*
+	Defaults for *--alpha*, *--sigma* and *--tolerance*.
 
 *meshlog.compress*
 	Default for *--compress*.

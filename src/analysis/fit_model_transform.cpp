@@ -39,10 +39,11 @@ class Inliers {
     stride_ = std::max<size_t>(1, before.components.size() / kInlierSample);
     size_t sampled = 0;
     for (size_t p = 0; p < before.components.size(); p += stride_) ++sampled;
-    needed_ = std::min(sampled, after.components.size());
+    // Of both frames: a transform that lays 4 of 6 old parts onto 26 new ones explains neither.
+    needed_ = std::max(sampled, std::min(after.components.size(), kInlierSample));
   }
 
-  // The share to beat: more than half of this many parts.
+  // The share to beat: more than half of this many parts (the larger frame's, sampled).
   size_t needed() const { return needed_; }
 
   // (count, area of the new parts hit); the (old, new) pairs through `out` when given.
@@ -133,7 +134,7 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
 
   std::optional<Similarity> best;
   std::pair<size_t, double> best_count{0, 0};
-  for (const auto [p, c] : tries) {
+  for (const auto& [p, c] : tries) {
     const Component& a = before.components[p];
     const Component& b = after.components[c];
     double s = a.area > 0 && b.area > 0 ? std::sqrt(b.area / a.area) : 1.0;

@@ -22,7 +22,7 @@ namespace meshlog {
 // only its pair, so a poor rotation-blind matching does not hide the transform. The transform with
 // most inliers wins (ties: more inlier area), its scale and translation refitted by least squares
 // over the inliers with its rotation kept. Returns it when it has at least two inliers, more than
-// half of the sampled parts (or of the new parts, if fewer), and moves some corner of the old
+// half of the sampled parts of the larger frame, and moves some corner of the old
 // model's box by more than the tolerance; nothing otherwise (also when at least half of the pairs
 // did not change at all, or the identity already has half the inliers: the normal case, decided
 // before any registration).

@@ -41,6 +41,8 @@ const char* const kUsage =
     "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
     "    --alpha=<a>           weight of shape against location in matching, 0..1 (0.3)\n"
     "    --sigma=<s>           repeated-copy tolerance, relative to model size (0.0001)\n"
+    "    --tolerance=<t>       same shape, no move, no turn below this, relative to model size\n"
+    "                          (0.0001; never below 0.001 in file units)\n"
     "    -C <dir>              run as if started in <dir>\n"
     "    -h                    this help; --help opens the manual\n"
     "    --version             print the version\n";
@@ -198,6 +200,9 @@ Command parse_command(const std::vector<std::string>& args) {
     } else if (auto v = value_of("--sigma")) {
       cmd.analysis.sigma = number_option("--sigma", *v, 0, 1);
       cmd.sigma_set = true;
+    } else if (auto v = value_of("--tolerance")) {
+      cmd.analysis.tolerance = number_option("--tolerance", *v, 0, 1);
+      cmd.tolerance_set = true;
     } else if (auto v = value_of("--max-count")) {
       cmd.max_count = count_option("--max-count", *v);
     } else if (auto v = value_of("--skip")) {

@@ -20,7 +20,7 @@ struct Command {
   // Analysis and output, shared by every kind. `*_set` says the user gave it on the command line,
   // so that git config (meshlog.*) fills only what was not.
   AnalysisOptions analysis;
-  bool alpha_set = false, sigma_set = false;
+  bool alpha_set = false, sigma_set = false, tolerance_set = false;
   OutputFormat format = OutputFormat::text;
   ColorWhen color = ColorWhen::auto_;
   bool color_set = false;

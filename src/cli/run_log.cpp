@@ -22,7 +22,7 @@ namespace meshlog {
 
 // git config values that fill what the command line left unset.
 struct Config {
-  std::optional<std::string> alpha, sigma, compress, color_ui, core_pager;
+  std::optional<std::string> alpha, sigma, tolerance, compress, color_ui, core_pager;
 };
 
 static std::optional<std::string> config_string(git_config* config, const char* name) {
@@ -40,6 +40,7 @@ static Config read_config(const Repository& repo) {
   ConfigHandle config(raw);
   c.alpha = config_string(raw, "meshlog.alpha");
   c.sigma = config_string(raw, "meshlog.sigma");
+  c.tolerance = config_string(raw, "meshlog.tolerance");
   c.compress = config_string(raw, "meshlog.compress");
   c.color_ui = config_string(raw, "color.meshlog");
   if (!c.color_ui) c.color_ui = config_string(raw, "color.ui");
@@ -66,6 +67,8 @@ static bool config_bool(const std::string& name, const std::string& text) {
 static void apply_config(Command& cmd, const Config& c) {
   if (!cmd.alpha_set && c.alpha) cmd.analysis.alpha = config_number("meshlog.alpha", *c.alpha, 0, 1);
   if (!cmd.sigma_set && c.sigma) cmd.analysis.sigma = config_number("meshlog.sigma", *c.sigma, 0, 1);
+  if (!cmd.tolerance_set && c.tolerance)
+    cmd.analysis.tolerance = config_number("meshlog.tolerance", *c.tolerance, 0, 1);
   if (!cmd.compress && c.compress) cmd.compress = config_bool("meshlog.compress", *c.compress);
   if (!cmd.color_set && c.color_ui) {
     const std::string& v = *c.color_ui;

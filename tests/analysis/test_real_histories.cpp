@@ -1,0 +1,220 @@
+// Regression tests of issue 7 on the real histories in ../shared/data/histories: each asserts what
+// happened in one commit of a public model history, as its owner would read it (measured on the
+// files themselves: part boxes, exact moves), not what the engine happened to print. Each skips
+// cleanly when its bundle is absent.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fmt/format.h>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis/analyze.hpp"
+#include "analysis/make_keyframe.hpp"
+#include "io/load_mesh.hpp"
+
+using namespace meshlog;
+
+namespace {
+
+std::optional<std::string> run(const std::string& command) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) return std::nullopt;
+  std::string out;
+  char buffer[65536];
+  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe.get())) > 0;) out.append(buffer, n);
+  if (pclose(pipe.release()) != 0) return std::nullopt;
+  return out;
+}
+
+std::string quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+// One bundle's model, every version that git log lists for it (deletions left out), oldest first,
+// analysed as the log analyses a segment.
+struct History {
+  std::vector<std::string> commits;  // full ids, oldest first
+  std::vector<Keyframe> frames;
+  Timeline timeline;
+
+  // The frame of the commit whose id starts with `prefix`; -1 when none.
+  int frame_of(const std::string& prefix) const {
+    for (size_t i = 0; i < commits.size(); ++i)
+      if (commits[i].rfind(prefix, 0) == 0) return static_cast<int>(i);
+    return -1;
+  }
+  std::vector<const Event*> events_at(int frame) const {
+    std::vector<const Event*> out;
+    for (const Event& e : timeline.events)
+      if (static_cast<int>(e.frame) == frame) out.push_back(&e);
+    return out;
+  }
+};
+
+std::optional<History> load_history(const std::string& bundle, const std::string& path) {
+  const std::filesystem::path file =
+      std::filesystem::path(MESHLOG_SHARED_DIR "/data/histories") / (bundle + ".bundle");
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    fmt::format("meshlog-real-{}-{}", bundle, long(getpid()));
+  std::filesystem::remove_all(dir);
+  if (!run("git clone -q " + quote(file.string()) + " " + quote(dir.string()) + " 2>&1"))
+    return std::nullopt;
+  const std::string git = "git -C " + quote(dir.string()) + " ";
+  History h;
+  const auto log = run(git + "log --format=%H --diff-filter=ACMR -- " + quote(path));
+  if (!log) return std::nullopt;
+  std::istringstream lines(*log);
+  for (std::string line; std::getline(lines, line);)
+    if (!line.empty()) h.commits.insert(h.commits.begin(), line);
+  for (const std::string& commit : h.commits) {
+    const auto bytes = run(git + "show " + commit + ":" + quote(path));
+    if (!bytes) return std::nullopt;
+    const LoadResult loaded = load_mesh(*bytes, path);
+    if (!loaded.ok()) return std::nullopt;
+    h.frames.push_back(make_keyframe(loaded.mesh));
+  }
+  std::filesystem::remove_all(dir);
+  h.timeline = analyze(h.frames);
+  return h;
+}
+
+#define LOAD_OR_SKIP(var, bundle, path)                              \
+  const std::optional<History> var = load_history(bundle, path);    \
+  if (!var) {                                                        \
+    WARN("skipped: " bundle " is absent from ../shared");           \
+    return;                                                          \
+  }
+
+size_t count_op(const std::vector<const Event*>& events, Op op) {
+  size_t n = 0;
+  for (const Event* e : events) n += e->op == op;
+  return n;
+}
+
+constexpr const char* kSnappy = "heated_bed_support_parts.stl";
+
+}  // namespace
+
+TEST_CASE("real histories: snappy 7d38579 moves one part by exactly (-30, 40, 0)", "[real]") {
+  LOAD_OR_SKIP(h, "snappy-heated-bed", kSnappy);
+  const int j = h->frame_of("7d38579");
+  REQUIRE(j > 0);
+  const auto events = h->events_at(j);
+  const Event* move = nullptr;
+  for (const Event* e : events)
+    if (e->op == Op::translated && (e->translation - Vec3(-30, 40, 0)).norm() < 0.01) move = e;
+  REQUIRE(move != nullptr);
+  for (const Event* e : events) CHECK_FALSE((e->flow == move->flow && e->op != Op::translated));
+}
+
+TEST_CASE("real histories: snappy 06aef99 reshapes teeth and moves nothing", "[real]") {
+  LOAD_OR_SKIP(h, "snappy-heated-bed", kSnappy);
+  const auto events = h->events_at(h->frame_of("06aef99"));
+  REQUIRE_FALSE(events.empty());
+  CHECK(count_op(events, Op::translated) == 0);
+  CHECK(count_op(events, Op::rotated) == 0);
+  for (const Event* e : events) {
+    CHECK(e->op == Op::reshaped);
+    CHECK_FALSE(e->regions.empty());
+  }
+}
+
+TEST_CASE("real histories: snappy e7a9d23 makes one part 1 mm wider, in x", "[real]") {
+  LOAD_OR_SKIP(h, "snappy-heated-bed", kSnappy);
+  const auto events = h->events_at(h->frame_of("e7a9d23"));
+  REQUIRE(count_op(events, Op::size_increased) == 1);
+  CHECK(count_op(events, Op::size_decreased) == 0);
+  CHECK(count_op(events, Op::translated) == 0);
+  for (const Event* e : events) {
+    if (e->op != Op::size_increased) continue;
+    CHECK(e->size[0].x() == Approx(49.2).margin(0.05));
+    CHECK(e->size[1].x() == Approx(50.2).margin(0.05));
+    CHECK(e->size[1].y() == Approx(e->size[0].y()).margin(0.05));
+    CHECK(e->size[1].z() == Approx(e->size[0].z()).margin(0.05));
+    CHECK_FALSE(e->regions.empty());
+  }
+}
+
+TEST_CASE("real histories: snappy 93a8e19 and b06dc41 keep all four twins' flows", "[real]") {
+  LOAD_OR_SKIP(h, "snappy-heated-bed", kSnappy);
+  for (const char* commit : {"93a8e19", "b06dc41"}) {
+    INFO(commit);
+    const int j = h->frame_of(commit);
+    REQUIRE(j > 0);
+    const auto events = h->events_at(j);
+    CHECK(count_op(events, Op::added) == 0);
+    CHECK(count_op(events, Op::deleted) == 0);
+    CHECK(count_op(events, Op::duplicated) == 0);
+  }
+}
+
+TEST_CASE("real histories: snappy 8b7797b restores the version before a9e5dd0", "[real]") {
+  LOAD_OR_SKIP(h, "snappy-heated-bed", kSnappy);
+  const int j = h->frame_of("8b7797b");
+  const int edit = h->frame_of("a9e5dd0");
+  REQUIRE(j > 0);
+  REQUIRE(edit > 0);
+  REQUIRE(static_cast<size_t>(j) < h->timeline.restores.size());
+  CHECK(h->timeline.restores[static_cast<size_t>(j)] == edit - 1);
+  // Its step is still computed: the platforms shrink back.
+  CHECK(count_op(h->events_at(j), Op::size_decreased) == 4);
+}
+
+TEST_CASE("real histories: wine rack 7845dae only rounds coordinates", "[real]") {
+  LOAD_OR_SKIP(h, "homedecor-wine-rack", "wine_rack.obj");
+  const int j = h->frame_of("7845dae");
+  REQUIRE(j > 0);
+  for (const Event* e : h->events_at(j)) {
+    INFO(op_name(e->op));
+    // Rounding may make a triangle degenerate, so the count may change; the surface does not.
+    const bool polycount = e->op == Op::polycount_increased || e->op == Op::polycount_decreased;
+    CHECK(polycount);
+    CHECK(e->same_shape);
+  }
+}
+
+TEST_CASE("real histories: mendel90 56f4495 grows the extruder block by 9.7 in y", "[real]") {
+  LOAD_OR_SKIP(h, "mendel90-wades", "wades_extruder.stl");
+  const auto events = h->events_at(h->frame_of("56f4495"));
+  const Event* grew = nullptr;
+  for (const Event* e : events)
+    if (e->op == Op::size_increased && e->size[1].y() - e->size[0].y() > 9.6) grew = e;
+  REQUIRE(grew != nullptr);
+  CHECK(grew->size[0].y() == Approx(52).margin(0.1));
+  CHECK(grew->size[1].y() == Approx(61.73).margin(0.1));
+  for (const Event* e : events) CHECK_FALSE((e->flow == grew->flow && e->op == Op::size_decreased));
+}
+
+TEST_CASE("real histories: kossel 5f05c54 reshapes nut tunnels inside the same boxes", "[real]") {
+  LOAD_OR_SKIP(h, "kossel-plate3x", "plate_3x.stl");
+  const auto events = h->events_at(h->frame_of("5f05c54"));
+  CHECK(count_op(events, Op::size_increased) == 0);
+  CHECK(count_op(events, Op::size_decreased) == 0);
+  CHECK(count_op(events, Op::translated) == 0);
+  CHECK(count_op(events, Op::reshaped) >= 1);
+}
+
+TEST_CASE("real histories: prusa 3e2dde5 moves a hole, not the part", "[real]") {
+  LOAD_OR_SKIP(h, "prusa-x-end-idler", "x-end-idler.stl");
+  const auto events = h->events_at(h->frame_of("3e2dde5"));
+  CHECK(count_op(events, Op::translated) == 0);
+  CHECK(count_op(events, Op::rotated) == 0);
+  REQUIRE(count_op(events, Op::reshaped) == 1);
+  for (const Event* e : events) {
+    if (e->op != Op::reshaped) continue;
+    // The hole left one place and appeared at another: two regions, surface added and removed.
+    REQUIRE(e->regions.size() >= 2);
+    CHECK(e->regions[0].area_added > 0);
+    CHECK(e->regions[0].area_removed > 0);
+  }
+}
