@@ -27,10 +27,10 @@ namespace meshlog {
 
 namespace {
 
-constexpr uint32_t kFitSamples = 320;     // area samples per side for ICP and the overlap score
+constexpr uint32_t kFitSamples = 200;     // area samples per side for ICP and the overlap score
 constexpr uint32_t kCoarseSamples = 48;   // for ranking the 24 PCA candidates
 constexpr uint32_t kVertexSamples = 4096; // vertices per side for the verdict's largest distance
-constexpr int kIcpIterations = 20;
+constexpr int kIcpIterations = 15;
 constexpr size_t kRegionFaceBudget = 500000;  // faces per side beyond which no regions are made
 constexpr size_t kMaxRegions = 16;
 
@@ -357,6 +357,65 @@ void describe_motion(PartComparison& out, const RigidMotion& motion) {
   }
 }
 
+// Below tolerance, no turn and no move: a turn that moves no point of the part (radius) by more
+// than the tolerance, a shift of the centre within it.
+RigidMotion below_tolerance_is_none(RigidMotion motion, const Vec3& centre, double radius,
+                                    double tolerance) {
+  const double angle = Eigen::AngleAxisd(motion.rotation).angle();
+  if (angle * radius <= tolerance) {
+    const Vec3 shift_of_centre = motion.apply(centre) - centre;
+    motion.rotation.setIdentity();
+    motion.translation = shift_of_centre;
+  }
+  if ((motion.apply(centre) - centre).norm() <= tolerance) {
+    motion.translation = centre - motion.rotation * centre;
+  }
+  return motion;
+}
+
+// Regions of a pair with the same triangulation: vertex i is vertex i, so a face changed when one
+// of its corners moved (after the motion) by more than the tolerance; no closest-point queries.
+std::vector<Region> corresponding_regions(std::span<const Vec3> old_positions,
+                                          const RigidMotion& motion, const PartSurface& after,
+                                          double tolerance) {
+  std::vector<Region> out;
+  const size_t faces = after.triangles.size();
+  std::vector<double> deviation(after.positions.size());
+  for (size_t v = 0; v < deviation.size(); ++v)
+    deviation[v] = (motion.apply(old_positions[v]) - after.positions[v]).norm();
+  std::vector<uint8_t> changed(faces, 0);
+  for (size_t f = 0; f < faces; ++f) {
+    const auto& t = after.triangles[f];
+    changed[f] = std::max({deviation[t[0]], deviation[t[1]], deviation[t[2]]}) > tolerance;
+  }
+  auto area = [](const Vec3& a, const Vec3& b, const Vec3& c) {
+    return 0.5 * (b - a).cross(c - a).norm();
+  };
+  for (const FaceRegion& faces_of : changed_regions(after, changed)) {
+    Region r;
+    r.box_min = Vec3::Constant(std::numeric_limits<double>::infinity());
+    r.box_max = -r.box_min;
+    Vec3 weighted = Vec3::Zero();
+    for (uint32_t f : faces_of.faces) {
+      const auto& t = after.triangles[f];
+      const Vec3 &a = after.positions[t[0]], &b = after.positions[t[1]], &c = after.positions[t[2]];
+      const double added = area(a, b, c);
+      r.area_added += added;
+      r.area_removed += area(motion.apply(old_positions[t[0]]), motion.apply(old_positions[t[1]]),
+                             motion.apply(old_positions[t[2]]));
+      weighted += added * (a + b + c) / 3;
+      for (uint32_t v : t) {
+        r.box_min = r.box_min.cwiseMin(after.positions[v]);
+        r.box_max = r.box_max.cwiseMax(after.positions[v]);
+        r.max_deviation = std::max(r.max_deviation, deviation[v]);
+      }
+    }
+    r.centroid = r.area_added > 0 ? Vec3(weighted / r.area_added) : Vec3((r.box_min + r.box_max) / 2);
+    out.push_back(r);
+  }
+  return out;
+}
+
 PartComparison compare_descriptors(const Component& a, const Component& b, double tolerance) {
   PartComparison out;
   out.centre = a.centroid;
@@ -408,15 +467,39 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
 
   std::vector<Vec3> old_positions(before.positions.begin(), before.positions.end());
   for (Vec3& p : old_positions) p = map(p);
+  const double diag = std::max((new_part.bounds_max - new_part.bounds_min).norm(),
+                               model.scale * (old_part.bounds_max - old_part.bounds_min).norm());
+  const double radius = std::max(0.5 * diag, tolerance);
+  const bool same_mesh = before.triangles.size() == after.triangles.size() &&
+                         before.positions.size() == after.positions.size() &&
+                         std::equal(before.triangles.begin(), before.triangles.end(),
+                                    after.triangles.begin());
+  if (same_mesh) {
+    // The same triangulation (vertex i is vertex i): a rigid motion is fitted exactly from the
+    // vertices, and when it explains them all within the tolerance nothing else is needed, with
+    // no surface search at all (the moved and turned parts of most edits).
+    RigidMotion fit = kabsch(old_positions, after.positions);
+    double worst = 0;
+    for (size_t v = 0; v < old_positions.size(); ++v)
+      worst = std::max(worst, (fit.apply(old_positions[v]) - after.positions[v]).norm());
+    if (worst <= tolerance) {
+      const Vec3 centre = map(old_part.centroid);
+      out.centre = centre;
+      describe_motion(out, below_tolerance_is_none(fit, centre, radius, tolerance));
+      out.distance = worst;
+      out.same_shape = true;
+      out.size_before = extents_of(old_positions, out.motion.rotation);
+      out.size_after = extents_of(after.positions, Eigen::Matrix3d::Identity());
+      return out;
+    }
+  }
+  const std::vector<Vec3> old_copy = same_mesh ? old_positions : std::vector<Vec3>{};
   const Side from = make_side(std::move(old_positions), before, map(old_part.centroid),
                               model.rotation * old_part.axes);
   const Side to = make_side(std::vector<Vec3>(after.positions.begin(), after.positions.end()), after,
                             new_part.centroid, new_part.axes);
   out.centre = from.centroid;
 
-  const double diag = std::max((new_part.bounds_max - new_part.bounds_min).norm(),
-                               model.scale * (old_part.bounds_max - old_part.bounds_min).norm());
-  const double radius = std::max(0.5 * diag, tolerance);
   const double reach = std::max(2 * tolerance, 0.005 * diag);
   const double cap = std::max(0.25 * diag, reach);
 
@@ -431,25 +514,25 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
     scores.push_back(score(from, to, m, reach, cap, kFitSamples));
     return scores.back();
   };
-  const bool same_mesh = before.triangles.size() == after.triangles.size() &&
-                         from.positions.size() == to.positions.size() &&
-                         std::equal(before.triangles.begin(), before.triangles.end(),
-                                    after.triangles.begin());
   bool settled = consider(RigidMotion{}).overlap >= 1 - kTie;
-  if (!settled && same_mesh) {
-    // The same triangulation: vertex i is vertex i, and the fit is exact for a rigid motion.
-    const RigidMotion fit = kabsch(from.positions, to.positions);
-    double worst = 0;
-    for (size_t v = 0; v < from.positions.size(); ++v)
-      worst = std::max(worst, (fit.apply(from.positions[v]) - to.positions[v]).norm());
-    consider(fit);
-    settled = worst <= tolerance;
-  }
+  size_t shift_index = 0;  // the unrefined centroid shift among the candidates (0: none)
   if (!settled) {
     RigidMotion shift;
     shift.translation = to.centroid - from.centroid;
-    consider(shift);
-    std::vector<RigidMotion> starts = {RigidMotion{}, shift};
+    shift_index = candidates.size();
+    // A part that only moved: nothing smaller than its shift can explain it as well.
+    settled = consider(shift).overlap >= 1 - kTie;
+  }
+  if (!settled && same_mesh) {
+    // The same triangulation but not a rigid copy (the exact case returned above): the vertex
+    // fit is the start, and ICP on the surface trims what was edited.
+    const RigidMotion fit = kabsch(from.positions, to.positions);
+    consider(fit);
+    consider(icp(from, to, fit, reach, cap, radius, tolerance));
+    settled = true;
+  }
+  if (!settled) {
+    std::vector<RigidMotion> starts = {RigidMotion{}, candidates[shift_index]};
     std::vector<std::pair<double, RigidMotion>> ranked;
     for (const Eigen::Matrix3d& r : frame_rotations(from.axes, to.axes)) {
       RigidMotion m;
@@ -464,7 +547,7 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
       if (i > 0 && ranked[i].first > 2 * ranked[0].first + reach) break;
       starts.push_back(ranked[i].second);
     }
-    for (const RigidMotion& start : starts) consider(icp(from, to, start, reach, cap, radius, tolerance));
+  for (const RigidMotion& start : starts) consider(icp(from, to, start, reach, cap, radius, tolerance));
   }
 
   // Choose (see the file comment).
@@ -481,12 +564,11 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
         chosen_size = size;
       }
     }
-  } else if (candidates.size() >= 2 && scores.size() >= 2) {
+  } else if (shift_index > 0) {
     // Too little of the surface is shared for a turn to be evidence of anything (a part scaled
     // about its centre, or remodelled): no turn; the centroid's shift only when the part went
     // elsewhere (its old and new boxes mostly apart) and the shift explains the surface clearly
     // better than staying put. A part remodelled in place shifts its centroid without moving.
-    const size_t shift_index = same_mesh ? 2 : 1;
     Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
     for (const Vec3& p : from.positions) {
       lo = lo.cwiseMin(p);
@@ -501,7 +583,7 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
       whole *= smaller[k];
     }
     const bool apart = whole > 0 && shared < 0.5 * whole;
-    if (apart && shift_index < scores.size() && scores[shift_index].mean < 0.8 * scores[0].mean)
+    if (apart && scores[shift_index].mean < 0.8 * scores[0].mean)
       chosen = shift_index;
   }
   RigidMotion motion = candidates[chosen];
@@ -524,22 +606,24 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
     }
   }
 
-  // Below tolerance, no turn and no move.
-  const double angle = Eigen::AngleAxisd(motion.rotation).angle();
-  if (angle * radius <= tolerance) {
-    const Vec3 shift_of_centre = motion.apply(from.centroid) - from.centroid;
-    motion.rotation.setIdentity();
-    motion.translation = shift_of_centre;
-  }
-  if ((motion.apply(from.centroid) - from.centroid).norm() <= tolerance) {
-    motion.translation = from.centroid - motion.rotation * from.centroid;
-  }
+  motion = below_tolerance_is_none(motion, from.centroid, radius, tolerance);
   describe_motion(out, motion);
 
-  out.distance = largest_distance(from, to, motion);
-  out.same_shape = out.distance <= tolerance;
   out.size_before = extents_of(from.positions, motion.rotation);
   out.size_after = extents_of(to.positions, Eigen::Matrix3d::Identity());
+  if (same_mesh) {
+    // Vertex i is vertex i: the vertices' own moves bound the distance of the surfaces.
+    double worst = 0;
+    for (size_t v = 0; v < old_copy.size(); ++v)
+      worst = std::max(worst, (motion.apply(old_copy[v]) - after.positions[v]).norm());
+    out.distance = worst;
+    out.same_shape = worst <= tolerance;
+    if (!out.same_shape && options.regions)
+      out.regions = merge_regions(corresponding_regions(old_copy, motion, after, tolerance), reach);
+    return out;
+  }
+  out.distance = largest_distance(from, to, motion);
+  out.same_shape = out.distance <= tolerance;
   if (!out.same_shape && options.regions) {
     std::vector<Region> regions =
         regions_of(to, RigidMotion{}, from, inverse(motion), tolerance, true);

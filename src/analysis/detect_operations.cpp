@@ -174,7 +174,8 @@ void detect_changes(const Context& context, size_t flow, std::vector<Event>& eve
       event.rotation_degrees = cmp.degrees;
       events.push_back(event);
     }
-    if (cmp.translation.norm() > 0) {
+    // Within the tolerance the motion was snapped to none; what is left is round-off.
+    if (cmp.translation.norm() > options.tolerance) {
       Event event = make_event(j, Op::translated, id, after.centroid);
       event.translation = cmp.translation;
       events.push_back(event);

@@ -330,7 +330,7 @@ std::string report(const Tally& tally) {
   std::string details = fmt::format("misses ({}):\n", tally.misses.size());
   for (size_t i = 0; i < tally.misses.size() && i < 20; ++i) details += "  " + tally.misses[i] + "\n";
   details += fmt::format("false reports ({}):\n", tally.false_reports.size());
-  for (size_t i = 0; i < tally.false_reports.size() && i < (std::getenv("MESHLOG_ALL") ? tally.false_reports.size() : 20); ++i) {
+  for (size_t i = 0; i < tally.false_reports.size() && i < 20; ++i) {
     details += "  " + tally.false_reports[i] + "\n";
   }
   return table + details;
@@ -396,10 +396,13 @@ TEST_CASE("analyze: finds the injected edits of generated sequences", "[accuracy
     const Score& k = tally.per_op[op];
     INFO("op " << op_name(static_cast<Op>(op)));
     if (static_cast<Op>(op) < Op::rotated) CHECK(k.truth > 0);  // every operation of the paper
-    // The ops of issue 7 have no truth here (their suite is below): their few reports in this
-    // suite are false by definition and count against the overall precision above, but a
-    // per-op ratio of a handful of events says nothing.
-    if (k.truth == 0) continue;
+    // The ops of issue 7 have no truth here (their suite is below): every report of them is
+    // false; a per-op ratio of a handful of events says nothing, so their count is bounded
+    // instead, at 1% of the injected operations.
+    if (k.truth == 0) {
+      CHECK(k.reported <= all.truth / 100);
+      continue;
+    }
     CHECK(ratio(k.matched, k.reported) >= 0.9);
     CHECK(ratio(k.matched, k.truth) >= 0.9);
   }
@@ -456,12 +459,11 @@ TEST_CASE("score: a timeline told the truth scores 1 on the issue-7 suite", "[ac
   }
 }
 
-// Hidden until the engine of issue 7 lands: run it with `meshlog_tests "[accuracy7]"`.
 TEST_CASE("analyze: finds turned, reshaped, stretched and re-exported parts and model transforms",
-          "[.][accuracy7]") {
+          "[accuracy][accuracy7]") {
   Tally tally = run_suite(issue7_suite(), Rules{1e-3, true});
   Score all = total(tally);
-  WARN(report(tally));
+  INFO(report(tally));
   CHECK(ratio(all.matched, all.reported) >= 0.95);
   CHECK(ratio(all.matched, all.truth) >= 0.95);
   for (Op op : {Op::translated, Op::polycount_increased, Op::size_increased, Op::size_decreased,
@@ -474,7 +476,11 @@ TEST_CASE("analyze: finds turned, reshaped, stretched and re-exported parts and 
   for (int op = 0; op < kOpCount; ++op) {  // the ops above, and those it should not provoke
     const Score& k = tally.per_op[op];
     INFO("op " << op_name(static_cast<Op>(op)));
-    CHECK(ratio(k.matched, k.reported) >= 0.9);
+    if (k.truth == 0) {
+      CHECK(k.reported <= all.truth / 100);  // as in the suite above
+    } else {
+      CHECK(ratio(k.matched, k.reported) >= 0.9);
+    }
   }
 }
 
