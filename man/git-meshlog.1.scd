@@ -219,8 +219,9 @@ A version whose geometry equals an earlier one's says "restores the version of" 
 *check* _path_ *--part* _selector_ [*--against* _rev_]
 	For *git bisect run*: exit 0 when the selected part (taken at the known-good *--against*)
 	is present and unchanged in the version under test (HEAD's tree, or *--rev*), 1 when it is
-	missing or changed (one line says how), 125 when that version cannot be read. Tolerances:
-	*--tolerance*=_rel_ (centroid and box, relative to the model size, default 0.0001) and
+	missing or changed (one line says how: moved, turned, resized or reshaped, by the log's
+	comparison), 125 when that version cannot be read. Tolerances: *--tolerance*=_rel_ (as the
+	log's *--tolerance*: relative to the model size, default 0.0001) and
 	*--polygons*=_n_ (default 0). During a bisect, *--against* defaults to the newest
 	*refs/bisect/good-\** revision.
 

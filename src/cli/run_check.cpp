@@ -11,6 +11,7 @@
 #include <optional>
 #include <set>
 
+#include "analysis/compare_parts.hpp"
 #include "cli/analyze_report.hpp"
 #include "cli/command.hpp"
 #include "cli/load_frames.hpp"
@@ -36,8 +37,9 @@ const char* const kCheckUsage =
     "    --against <rev>       the known-good revision; during a bisect it defaults to the\n"
     "                          newest (by commit time) of refs/bisect/good-*\n"
     "    --rev <rev>           the version under test (default HEAD)\n"
-    "    --tolerance <rel>     allowed centroid shift and box-extent change, relative to the\n"
-    "                          model size (bounding-box diagonal at --against); default 1e-4\n"
+    "    --tolerance <rel>     allowed move, turn and surface change, relative to the model\n"
+    "                          size (bounding-box diagonal at --against), never below 0.001 in\n"
+    "                          file units; default 1e-4 (the log's --tolerance)\n"
     "    --polygons <n>        allowed change of the polygon count; default 0\n"
     "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
     "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
@@ -223,22 +225,35 @@ static std::vector<Selected> select_components(const Repository& repo, const std
   return out;
 }
 
-// How the part changed beyond tolerance, or empty when it did not.
-static std::string describe_change(const Component& a, const Component& b, double scale,
-                                   const CheckOptions& o) {
+// How the part changed beyond tolerance, or empty when it did not: the log's comparison
+// (compare_parts: the registered move and turn, the surface distance, the boxes a user sees),
+// with --tolerance as its tolerance and --polygons as the allowed polycount change.
+static std::string describe_change(const Keyframe& kg, uint32_t a_index, const Keyframe& kt,
+                                   uint32_t b_index, double scale, const CheckOptions& o) {
+  const Component& a = kg.components[a_index];
+  const Component& b = kt.components[b_index];
   std::vector<std::string> how;
-  double limit = o.tolerance * scale;
   uint64_t dp = a.polygons > b.polygons ? a.polygons - b.polygons : b.polygons - a.polygons;
   if (dp > o.polygons)
     how.push_back(
         fmt::format("polycount {} → {}", format_count(a.polygons), format_count(b.polygons)));
-  Vec3 shift = b.centroid - a.centroid;
-  if (shift.norm() > limit) how.push_back("moved by " + format_vec(shift, scale));
-  // Extents are sorted w >= h >= d, so they compare without the axes (a rotation of a box keeps
-  // its extents; it shows as a move of the centroid only when it is off-centre).
-  if ((b.extents - a.extents).cwiseAbs().maxCoeff() > limit)
-    how.push_back(fmt::format("resized, box {} → {}", format_vec(a.extents, scale),
-                              format_vec(b.extents, scale)));
+  CompareOptions options;
+  options.tolerance = shape_tolerance(scale, o.tolerance);
+  options.regions = false;
+  const PartComparison cmp = compare_parts(kg.surface(a_index), a, kt.surface(b_index), b, options);
+  if (cmp.identical) return dp > o.polygons ? how.front() : std::string();
+  if (cmp.translation.norm() > options.tolerance)
+    how.push_back("moved by " + format_vec(cmp.translation, scale));
+  if (cmp.degrees > 0) how.push_back(fmt::format("turned {:.3g}°", cmp.degrees));
+  if (!cmp.same_shape) {
+    const bool box_changed =
+        (cmp.size_after - cmp.size_before).cwiseAbs().maxCoeff() > options.tolerance;
+    how.push_back(box_changed ? fmt::format("resized, box {} → {}",
+                                            format_vec(cmp.size_before, scale),
+                                            format_vec(cmp.size_after, scale))
+                              : fmt::format("reshaped, surface off by up to {}",
+                                            format_length(cmp.distance, scale)));
+  }
   std::string out;
   for (const std::string& h : how) out += (out.empty() ? "" : ", ") + h;
   return out;
@@ -316,7 +331,7 @@ int run_check(const std::vector<std::string>& args) {
       if (frame == 1) now = c;
     std::string how =
         now < 0 ? "missing"
-                : describe_change(kg.components[s.component], kt.components[size_t(now)], scale, o);
+                : describe_change(kg, s.component, kt, uint32_t(now), scale, o);
     if (how.empty()) {
       lines += fmt::format("ok: {} unchanged in {}\n", s.label, tested_short);
     } else {

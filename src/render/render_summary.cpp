@@ -31,12 +31,13 @@ std::string render_summary(const Keyframe& keyframe, const std::string& format) 
     std::string label = c.name >= 0 && size_t(c.name) < keyframe.names.size()
                             ? fmt::format("part \"{}\"", keyframe.names[size_t(c.name)])
                             : std::string("part unnamed");
+    // The box a user measures: axis-aligned, in the file's axes (the log's size events print the
+    // same one), not the tilted PCA box.
+    const Vec3 size = c.bounds_max - c.bounds_min;
     lines.push_back(fmt::format("{}: {} polygon{}, centroid {}, box {} × {} × {}", label,
                                 format_count(c.polygons), c.polygons == 1 ? "" : "s",
-                                format_vec(c.centroid, scale),
-                                format_length(c.extents.x(), scale),
-                                format_length(c.extents.y(), scale),
-                                format_length(c.extents.z(), scale)));
+                                format_vec(c.centroid, scale), format_length(size.x(), scale),
+                                format_length(size.y(), scale), format_length(size.z(), scale)));
   }
   // Sorting by the printed text (not by file order) is what makes the output stable: reordering
   // the file, or re-exporting it, moves no line.

@@ -45,7 +45,9 @@ TEST_CASE("summary: a header, then one sorted line per part", "[cli]") {
   CHECK(lines[3].starts_with("bounding box ("));
   CHECK(std::is_sorted(lines.begin() + 4, lines.end()));
   // Rounded to the model size: the legs' float centroids print as the numbers they were built at.
-  CHECK(contains(r.out, "part \"leg\": 12 polygons, centroid (0.9, 0.4, 0.5), box 1 × 0.12 × 0.1"));
+  // The box is the axis-aligned one a user measures, x × y × z (the legs are 0.1 × 0.12 × 1 tall
+  // boxes), not the PCA box's sorted sides.
+  CHECK(contains(r.out, "part \"leg\": 12 polygons, centroid (0.9, 0.4, 0.5), box 0.1 × 0.12 × 1"));
   CHECK(contains(r.out, "part \"lamp\": "));
   CHECK(contains(r.out, "centroid (0, 0, 1.6)"));
 }
