@@ -16,6 +16,7 @@
 #include <tuple>
 
 #include "analysis/compare_parts.hpp"
+#include "analysis/descriptor_errors.hpp"
 #include "analysis/fit_model_transform.hpp"
 #include "analysis/frames_aligned.hpp"
 #include "analysis/self_similarity_groups.hpp"
@@ -81,73 +82,45 @@ struct FramePair {
   }
 };
 
-// S of eq. 4, divided by the pair's scale. E_S is eq. 2. E_L in aligned mode is the mean of the
-// offset-to-parent error ||(v̄ - v̄_P) - (v̄' - v̄'_P)|| and the absolute error ||v̄ - v̄'||: both
-// are vectors, so a twin on the other side of the table is far, unlike with eq. 3. The mean
-// (rather than the max) forgives a part whose parent moved or changed while it stayed put, and
-// a part carried along with its moved parent, at half the cost instead of the full distance.
-// Otherwise E_L is the paper's eq. 3, which survives a rotation of the whole model.
+// S of eq. 4 over the pair's scale (descriptor_errors). E_L in aligned mode is the mean of the
+// offset-to-parent error and the absolute error: both are vectors, so a twin on the other side of
+// the table is far, unlike with eq. 3. The mean (rather than the max) forgives a part whose
+// parent moved or changed while it stayed put, and a part carried along with its moved parent,
+// at half the cost instead of the full distance. Otherwise E_L is the paper's eq. 3, which
+// survives a rotation of the whole model.
 double affinity(const FramePair& pair, uint32_t c, uint32_t p) {
   const Component& a = pair.cur.components[c];
   const Component& b = pair.prev.components[p];
-  const Vec3& ra = pair.cur_offset[c];
-  const Vec3& rb = pair.prev_offset[p];
-  const double location = pair.aligned ? 0.5 * ((ra - rb).norm() + (a.centroid - b.centroid).norm())
-                                       : std::abs(ra.norm() - rb.norm());
-  return (pair.alpha * (a.extents - b.extents).norm() + (1 - pair.alpha) * location) / pair.scale;
+  const double location =
+      pair.aligned ? location_error_aligned(pair.cur_offset[c], pair.prev_offset[p], a.centroid,
+                                            b.centroid)
+                   : location_error(pair.cur_offset[c], pair.prev_offset[p]);
+  return meshlog::affinity(shape_error(a, b), location, pair.alpha, pair.scale);
 }
 
-// The largest S at which (c, p) may still be the same part.
 double acceptance(const FramePair& pair, uint32_t c, uint32_t p) {
-  const double size =
-      std::max(pair.cur.components[c].extents.norm(), pair.prev.components[p].extents.norm()) /
-      pair.scale;
-  return (1 - pair.alpha) * kMoveAllowance + pair.alpha * kResizeAllowance * size;
+  return meshlog::acceptance(pair.cur.components[c], pair.prev.components[p], pair.alpha,
+                             pair.scale, kMoveAllowance, kResizeAllowance);
 }
 
-// A radius around c's point that holds every partner it could accept. With a = |e_c| / scale:
-// E_S >= |e_p| - |e_c| bounds the partner's size, which bounds acceptance() by
-// L + R/(1-R) (L + alpha a) with L the move and R the resize allowance; the kd distance is at
-// most S (scalar mode) or 2 S (aligned mode: E_L >= half the absolute error).
 double search_radius(const FramePair& pair, const Component& c) {
-  const double move = (1 - pair.alpha) * kMoveAllowance;
-  const double bound = move + kResizeAllowance / (1 - kResizeAllowance) *
-                                  (move + pair.alpha * c.extents.norm() / pair.scale);
-  return 2 * bound;
+  return meshlog::search_radius(c, pair.alpha, pair.scale, kMoveAllowance, kResizeAllowance);
 }
 
-// The index point of a part: [alpha e, (1-alpha) v̄] in aligned mode, [alpha e,
-// (1-alpha) ||v̄ - v̄_P||] otherwise, all over the scale, so Euclidean distance tracks S.
 constexpr uint32_t point_dimension(bool aligned) {
   return aligned ? 6 : 4;
 }
 
-// One index point, without a heap allocation per query.
-struct Point {
-  std::array<double, 6> values;
-  uint32_t size;
-  operator std::span<const double>() const { return {values.data(), size}; }
-};
-
-Point point_of(const FramePair& pair, const Keyframe& frame, uint32_t c) {
-  const Component& part = frame.components[c];
-  const double w = pair.alpha / pair.scale;
-  const double l = (1 - pair.alpha) / pair.scale;
-  if (pair.aligned) {
-    return {{w * part.extents.x(), w * part.extents.y(), w * part.extents.z(),
-             l * part.centroid.x(), l * part.centroid.y(), l * part.centroid.z()},
-            6};
-  }
-  return {{w * part.extents.x(), w * part.extents.y(), w * part.extents.z(),
-           l * pair.offsets(frame)[c].norm(), 0, 0},
-          4};
+MatchPoint point_of(const FramePair& pair, const Keyframe& frame, uint32_t c) {
+  return match_point(frame.components[c], pair.offsets(frame)[c], pair.aligned, pair.alpha,
+                     pair.scale);
 }
 
 KdTree index_of(const FramePair& pair, const Keyframe& frame, std::span<const uint32_t> parts) {
   std::vector<double> coordinates;
   coordinates.reserve(parts.size() * point_dimension(pair.aligned));
   for (uint32_t c : parts) {
-    const Point point = point_of(pair, frame, c);
+    const MatchPoint point = point_of(pair, frame, c);
     coordinates.insert(coordinates.end(), point.values.begin(), point.values.begin() + point.size);
   }
   return KdTree(std::move(coordinates), point_dimension(pair.aligned));

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <span>
 
+#include "analysis/descriptor_errors.hpp"
 #include "util/kd_tree.hpp"
 
 namespace meshlog {
@@ -65,7 +66,7 @@ bool frames_aligned(const Keyframe& a, const Keyframe& b, const AnalysisOptions&
     const double v[3] = {c.centroid.x(), c.centroid.y(), c.centroid.z()};
     bool same_place = false;
     for (const Neighbor& hit : places_b.within(v, place_tolerance, kHitLimit)) {
-      if ((b.components[hit.index].extents - c.extents).norm() <= tolerance) same_place = true;
+      if (shape_error(b.components[hit.index], c) <= tolerance) same_place = true;
     }
     ++any_total;
     any_agree += same_place;

@@ -9,6 +9,8 @@
 #include <numeric>
 #include <unordered_map>
 
+#include "analysis/descriptor_errors.hpp"
+
 namespace meshlog {
 
 namespace {
@@ -53,7 +55,7 @@ struct Cell {
 bool self_similar(const Component& a, const Component& b, double absolute_tolerance) {
   const double largest = std::max(a.extents.norm(), b.extents.norm());
   const double tolerance = std::max(absolute_tolerance, kRelative * largest);
-  if (!((a.extents - b.extents).norm() <= tolerance)) return false;
+  if (!(shape_error(a, b) <= tolerance)) return false;
   if (!(largest > 0)) return true;
   const double r = tolerance / largest;
   return std::abs(a.area - b.area) <= 2 * r * std::max(a.area, b.area);
