@@ -28,8 +28,9 @@ std::vector<int32_t> find_restores(const std::vector<Keyframe>& frames) {
 }  // namespace
 
 Timeline analyze(const std::vector<Keyframe>& frames, const AnalysisOptions& options) {
-  Timeline timeline = build_flows(frames, correspond(frames, options));
-  detect_operations(frames, timeline, options);
+  const Correspondence correspondence = correspond(frames, options);
+  Timeline timeline = build_flows(frames, correspondence);
+  detect_operations(frames, timeline, options, correspondence.model);
   timeline.restores = find_restores(frames);
   return timeline;
 }

@@ -503,6 +503,40 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
   const double reach = std::max(2 * tolerance, 0.005 * diag);
   const double cap = std::max(0.25 * diag, reach);
 
+  if (options.motion_only) {
+    RigidMotion shift;
+    shift.translation = to.centroid - from.centroid;
+    std::vector<RigidMotion> starts = {RigidMotion{}, shift};
+    for (const Eigen::Matrix3d& r : frame_rotations(from.axes, to.axes)) {
+      RigidMotion m;
+      m.rotation = r;
+      m.translation = to.centroid - r * from.centroid;
+      starts.push_back(m);
+    }
+    // Ranked by overlap on a few samples (mean distance breaks ties); the best two refined.
+    std::vector<std::pair<Score, size_t>> ranked;
+    for (size_t i = 0; i < starts.size(); ++i)
+      ranked.push_back({score(from, to, starts[i], reach, cap, kCoarseSamples), i});
+    std::stable_sort(ranked.begin(), ranked.end(), [](const auto& x, const auto& y) {
+      return x.first.overlap != y.first.overlap ? x.first.overlap > y.first.overlap
+                                                : x.first.mean < y.first.mean;
+    });
+    RigidMotion chosen_motion;
+    double chosen_overlap = -1;
+    for (size_t k = 0; k < std::min<size_t>(2, ranked.size()); ++k) {
+      const RigidMotion refined = icp(from, to, starts[ranked[k].second], reach, cap, radius, tolerance);
+      const double overlap = score(from, to, refined, reach, cap, kFitSamples).overlap;
+      if (overlap > chosen_overlap) {
+        chosen_overlap = overlap;
+        chosen_motion = refined;
+      }
+    }
+    describe_motion(out, chosen_motion);
+    out.same_shape = false;
+    out.distance = std::numeric_limits<double>::infinity();
+    return out;
+  }
+
   // Candidates. The unrefined identity is the baseline every other motion must beat by more than
   // the tie margin; when it already lays nearly all surface within reach, nothing can, and the
   // search is skipped (the common case of a part edited in place).

@@ -35,6 +35,10 @@ struct PartComparison {
 struct CompareOptions {
   double tolerance = 0;  // absolute length; surfaces closer than this are the same
   bool regions = true;   // group the changed surface into regions (costs a pass over all faces)
+  // Only the motion, found quickly (fit_model_transform's candidates): the best of the identity,
+  // the centroid shift and the PCA frame candidates on a few samples, refined by one short ICP;
+  // no verdict (same_shape false, distance infinite), no sizes, no regions.
+  bool motion_only = false;
 };
 
 // before/after: the two versions' surfaces and descriptors (the same part, matched by

@@ -648,19 +648,24 @@ Keyframe mapped_descriptors(const Keyframe& frame, const Similarity& t) {
 // mode, so twins are told apart across a turned-over model too; when they share none, the parts
 // moved each on its own and aligned mode is right after all (keyframes without surfaces, where no
 // turn can be registered, keep the rotation-blind matching).
-std::vector<int32_t> match_frames(const Keyframe& cur, const Keyframe& prev,
-                                  const AnalysisOptions& options, double alpha, double epsilon) {
+struct FrameMatch {
+  std::vector<int32_t> prev_of;     // [cur component] -> prev component or -1
+  std::optional<Similarity> model;  // the model transform it was matched across
+};
+
+FrameMatch match_frames(const Keyframe& cur, const Keyframe& prev, const AnalysisOptions& options,
+                        double alpha, double epsilon) {
   const size_t n = cur.components.size();
   const size_t m = prev.components.size();
   assert(n < size_t{INT32_MAX} && m < size_t{INT32_MAX});
-  if (n == 0 || m == 0) return std::vector<int32_t>(n, -1);
+  if (n == 0 || m == 0) return {std::vector<int32_t>(n, -1), std::nullopt};
   const double larger = std::max(safe_scale(cur.scale), safe_scale(prev.scale));
   const double tolerance = shape_tolerance(larger, options.tolerance);
   // frames_aligned alone says "aligned" when no part kept its shape, as after a scaling of the
   // whole model: only a model that stayed in place skips the model-transform pass.
   const bool aligned = frames_aligned(cur, prev, options);
   if (aligned && model_in_place(prev, cur, tolerance))
-    return match_with(cur, prev, true, alpha, epsilon);
+    return {match_with(cur, prev, true, alpha, epsilon), std::nullopt};
   const std::vector<int32_t> blind = match_with(cur, prev, false, alpha, epsilon);
   std::vector<std::pair<uint32_t, uint32_t>> pairs;
   for (uint32_t c = 0; c < n; ++c)
@@ -669,8 +674,10 @@ std::vector<int32_t> match_frames(const Keyframe& cur, const Keyframe& prev,
   // Without surfaces (keyframes built from descriptors) a turn of the model cannot be registered,
   // so "no transform found" is no evidence of alignment, and the paper's matching stands.
   const bool registrable = !cur.triangles.empty() && !prev.triangles.empty();
-  if (!model) return aligned || registrable ? match_with(cur, prev, true, alpha, epsilon) : blind;
-  return match_with(cur, mapped_descriptors(prev, *model), true, alpha, epsilon);
+  if (!model)
+    return {aligned || registrable ? match_with(cur, prev, true, alpha, epsilon) : blind,
+            std::nullopt};
+  return {match_with(cur, mapped_descriptors(prev, *model), true, alpha, epsilon), model};
 }
 
 // The parts of one later frame that still have no predecessor, indexed for frame skipping.
@@ -797,6 +804,7 @@ Correspondence correspond(const std::vector<Keyframe>& frames, const AnalysisOpt
 
   Correspondence result;
   result.pred.resize(frames.size());
+  result.model.assign(frames.size(), std::nullopt);
   std::vector<std::vector<uint8_t>> continued(frames.size());
   for (size_t j = 0; j < frames.size(); ++j) {
     result.pred[j].assign(frames[j].components.size(), Link{});
@@ -804,8 +812,9 @@ Correspondence correspond(const std::vector<Keyframe>& frames, const AnalysisOpt
   }
   std::vector<OpenParts> open;  // newest frame first
   for (size_t i = frames.size(); i-- > 1;) {
-    const std::vector<int32_t> match =
-        match_frames(frames[i], frames[i - 1], options, alpha, epsilon);
+    FrameMatch matched = match_frames(frames[i], frames[i - 1], options, alpha, epsilon);
+    result.model[i] = matched.model;
+    const std::vector<int32_t>& match = matched.prev_of;
     for (uint32_t c = 0; c < match.size(); ++c) {
       if (match[c] < 0) continue;
       result.pred[i][c] = {static_cast<int32_t>(i - 1), match[c]};

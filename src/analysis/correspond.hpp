@@ -2,10 +2,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "analysis/keyframe.hpp"
 #include "analysis/options.hpp"
+#include "analysis/timeline.hpp"
 
 namespace meshlog {
 
@@ -20,6 +22,9 @@ struct Correspondence {
   // j-1, or an earlier one when the part was hidden and came back (frame skipping). Each
   // component is the predecessor of at most one component.
   std::vector<std::vector<Link>> pred;
+  // model[j]: the whole model's transform from frame j-1 to frame j when matching found one
+  // (fit_model_transform), so detect_operations need not fit it again; nullopt otherwise.
+  std::vector<std::optional<Similarity>> model;
 };
 
 // frames: the readable keyframes, oldest first.

@@ -190,7 +190,8 @@ void detect_changes(const Context& context, size_t flow, std::vector<Event>& eve
 
 // The model's own transform of every step (fit_model_transform over the parts present in both
 // frames), reported once as model_transformed.
-void detect_model_transforms(Context& context, std::vector<Event>& events) {
+void detect_model_transforms(Context& context, std::vector<Event>& events,
+                             const std::vector<std::optional<Similarity>>& models) {
   const size_t n = context.frames.size();
   context.model.assign(n, std::nullopt);
   std::vector<std::vector<std::pair<uint32_t, uint32_t>>> pairs(n);
@@ -200,8 +201,10 @@ void detect_model_transforms(Context& context, std::vector<Event>& events) {
     }
   }
   for (uint32_t j = 1; j < n; ++j) {
-    context.model[j] = fit_model_transform(context.frames[j - 1], context.frames[j], pairs[j],
-                                           context.tolerance(j - 1, j));
+    context.model[j] = models.size() == n ? models[j]
+                                          : fit_model_transform(context.frames[j - 1],
+                                                                context.frames[j], pairs[j],
+                                                                context.tolerance(j - 1, j));
     if (!context.model[j]) continue;
     Event event = make_event(j, Op::model_transformed, 0, Vec3::Zero());
     event.transform = *context.model[j];
@@ -476,10 +479,11 @@ void detect_instances(const Context& context, const std::vector<int64_t>& templa
 }  // namespace
 
 void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
-                       const AnalysisOptions& options) {
+                       const AnalysisOptions& options,
+                       const std::vector<std::optional<Similarity>>& models) {
   Context context = validate(frames, timeline, options);
   std::vector<Event> events;
-  detect_model_transforms(context, events);
+  detect_model_transforms(context, events, models);
   std::vector<int64_t> templates(context.presence.size(), -1);
   std::vector<std::vector<size_t>> twins(context.presence.size());
   // Parts of the first frame are where the history starts, not additions.

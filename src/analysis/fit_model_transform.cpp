@@ -130,7 +130,7 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
   const size_t needed = counter.needed();
 
   // Most parts where they were: the model did not move (no registration needed).
-  if (2 * inliers_of(Similarity{}, nullptr).first >= needed) return std::nullopt;
+  if (model_in_place(before, after, tolerance)) return std::nullopt;
 
   std::optional<Similarity> best;
   std::pair<size_t, double> best_count{0, 0};
@@ -146,6 +146,7 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
     CompareOptions options;
     options.tolerance = tolerance;
     options.regions = false;
+    options.motion_only = true;
     const PartComparison fit =
         compare_parts(before.surface(p), a, after.surface(c), b, options, pre);
     Similarity t;

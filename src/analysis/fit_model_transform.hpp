@@ -24,8 +24,7 @@ namespace meshlog {
 // over the inliers with its rotation kept. Returns it when it has at least two inliers, more than
 // half of the sampled parts of the larger frame, and moves some corner of the old
 // model's box by more than the tolerance; nothing otherwise (also when at least half of the pairs
-// did not change at all, or the identity already has half the inliers: the normal case, decided
-// before any registration).
+// did not change at all, or model_in_place: the normal case, decided before any registration).
 // Whether at least half of the old parts (sampled as above) lie on a new part of their shape
 // without any transform: the model did not move as a whole. O(n log n).
 bool model_in_place(const Keyframe& before, const Keyframe& after, double tolerance);
