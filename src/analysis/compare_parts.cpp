@@ -566,22 +566,28 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
     settled = true;
   }
   if (!settled) {
-    std::vector<RigidMotion> starts = {RigidMotion{}, candidates[shift_index]};
-    std::vector<std::pair<double, RigidMotion>> ranked;
+    // ICP from the identity, and from the shift when it overlaps at least as well.
+    std::vector<RigidMotion> starts = {RigidMotion{}};
+    if (scores[shift_index].overlap >= scores[0].overlap) starts.push_back(candidates[shift_index]);
+    std::vector<std::pair<Score, RigidMotion>> ranked;
     for (const Eigen::Matrix3d& r : frame_rotations(from.axes, to.axes)) {
       RigidMotion m;
       m.rotation = r;
       m.translation = to.centroid - r * from.centroid;
-      ranked.push_back({score(from, to, m, reach, cap, kCoarseSamples).mean, m});
+      ranked.push_back({score(from, to, m, reach, cap, kCoarseSamples), m});
     }
     std::stable_sort(ranked.begin(), ranked.end(),
-                     [](const auto& a, const auto& b) { return a.first < b.first; });
-    // The best frame candidates, and only those not far behind the best of them.
+                     [](const auto& a, const auto& b) { return a.first.mean < b.first.mean; });
+    // The best frame candidates by mean distance, not far behind the best of them, and — when
+    // staying put already overlaps well — only those that overlap better than it (a turn has to
+    // earn its place; a part reshaped in place needs no turned starts).
+    const double stay = scores[0].overlap;
     for (size_t i = 0; i < std::min<size_t>(3, ranked.size()); ++i) {
-      if (i > 0 && ranked[i].first > 2 * ranked[0].first + reach) break;
+      if (i > 0 && ranked[i].first.mean > 2 * ranked[0].first.mean + reach) break;
+      if (stay >= 0.5 && ranked[i].first.overlap <= stay) continue;
       starts.push_back(ranked[i].second);
     }
-  for (const RigidMotion& start : starts) consider(icp(from, to, start, reach, cap, radius, tolerance));
+    for (const RigidMotion& start : starts) consider(icp(from, to, start, reach, cap, radius, tolerance));
   }
 
   // Choose (see the file comment).

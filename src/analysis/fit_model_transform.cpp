@@ -16,7 +16,7 @@ namespace {
 
 constexpr size_t kCandidates = 16;
 constexpr size_t kInlierSample = 512;
-constexpr size_t kShapeNeighbours = 2;
+constexpr size_t kShapeNeighbours = 1;
 
 bool unchanged(const Component& a, const Component& b) {
   return a.polygons == b.polygons && a.centroid == b.centroid && a.extents == b.extents;
@@ -40,11 +40,13 @@ class Inliers {
     size_t sampled = 0;
     for (size_t p = 0; p < before.components.size(); p += stride_) ++sampled;
     // Of both frames: a transform that lays 4 of 6 old parts onto 26 new ones explains neither.
+    sampled_ = sampled;
     needed_ = std::max(sampled, std::min(after.components.size(), kInlierSample));
   }
 
   // The share to beat: more than half of this many parts (the larger frame's, sampled).
   size_t needed() const { return needed_; }
+  size_t sampled() const { return sampled_; }
 
   // (count, area of the new parts hit); the (old, new) pairs through `out` when given.
   std::pair<size_t, double> count(const Similarity& t,
@@ -74,6 +76,7 @@ class Inliers {
   KdTree centres_;
   size_t stride_ = 1;
   size_t needed_ = 0;
+  size_t sampled_ = 0;
 };
 
 double reach_of(const Keyframe& before, const Keyframe& after, double tolerance) {
@@ -159,6 +162,7 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
       best = t;
       best_count = count;
     }
+    if (best_count.first >= counter.sampled()) break;  // every sampled part is an inlier
   }
   if (!best || best_count.first < 2 || 2 * best_count.first <= needed) return std::nullopt;
 
