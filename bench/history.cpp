@@ -326,7 +326,8 @@ int main(int argc, char** argv) {
     setenv("GIT_PAGER", "cat", 1);
     setenv("GIT_TERMINAL_PROMPT", "0", 1);
 
-    fmt::print("git-meshlog: {}\n", meshlog.string());
+    // Relative to the working directory, so pasted output names no path of this machine.
+    fmt::print("git-meshlog: {}\n", std::filesystem::relative(meshlog).string());
     fmt::print("{}", git(ctx, ctx.tmp, {"--version"}));
     auto start = std::chrono::steady_clock::now();
     std::vector<Repo> repos;

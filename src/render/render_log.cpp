@@ -74,9 +74,15 @@ std::string area_text(double x) {
   return fmt::format("{:.3g}", x);
 }
 
-std::vector<std::string> region_lines(const std::vector<Region>& regions, double scale) {
+// The largest regions, one line each. A single region as large as the part itself (a uniform
+// resize) says nothing the size line does not, and is left out.
+std::vector<std::string> region_lines(const std::vector<Region>& regions, const Vec3& part_size,
+                                      double scale) {
   constexpr size_t kShown = 3;
   std::vector<std::string> out;
+  if (regions.size() == 1 &&
+      box_text(regions[0].box_max - regions[0].box_min, scale) == box_text(part_size, scale))
+    return out;
   for (size_t i = 0; i < regions.size() && i < kShown; ++i) {
     const Region& r = regions[i];
     std::string area;
@@ -142,12 +148,12 @@ Described describe(const Timeline& timeline, const Event& e, bool duplicate, dou
       d.text = fmt::format("{} {} → {}{}", e.op == Op::size_increased ? "grew" : "shrank",
                            box_text(e.size[0], scale), box_text(e.size[1], scale),
                            delta.empty() ? "" : ", " + delta);
-      d.details = region_lines(e.regions, scale);
+      d.details = region_lines(e.regions, e.size[1], scale);
       break;
     }
     case Op::reshaped:
       d.text = fmt::format("reshaped within its box {}", box_text(e.size[1], scale));
-      d.details = region_lines(e.regions, scale);
+      d.details = region_lines(e.regions, Vec3::Constant(-1), scale);
       break;
     case Op::model_transformed: {
       std::vector<std::string> what;
