@@ -202,14 +202,20 @@ A version whose geometry equals an earlier one's says "restores the version of" 
 	_old-file_ _old-hex_ _old-mode_ _new-file_ _new-hex_ _new-mode_, with /dev/null for an
 	added or deleted file), so it serves as *diff.external*, *GIT_EXTERNAL_DIFF* and, with
 	*difftool.meshlog.cmd = git-meshlog diff "$LOCAL" "$REMOTE"*, as *git difftool -t meshlog*.
+	/dev/null on either side is a model with no parts, so an added file shows every part
+	added and a deleted one every part deleted. A side that cannot be read is reported in the
+	output (and as its frame's status in JSON) with exit 0, so git goes on. A _.gltf_ reads
+	its buffers from the same commit's tree for _rev_:_path_, and from its own folder (never
+	outside it) for a file on disk.
 
 *summary* _file_
 	A stable, line-oriented description of a model for *diff.*_driver_*.textconv*: format,
 	parts, polygons and bounding box, then one sorted line per part (name, polygons, centroid
 	and box rounded relative to the model size). A file that is not a readable model prints
-	*unreadable:* and the reason, a Git LFS pointer whose object is not in the store
-	*lfs-pointer:* and the object's id, and exits 0, since git stops the whole diff when a
-	textconv fails.
+	*unreadable:*, its size and git blob id and the reason, a Git LFS pointer whose object is
+	not in the store *lfs-pointer:* and the object's id, and exits 0, since git stops the whole
+	diff when a textconv fails; two different unreadable versions still differ. What was
+	tolerated (a padded binary STL) is a *warning:* on stderr.
 
 *blame* _path_ [_rev_]
 	For every part of the file at _rev_ (default HEAD): the commit that added it (through its
@@ -248,6 +254,12 @@ git bisect run git meshlog check model.obj --part leg --against good
 *lfs.storage*
 	Where git-lfs keeps its store, as git-lfs reads it (see GIT LFS).
 
+*meshlog.maxSize*
+	The size limit for one version, in git's spelling (*800m*, *2g*; default 512m). A larger
+	file or blob is an unreadable version, refused before it is read, and the message names
+	the limit and this key. The triangle budget (2^25 = 33,554,432 triangles by default) and the
+	memory an Assimp import may use (2 GiB) grow in proportion.
+
 *color.meshlog*, *color.ui*, *core.pager*
 	As for git.
 
@@ -278,6 +290,20 @@ and touches neither the work tree nor the index, unlike *git lfs pull*, *git lfs
 repository, git-lfs itself records *lfs.repositoryformatversion = 0* in its config. When the
 fetch fails, a warning says so and the versions stay *lfs-pointer*. *summary* and the
 external-diff form of *diff* read temporary files, not commits, and never fetch.
+
+# LIMITS
+
+Only regular files and blobs are read: /dev/zero, a FIFO or a directory is a fatal error at
+once. STL, OBJ, PLY and OFF are read by native readers. Every other format goes through Assimp
+in a child process with an address-space limit (2 GiB beyond what the process holds), 60 s of
+CPU time and 180 s of wall-clock time, and the mesh comes back over a socket in a
+length-checked format; a crash, an abort or an exhausted limit is that version's status, in
+plain words (*the COLLADA importer crashed on this file*, *...needed more than 2 GiB on this
+file*), and the rest of the history is analysed. A binary STL longer than its facet count
+needs (padding, a trailing newline) is read with a warning, as is one whose count is 0 before
+whole facets. Every byte from a file (part names, quoted bytes in errors, paths) is printed
+with control characters escaped (*\\x1b*, *\\n*) in every text output; JSON keeps its own
+escapes.
 
 # EXIT STATUS
 

@@ -13,7 +13,7 @@
 namespace meshlog {
 
 void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions& options,
-                 Report& report, Progress* progress) {
+                 Report& report, Progress* progress, const ReadLimits& limits) {
   size_t n = sources.size();
   std::vector<FrameInfo> frames(n);
   std::vector<std::optional<Keyframe>> keyframes(n);
@@ -57,9 +57,14 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
         f.error = src.error;
         continue;
       }
+      if (src.empty_model) {
+        f.format = "none";
+        keyframes[i] = make_keyframe(Mesh{}, options);
+        continue;
+      }
       try {
         std::string bytes = src.read();
-        LoadResult loaded = load_mesh(bytes, src.file_name, src.read_sibling);
+        LoadResult loaded = load_mesh(bytes, src.file_name, src.read_sibling, limits);
         bytes = std::string();
         if (!loaded.ok()) {
           f.status = "unreadable";

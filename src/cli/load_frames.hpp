@@ -22,6 +22,7 @@ struct FrameSource {
                                          // equal bytes: loaded and segmented once
   std::string status;                    // preset status ("deleted"), empty to load
   std::string error;                     // message for a preset status
+  bool empty_model = false;              // /dev/null: a readable model with no parts
 };
 
 // Fills report.frames, report.analysed and report.keyframes (not the timeline). `read` may also
@@ -31,8 +32,9 @@ struct FrameStatus {
   std::string status;
   std::string error;
 };
-// progress, when given, is told after each version (from the worker threads).
+// progress, when given, is told after each version (from the worker threads). `limits` bounds
+// what each version may cost (meshlog.maxSize).
 void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions& options,
-                 Report& report, Progress* progress = nullptr);
+                 Report& report, Progress* progress = nullptr, const ReadLimits& limits = {});
 
 }  // namespace meshlog

@@ -1,6 +1,7 @@
 // git-meshlog: parse the command line, dispatch, map the outcome to an exit code.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "cli/run_setup.hpp"
 #include "cli/run_summary.hpp"
 #include "util/errors.hpp"
+#include "util/escape_text.hpp"
 
 namespace {
 
@@ -55,11 +57,19 @@ int main(int argc, char** argv) {
       case Command::Kind::log: return run_log(cmd);
     }
   } catch (const FatalError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
+    // Messages quote paths, names and bytes from files: escaped line by line, so that none of
+    // them drives the terminal while the message keeps its own line breaks.
+    std::string message = e.what(), shown;
+    for (size_t at = 0, end; at <= message.size(); at = end + 1) {
+      end = std::min(message.find('\n', at), message.size());
+      shown += escape_text(std::string_view(message).substr(at, end - at));
+      if (end < message.size()) shown += '\n';
+    }
+    std::fprintf(stderr, "%s\n", shown.c_str());
     if (e.exit_code == kExitUsage && !subcommand) std::fprintf(stderr, "\n%s", kUsage);
     return e.exit_code;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "fatal: %s\n", e.what());
+    std::fprintf(stderr, "fatal: %s\n", escape_text(e.what()).c_str());
     return kExitFatal;
   }
   return kExitFatal;

@@ -82,7 +82,7 @@ SiblingReader tree_siblings(const Repository& repo, std::mutex& git_lock, std::s
 }
 
 Report read_history(const Repository& repo, const WalkOptions& walk, const AnalysisOptions& options,
-                    bool lfs_fetch, Progress* progress) {
+                    bool lfs_fetch, Progress* progress, const ReadLimits& limits) {
   std::vector<Version> versions = walk_history(repo, walk);
   LfsStore store = lfs_store(repo);
   if (lfs_fetch) {
@@ -107,10 +107,12 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
       src.error = "the commit removed the file";
     } else {
       src.key = v.blob_id;
-      src.read = [&repo, &git_lock, &store, blob = v.blob_id] {
+      src.read = [&repo, &git_lock, &store, &limits, blob = v.blob_id] {
         std::string bytes;
         {
           std::lock_guard lock(git_lock);
+          std::string why = size_limit_error(blob_size(repo, blob), limits);
+          if (!why.empty()) throw FrameStatus{"unreadable", why};
           bytes = read_blob(repo, blob);
         }
         return resolve_lfs(std::move(bytes), store);
@@ -121,7 +123,7 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
   }
 
   Report report;
-  load_frames(sources, options, report, progress);
+  load_frames(sources, options, report, progress, limits);
   for (size_t i = 0; i < versions.size(); ++i) {
     const Version& v = versions[i];
     FrameInfo& f = report.frames[i];

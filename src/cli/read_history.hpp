@@ -19,9 +19,11 @@ namespace meshlog {
 // Frames carry their commit, blob, path, author, date and subject; a commit that deleted the
 // file is a frame with status "deleted". Versions stored in Git LFS are read from the local LFS
 // store; with lfs_fetch, the objects of the walked versions that are missing there are fetched
-// first (fetch_lfs_objects). progress, when given, is told after each version.
+// first (fetch_lfs_objects). progress, when given, is told after each version. A blob over
+// limits.max_bytes is an unreadable frame, refused before its bytes are read.
 Report read_history(const Repository& repo, const WalkOptions& walk, const AnalysisOptions& options,
-                    bool lfs_fetch = false, Progress* progress = nullptr);
+                    bool lfs_fetch = false, Progress* progress = nullptr,
+                    const ReadLimits& limits = {});
 
 // Whether to fetch missing LFS objects: --lfs-fetch / --no-lfs-fetch when given (`flag`), else
 // the repository's meshlog.lfsFetch (a git boolean), else no. A bad value is fatal.

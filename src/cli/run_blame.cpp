@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "cli/command.hpp"
+#include "cli/configured_read_limits.hpp"
 #include "cli/read_history.hpp"
 #include "render/render_blame.hpp"
 #include "util/errors.hpp"
@@ -67,7 +68,8 @@ int run_blame(const std::vector<std::string>& args) {
   walk.path = repository_path(repo, cwd, user_path);
   if (walk.path.empty()) throw fatal(fmt::format("'{}' is a directory", user_path));
 
-  Report report = read_history(repo, walk, AnalysisOptions{}, lfs_fetch_wanted(repo, lfs_fetch));
+  Report report = read_history(repo, walk, AnalysisOptions{}, lfs_fetch_wanted(repo, lfs_fetch),
+                               nullptr, configured_read_limits(&repo));
   if (report.frames.empty() || report.frames.back().deleted)
     throw fatal(fmt::format("path '{}' does not exist in '{}'", walk.path, rev));
   const FrameInfo& newest = report.frames.back();

@@ -14,6 +14,7 @@
 #include "analysis/compare_parts.hpp"
 #include "cli/analyze_report.hpp"
 #include "cli/command.hpp"
+#include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
 #include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
@@ -21,6 +22,7 @@
 #include "git/repository.hpp"
 #include "render/format_number.hpp"
 #include "util/errors.hpp"
+#include "util/escape_text.hpp"
 
 namespace meshlog {
 
@@ -160,7 +162,7 @@ static std::string component_label(const Keyframe& k, uint32_t c, double scale,
   std::string label = "part";
   if (flow_id) label += fmt::format(" {}", *flow_id);
   std::string name = name_of(k, k.components[c]);
-  if (!name.empty()) label += fmt::format(" \"{}\"", name);
+  if (!name.empty()) label += fmt::format(" \"{}\"", escape_text(name));
   return label + " at " + format_vec(k.components[c].centroid, scale);
 }
 
@@ -190,7 +192,8 @@ static std::vector<Selected> select_components(const Repository& repo, const std
     WalkOptions walk;
     walk.revisions = {o.against};
     walk.path = path;
-    Report history = read_history(repo, walk, AnalysisOptions{}, lfs_fetch);
+    Report history =
+        read_history(repo, walk, AnalysisOptions{}, lfs_fetch, nullptr, configured_read_limits(&repo));
     // The newest keyframe must be the known-good version itself for its component indices to
     // be those of `good`.
     if (history.keyframes.empty() || history.frames.back().status != "ok" ||
@@ -282,7 +285,7 @@ int run_check(const std::vector<std::string>& args) {
   std::optional<FileAtRevision> tested = read_file_at(repo, o.rev, path);
   std::string tested_short = tested ? tested->commit_id.substr(0, 7) : o.rev;
   auto skip = [&](const std::string& why) {
-    if (!o.quiet) std::printf("skip: %s\n", why.c_str());
+    if (!o.quiet) std::printf("skip: %s\n", escape_text(why).c_str());
     return kCheckSkip;
   };
   if (!tested) return skip(fmt::format("'{}' does not exist in {}", path, o.rev));
@@ -308,7 +311,7 @@ int run_check(const std::vector<std::string>& args) {
   }
   Report report;
   AnalysisOptions analysis;
-  load_frames(sources, analysis, report);
+  load_frames(sources, analysis, report, nullptr, configured_read_limits(&repo));
   if (report.frames[0].status != "ok")
     throw fatal(fmt::format("cannot read '{}' at {}: {}", path, o.against, report.frames[0].error));
   if (report.frames[1].status != "ok")

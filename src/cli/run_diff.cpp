@@ -3,19 +3,19 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
+#include <mutex>
 #include <optional>
 
 #include "cli/analyze_report.hpp"
 #include "cli/command.hpp"
+#include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
+#include "cli/read_disk_file.hpp"
 #include "cli/read_history.hpp"
 #include "git/read_file_at.hpp"
 #include "git/repository.hpp"
@@ -23,13 +23,11 @@
 #include "render/render_json.hpp"
 #include "render/render_log.hpp"
 #include "util/errors.hpp"
+#include "util/escape_text.hpp"
 
 namespace meshlog {
 
 namespace {
-
-// Larger files are marked unreadable rather than read, as --no-index does.
-constexpr uintmax_t kMaxFileBytes = uintmax_t(4) << 30;
 
 FatalError diff_usage(const std::string& message) {
   return FatalError(fmt::format("error: {}\n\n{}", message, kDiffUsage), kExitUsage);
@@ -83,26 +81,22 @@ bool on_disk(const std::string& path) {
   return true;
 }
 
-std::string read_disk(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw fatal(fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
-  std::error_code ec;
-  uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxFileBytes)
-    throw FrameStatus{"unreadable", fmt::format("{} bytes, over the 4 GiB limit", size)};
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  // A Git LFS pointer on disk (git's temporary copy of a blob in an external diff, or a work
-  // tree file never smudged) stands for its object in the store of the repository we are in.
+// The bytes of a file on disk. A Git LFS pointer (git's temporary copy of a blob in an external
+// diff, or a work tree file never smudged) stands for its object in the store of the repository
+// we are in.
+std::string read_disk(const std::string& path, const ReadLimits& limits) {
+  std::string bytes = read_disk_file(path, limits);
   if (!parse_lfs_pointer(bytes)) return bytes;
   return resolve_lfs(std::move(bytes), lfs_store_here(), false);
 }
 
 FrameSource disk_source(const std::string& name, const std::string& path,
-                        const std::string& format_hint) {
+                        const std::string& format_hint, const ReadLimits& limits) {
   FrameSource src;
   src.name = name;
   src.file_name = format_hint;
-  src.read = [path] { return read_disk(path); };
+  src.read = [path, &limits] { return read_disk(path, limits); };
+  src.read_sibling = disk_siblings(path, limits);
   return src;
 }
 
@@ -121,9 +115,20 @@ struct Operand {
   FrameSource source;
   std::optional<LfsCandidate> lfs;  // for <rev>:<path>
 };
+
+// /dev/null, git's name for the missing side of an added or deleted file: a model with no parts,
+// so that every part shows as added or deleted.
+FrameSource empty_source(const std::string& name) {
+  FrameSource src;
+  src.name = name;
+  src.empty_model = true;
+  return src;
+}
+
 Operand keyframe_source(const std::string& spec, std::optional<Repository>& repo,
-                        const LfsStore& store) {
-  if (on_disk(spec)) return {disk_source(spec, spec, spec), std::nullopt};
+                        const LfsStore& store, std::mutex& git_lock, const ReadLimits& limits) {
+  if (spec == "/dev/null") return {empty_source(spec), std::nullopt};
+  if (on_disk(spec)) return {disk_source(spec, spec, spec, limits), std::nullopt};
   size_t colon = spec.find(':');
   if (colon == std::string::npos)
     throw fatal(fmt::format("cannot read '{}': No such file or directory", spec));
@@ -141,9 +146,11 @@ Operand keyframe_source(const std::string& spec, std::optional<Repository>& repo
   FrameSource src;
   src.name = spec;
   src.file_name = tree_path;
-  src.key = file->blob_id;
+  // No key: the two sides may share the model's blob and differ in a file it refers to.
   LfsCandidate lfs{{file->commit_id, tree_path}, parse_lfs_pointer(file->bytes)};
   src.read = [bytes = std::move(file->bytes), &store] { return resolve_lfs(bytes, store); };
+  // Files the model refers to come from the same commit's tree, as in the log.
+  src.read_sibling = tree_siblings(*repo, git_lock, file->commit_id, tree_path);
   return {std::move(src), std::move(lfs)};
 }
 
@@ -192,6 +199,9 @@ int run_diff(const std::vector<std::string>& args) {
                                                   ops.size()));
   }
 
+  ReadLimits limits = configured_read_limits(nullptr);
+  std::optional<Repository> repo;  // opened for the first <rev>:<path>
+  std::mutex git_lock;             // load_frames reads each side on its own thread
   std::vector<FrameSource> sources;
   LfsStore store;  // of the repository, for <rev>:<path> versions stored in Git LFS
   std::string header;
@@ -202,18 +212,24 @@ int run_diff(const std::vector<std::string>& args) {
     added = ops[1] == "/dev/null";
     deleted = ops[4] == "/dev/null";
     if (added && deleted) throw diff_usage("both sides are /dev/null");
-    header = style.bold(fmt::format("diff --meshlog a/{} b/{}", path, new_path)) + "\n";
+    header = style.bold(escape_text(fmt::format("diff --meshlog a/{} b/{}", path, new_path))) + "\n";
     for (int side = 0; side < 2; ++side) {
       const std::string& file = ops[side == 0 ? 1 : 4];
-      if (file == "/dev/null") continue;
+      if (file == "/dev/null") {
+        sources.push_back(empty_source(side == 0 ? "a/" + path : "b/" + new_path));
+        continue;
+      }
       if (!on_disk(file))
         throw fatal(fmt::format("cannot read '{}': No such file or directory", file));
       sources.push_back(disk_source(side == 0 ? "a/" + path : "b/" + new_path, file,
-                                    side == 0 ? path : new_path));
+                                    side == 0 ? path : new_path, limits));
     }
   } else {
-    std::optional<Repository> repo;
-    Operand a = keyframe_source(ops[0], repo, store), b = keyframe_source(ops[1], repo, store);
+    if (ops[0] == "/dev/null" && ops[1] == "/dev/null") throw diff_usage("both sides are /dev/null");
+    added = ops[0] == "/dev/null";
+    deleted = ops[1] == "/dev/null";
+    Operand a = keyframe_source(ops[0], repo, store, git_lock, limits),
+            b = keyframe_source(ops[1], repo, store, git_lock, limits);
     if (repo) {
       store = lfs_store(*repo);
       std::vector<LfsCandidate> lfs;
@@ -227,13 +243,11 @@ int run_diff(const std::vector<std::string>& args) {
 
   Report report;
   AnalysisOptions options;
-  load_frames(sources, options, report);
+  load_frames(sources, options, report, nullptr, limits);
+  // An unreadable side is reported, in the text and as its frame's status in JSON, with exit 0:
+  // a failing diff driver or difftool stops git's whole run.
   bool all_ok = true;
   for (const FrameInfo& f : report.frames) all_ok = all_ok && f.status == "ok";
-  if (!external && !all_ok) {
-    for (const FrameInfo& f : report.frames)
-      if (f.status != "ok") throw fatal(fmt::format("'{}' is {}: {}", f.name, f.status, f.error));
-  }
   if (all_ok && report.keyframes.size() == 2) analyze_report(report, options);
 
   std::string out;
@@ -246,14 +260,18 @@ int run_diff(const std::vector<std::string>& args) {
     if (!all_ok) {
       for (const FrameInfo& f : report.frames)
         if (f.status != "ok")
-          out += fmt::format("{} {}: {}\n", style.paint(f.status, "31"), f.name, f.error);
+          out += fmt::format("{} {}: {}\n", style.paint(f.status, "31"), escape_text(f.name),
+                             escape_text(f.error));
     } else if (added) {
-      out += style.paint("new file", "32") + ": " + parts_and_polygons(report.frames[0]) + "\n";
+      out += style.paint("new file", "32") + ": " + parts_and_polygons(report.frames[1]) + "\n";
+      out += render_step(report, style, changed);
     } else if (deleted) {
       out += style.paint("deleted file", "31") + ": " + parts_and_polygons(report.frames[0]) + "\n";
+      out += render_step(report, style, changed);
     } else {
       const FrameInfo &a = report.frames[0], &b = report.frames[1];
-      if (!external) out += style.paint(fmt::format("{} → {}", a.name, b.name), "33") + ": ";
+      if (!external)
+        out += style.paint(escape_text(fmt::format("{} → {}", a.name, b.name)), "33") + ": ";
       out += fmt::format("parts {} → {}, polygons {} → {}\n", format_count(a.components),
                          format_count(b.components), format_count(a.polygons),
                          format_count(b.polygons));

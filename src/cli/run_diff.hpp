@@ -18,6 +18,7 @@ inline constexpr const char* kDiffUsage =
     "    the 7-argument form is git's external-diff call (/dev/null for an added or deleted\n"
     "    file): git config diff.external 'git-meshlog diff'\n"
     "    as a difftool: git config difftool.meshlog.cmd 'git-meshlog diff \"$LOCAL\" \"$REMOTE\"'\n"
+    "    /dev/null is a model with no parts; an unreadable side is reported, exit 0\n"
     "\n"
     "    --format=<fmt>        text (default) or json (the git-meshlog/1 document, two frames)\n"
     "    --color[=<when>]      colour: always, never or auto (default); --no-color\n"

@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cstdio>
 
+#include "cli/configured_read_limits.hpp"
 #include "cli/pager.hpp"
 #include "cli/progress.hpp"
 #include "cli/read_history.hpp"
@@ -105,7 +106,7 @@ int run_log(Command cmd) {
   try {
     Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
     report = read_history(repo, walk, cmd.analysis, lfs_fetch_wanted(repo, cmd.lfs_fetch),
-                          &progress);
+                          &progress, configured_read_limits(&repo));
   } catch (const FatalError& e) {
     // `git meshlog blam model.obj` reads "blam" as a revision: suggest the subcommand.
     const std::string_view what = e.what();

@@ -1,18 +1,14 @@
 #include "cli/run_no_index.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 
 #include "cli/analyze_report.hpp"
+#include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
 #include "cli/progress.hpp"
+#include "cli/read_disk_file.hpp"
 #include "render/render_json.hpp"
 #include "render/render_log.hpp"
 #include "render/render_timeline.hpp"
@@ -20,45 +16,24 @@
 
 namespace meshlog {
 
-// Larger files are marked unreadable rather than read: no model in a repository is this big, and
-// reading it would be an allocation sized by the input.
-static constexpr uintmax_t kMaxFileBytes = uintmax_t(4) << 30;
-
-static std::string read_file(const std::string& path) {
-  std::error_code ec;
-  uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxFileBytes) {
-    throw std::runtime_error(fmt::format("{} bytes, over the 4 GiB limit", size));
-  }
-  std::ifstream in(path, std::ios::binary);
-  std::string bytes;
-  bytes.resize(ec ? 0 : size);
-  in.read(bytes.data(), std::streamsize(bytes.size()));
-  bytes.resize(size_t(in.gcount()));
-  return bytes;
-}
-
 int run_no_index(const Command& cmd) {
+  ReadLimits limits = configured_read_limits(nullptr);
   std::vector<FrameSource> sources;
   for (const std::string& path : cmd.files) {
-    // A missing or unreadable path is the user's typo, not a damaged keyframe: stop, like git.
-    std::error_code ec;
-    auto st = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(st))
-      throw fatal(fmt::format("cannot read '{}': No such file or directory", path));
-    if (std::filesystem::is_directory(st)) throw fatal(fmt::format("'{}' is a directory", path));
-    if (access(path.c_str(), R_OK) != 0)
-      throw fatal(fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
+    // A missing, unreadable or special path (a directory, /dev/zero, a FIFO) is the user's
+    // typo, not a damaged keyframe: stop at once, like git.
+    require_regular_file(path);
     FrameSource src;
     src.name = path;
     src.file_name = path;
-    src.read = [path] { return read_file(path); };
+    src.read = [path, &limits] { return read_disk_file(path, limits); };
+    src.read_sibling = disk_siblings(path, limits);
     sources.push_back(std::move(src));
   }
   Report report;
   {
     Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
-    load_frames(sources, cmd.analysis, report, &progress);
+    load_frames(sources, cmd.analysis, report, &progress, limits);
   }
   analyze_report(report, cmd.analysis);
 

@@ -2,28 +2,36 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
+#include <algorithm>
 #include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "analysis/make_keyframe.hpp"
+#include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
+#include "cli/read_disk_file.hpp"
 #include "cli/read_history.hpp"
+#include "git/libgit2.hpp"
 #include "io/load_mesh.hpp"
+#include "render/format_number.hpp"
 #include "render/render_summary.hpp"
 #include "util/errors.hpp"
+#include "util/escape_text.hpp"
 
 namespace meshlog {
 
-// Larger files are summarised as unreadable rather than read, like --no-index does: no model in a
-// repository is this big, and reading it would be an allocation sized by the input.
-static constexpr uintmax_t kMaxFileBytes = uintmax_t(4) << 30;
-
 static FatalError summary_usage(const std::string& message) {
   return FatalError(fmt::format("error: {}\n\n{}", message, kSummaryUsage), kExitUsage);
+}
+
+// What tells two unreadable versions apart in `git diff`'s text: the size and git's blob id of
+// the bytes ("1,204 bytes, blob 3b18e51…"). An LFS pointer whose object is missing says its oid.
+static std::string identify(std::string_view bytes) {
+  Libgit2Session session;
+  git_oid oid;
+  char hex[GIT_OID_HEXSZ + 1] = {};
+  if (git_odb_hash(&oid, bytes.data(), bytes.size(), GIT_OBJECT_BLOB) == 0)
+    git_oid_tostr(hex, sizeof hex, &oid);
+  return fmt::format("{} bytes, blob {}", format_count(bytes.size()), hex);
 }
 
 int run_summary(const std::vector<std::string>& args) {
@@ -46,36 +54,26 @@ int run_summary(const std::vector<std::string>& args) {
     throw summary_usage(files.empty() ? "no file given" : "expected exactly one file");
   const std::string& path = files[0];
 
-  std::error_code ec;
-  auto st = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(st))
-    throw fatal(fmt::format("cannot read '{}': No such file or directory", path));
-  if (std::filesystem::is_directory(st)) throw fatal(fmt::format("'{}' is a directory", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw fatal(fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
-
+  ReadLimits limits = configured_read_limits(nullptr);
   std::string out;
-  uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxFileBytes) {
-    out = fmt::format("unreadable: {} bytes, over the 4 GiB limit\n", size);
-  } else {
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    try {
-      // Without git-lfs's filter configured, git hands us a blob stored in LFS as its pointer:
-      // the object comes from the store of the repository we are run in.
-      if (parse_lfs_pointer(bytes)) bytes = resolve_lfs(std::move(bytes), lfs_store_here(), false);
-      // git hands a textconv driver a temporary file that keeps the extension, so the name picks
-      // the reader.
-      LoadResult loaded = load_mesh(bytes, path);
-      bytes = std::string();
-      if (!loaded.ok()) {
-        out = fmt::format("unreadable: {}\n", loaded.error);
-      } else {
-        out = render_summary(make_keyframe(loaded.mesh), loaded.mesh.format);
-      }
-    } catch (const FrameStatus& s) {
-      out = fmt::format("{}: {}\n", s.status, s.error);
+  try {
+    std::string bytes = read_disk_file(path, limits);
+    // Without git-lfs's filter configured, git hands us a blob stored in LFS as its pointer:
+    // the object comes from the store of the repository we are run in.
+    if (parse_lfs_pointer(bytes)) bytes = resolve_lfs(std::move(bytes), lfs_store_here(), false);
+    // git hands a textconv driver a temporary file that keeps the extension, so the name picks
+    // the reader.
+    LoadResult loaded = load_mesh(bytes, path, disk_siblings(path, limits), limits);
+    // stderr reaches the user of `git diff` too; stdout is the text git compares.
+    if (!loaded.warning.empty())
+      std::fprintf(stderr, "warning: %s\n", escape_text(loaded.warning).c_str());
+    if (!loaded.ok()) {
+      out = fmt::format("unreadable: {}: {}\n", identify(bytes), escape_text(loaded.error));
+    } else {
+      out = render_summary(make_keyframe(loaded.mesh), loaded.mesh.format);
     }
+  } catch (const FrameStatus& s) {
+    out = fmt::format("{}: {}\n", s.status, escape_text(s.error));
   }
   std::fwrite(out.data(), 1, out.size(), stdout);
   return 0;

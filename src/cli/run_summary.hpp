@@ -14,9 +14,10 @@ inline constexpr const char* kSummaryUsage =
     "    then one line per part, sorted; use it as a textconv driver:\n"
     "        git config diff.mesh.textconv 'git-meshlog summary'\n"
     "        echo '*.obj diff=mesh' >> .gitattributes\n"
-    "    a file that exists but cannot be read as a model prints 'unreadable: <why>', exit 0;\n"
-    "    a Git LFS pointer is read from the local LFS store of the repository it is run in,\n"
-    "    or prints 'lfs-pointer: <why>' when its object is not there\n";
+    "    a file that exists but cannot be read as a model prints 'unreadable: <size>, blob <id>:\n"
+    "    <why>', exit 0; only regular files are read, within meshlog.maxSize (512m); a Git LFS\n"
+    "    pointer is read from the local LFS store of the repository it is run in, or prints\n"
+    "    'lfs-pointer: <why>' when its object is not there\n";
 
 // args: the words after "summary". Prints on stdout; returns the exit code: 0, also when the file
 // is not a readable model (it prints "unreadable: <message>" as its summary, because git aborts

@@ -54,6 +54,7 @@ using TreeEntryHandle = std::unique_ptr<git_tree_entry, Git2Free<git_tree_entry_
 using BlobHandle = std::unique_ptr<git_blob, Git2Free<git_blob_free>>;
 using DiffHandle = std::unique_ptr<git_diff, Git2Free<git_diff_free>>;
 using ConfigHandle = std::unique_ptr<git_config, Git2Free<git_config_free>>;
+using OdbHandle = std::unique_ptr<git_odb, Git2Free<git_odb_free>>;
 
 // Keeps libgit2 initialised while alive (libgit2 counts init/shutdown pairs, so several sessions
 // may overlap). A Repository owns one, so no caller has to remember git_libgit2_init.

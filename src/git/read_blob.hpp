@@ -2,6 +2,7 @@
 // callers cache by blob id and call this once per distinct id.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "git/repository.hpp"
@@ -11,5 +12,9 @@ namespace meshlog {
 // blob_id: 40 hex digits naming a blob in repo (Version::blob_id, never empty).
 // Throws FatalError when the id is malformed or the object is missing or not a blob.
 std::string read_blob(const Repository& repo, const std::string& blob_id);
+
+// The size of the blob in bytes, from the object header alone (nothing is inflated), so that a
+// blob over the size limit is refused before it is read. Throws like read_blob.
+uint64_t blob_size(const Repository& repo, const std::string& blob_id);
 
 }  // namespace meshlog

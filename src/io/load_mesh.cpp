@@ -5,11 +5,13 @@
 #include <fmt/format.h>
 
 #include "io/read_assimp.hpp"
+#include "io/read_assimp_guarded.hpp"
 #include "io/read_obj.hpp"
 #include "io/read_off.hpp"
 #include "io/read_ply.hpp"
 #include "io/read_stl.hpp"
 #include "io/text_cursor.hpp"
+#include "util/format_bytes.hpp"
 
 namespace meshlog {
 namespace {
@@ -76,8 +78,27 @@ std::string one_line(std::string s) {
 
 }  // namespace
 
+ReadLimits read_limits_for_max_size(uint64_t max_size) {
+  ReadLimits limits;
+  limits.max_bytes = max_size;
+  if (max_size > ReadLimits::kDefaultMaxBytes) {
+    double grow = double(max_size) / double(ReadLimits::kDefaultMaxBytes);
+    limits.max_triangles = uint64_t(double(limits.max_triangles) * grow);
+    limits.importer_memory = uint64_t(double(limits.importer_memory) * grow);
+  }
+  return limits;
+}
+
+std::string size_limit_error(uint64_t size, const ReadLimits& limits) {
+  if (size <= limits.max_bytes) return {};
+  return fmt::format(
+      "{} ({} bytes) is over the size limit of {}; raise it with `git config meshlog.maxSize {}`",
+      format_bytes(size), size, format_bytes(limits.max_bytes),
+      fmt::format("{}m", (size >> 20) + 1));
+}
+
 LoadResult load_mesh(std::string_view bytes, std::string_view name,
-                     const SiblingReader& read_sibling) {
+                     const SiblingReader& read_sibling, const ReadLimits& limits) {
   std::string ext = extension_of(name);
   NativeReader native = native_for_extension(ext);
   std::string label = ext.empty() ? "model" : ext;
@@ -91,10 +112,20 @@ LoadResult load_mesh(std::string_view bytes, std::string_view name,
     result.error = label + ": git-lfs pointer, not the model: run `git lfs pull`";
     return result;
   }
+  if (std::string why = size_limit_error(bytes.size(), limits); !why.empty()) {
+    result.error = label + ": " + why;
+    return result;
+  }
   if (!native && !assimp_knows_extension(ext)) native = native_for_content(bytes);
-  result = native ? native(bytes) : read_assimp(bytes, ext, read_sibling);
+  result = native ? native(bytes) : read_assimp_guarded(bytes, ext, read_sibling, limits);
   if (result.ok() && result.mesh.triangles.empty()) {
     result.error = result.mesh.format + ": no triangles";
+  }
+  if (result.ok() && result.mesh.triangles.size() > limits.max_triangles) {
+    result.error = fmt::format(
+        "{}: {} triangles is over the budget of {} triangles; raise it with `git config "
+        "meshlog.maxSize` (the budget grows with the size limit)",
+        result.mesh.format, result.mesh.triangles.size(), limits.max_triangles);
   }
   if (!result.ok()) {
     result.error = one_line(std::move(result.error));

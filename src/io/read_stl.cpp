@@ -197,15 +197,37 @@ LoadResult read_stl(std::string_view bytes) {
   LoadResult result;
   if (bytes.size() < kHeaderBytes) {
     result.error = fmt::format(
-        "stl: truncated: {} bytes is shorter than the 84-byte binary header and not ASCII STL",
+        "stl: {} bytes is shorter than the 84-byte binary header and not ASCII STL",
         bytes.size());
-  } else {
-    uint64_t count = read_u32_le(bytes.data() + 80);
-    result.error = fmt::format(
-        "stl: byte 80: binary facet count {} needs {} bytes, the file has {} (truncated or "
-        "corrupt)",
-        count, kHeaderBytes + kFacetBytes * count, bytes.size());
+    return result;
   }
+  uint64_t count = read_u32_le(bytes.data() + 80);
+  uint64_t facet_bytes = bytes.size() - kHeaderBytes;
+  // Exporters that write the header before they know the count leave it 0: whole facets after
+  // it are the count.
+  if (count == 0 && facet_bytes % kFacetBytes == 0) {
+    result = read_binary(bytes, facet_bytes / kFacetBytes);
+    if (result.ok())
+      result.warning = fmt::format("stl: the facet count is 0; read {} facets from the length",
+                                   facet_bytes / kFacetBytes);
+    return result;
+  }
+  // Padding, a trailing newline or an appended block after the last facet: the facets the
+  // count names are all there.
+  if (kHeaderBytes + kFacetBytes * count < bytes.size()) {
+    uint64_t extra = bytes.size() - kHeaderBytes - kFacetBytes * count;
+    result = read_binary(bytes, count);
+    if (result.ok())
+      result.warning =
+          fmt::format("stl: {} byte{} after the last of the {} facets ignored", extra,
+                      extra == 1 ? "" : "s", count);
+    return result;
+  }
+  result.error = fmt::format(
+      "stl: byte 80: binary facet count {} needs {} bytes; the file is {} bytes shorter "
+      "(truncated or corrupt)",
+      count, kHeaderBytes + kFacetBytes * count,
+      kHeaderBytes + kFacetBytes * count - bytes.size());
   return result;
 }
 

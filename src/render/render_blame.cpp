@@ -8,6 +8,7 @@
 
 #include "render/json_writer.hpp"
 #include "render/render_log.hpp"
+#include "util/escape_text.hpp"
 
 namespace meshlog {
 
@@ -67,7 +68,7 @@ static std::string author_name(const std::string& author) {
 
 static std::string commit_text(const FrameInfo& f, const Style& style) {
   std::string id = f.short_id.empty() ? f.name : f.short_id;
-  return fmt::format("{} ({}, {})", style.paint(id, "33"), author_name(f.author),
+  return fmt::format("{} ({}, {})", style.paint(escape_text(id), "33"), escape_text(author_name(f.author)),
                      f.date.substr(0, 10));
 }
 

@@ -7,6 +7,7 @@
 
 #include "render/format_number.hpp"
 #include "render/render_log.hpp"
+#include "util/escape_text.hpp"
 
 namespace meshlog {
 
@@ -63,7 +64,7 @@ std::string count_operations(const std::vector<const Event*>& events) {
 }
 
 static std::string header(const FrameInfo& f, const Style& style) {
-  return fmt::format("{} {}", style.paint(f.short_id, "33"), style.bold(f.subject));
+  return fmt::format("{} {}", style.paint(f.short_id, "33"), style.bold(escape_text(f.subject)));
 }
 
 std::string render_history(const Report& report, const HistoryOptions& options,
@@ -91,7 +92,7 @@ std::string render_history(const Report& report, const HistoryOptions& options,
     if (f.deleted) {
       note = style.paint("file deleted: its parts' history ends here", "31");
     } else if (f.status != "ok") {
-      note = fmt::format("{}: {}", style.paint(f.status, "31"), f.error);
+      note = fmt::format("{}: {}", style.paint(f.status, "31"), escape_text(f.error));
     } else if (f.segment_start) {
       note = "file added again: a new history starts";
     } else if (!has_step) {
@@ -99,7 +100,7 @@ std::string render_history(const Report& report, const HistoryOptions& options,
                                    : "first version";
     }
     if (!f.renamed_from.empty()) {
-      note += (note.empty() ? "" : "; ") + fmt::format("renamed from {}", f.renamed_from);
+      note += (note.empty() ? "" : "; ") + fmt::format("renamed from {}", escape_text(f.renamed_from));
     }
     if (has_step && size_t(k) < report.timeline.restores.size() &&
         report.timeline.restores[size_t(k)] >= 0) {

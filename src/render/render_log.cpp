@@ -9,6 +9,7 @@
 
 #include "analysis/compress_timeline.hpp"
 #include "render/format_number.hpp"
+#include "util/escape_text.hpp"
 
 namespace meshlog {
 
@@ -16,7 +17,7 @@ std::string part_label(const Timeline& timeline, uint32_t flow_id, const Style& 
   std::string label = fmt::format("part {}", flow_id);
   if (flow_id >= 1 && flow_id <= timeline.flows.size()) {
     const std::string& name = timeline.flows[flow_id - 1].name;
-    if (!name.empty()) label += fmt::format(" \"{}\"", name);
+    if (!name.empty()) label += fmt::format(" \"{}\"", escape_text(name));
   }
   return style.flow(label, flow_id);
 }
@@ -287,10 +288,12 @@ std::string render_log(const Report& report, const Style& style) {
     const FrameInfo& f = report.frames[i];
     std::string head = style.paint(fmt::format("frame {}", i), "33");
     if (f.status != "ok") {
-      out += fmt::format("{} {}: {}: {}\n", head, f.name, style.paint(f.status, "31"), f.error);
+      out += fmt::format("{} {}: {}: {}\n", head, escape_text(f.name), style.paint(f.status, "31"),
+                         escape_text(f.error));
       continue;
     }
-    out += fmt::format("{} {}: {} parts, {} polygons\n", head, f.name, format_count(f.components),
+    out += fmt::format("{} {}: {} parts, {} polygons\n", head, escape_text(f.name),
+                       format_count(f.components),
                        format_count(f.polygons));
     int32_t k = analysed_index[i];
     if (k <= 0) continue;  // the first analysed frame has no step before it

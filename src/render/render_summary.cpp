@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "render/format_number.hpp"
+#include "util/escape_text.hpp"
 
 namespace meshlog {
 
@@ -29,7 +30,7 @@ std::string render_summary(const Keyframe& keyframe, const std::string& format) 
     // order, so adding one part early in the file would renumber, and change the line of, every
     // unnamed part after it. Quoting names keeps a part named "unnamed" apart.
     std::string label = c.name >= 0 && size_t(c.name) < keyframe.names.size()
-                            ? fmt::format("part \"{}\"", keyframe.names[size_t(c.name)])
+                            ? fmt::format("part \"{}\"", escape_text(keyframe.names[size_t(c.name)]))
                             : std::string("part unnamed");
     // The box a user measures: axis-aligned, in the file's axes (the log's size events print the
     // same one), not the tilted PCA box.

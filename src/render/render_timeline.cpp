@@ -9,6 +9,7 @@
 
 #include "analysis/compress_timeline.hpp"
 #include "render/render_log.hpp"
+#include "util/escape_text.hpp"
 
 namespace meshlog {
 
@@ -154,6 +155,7 @@ std::string render_timeline(const Report& report, const TimelineViewOptions& opt
     const FrameInfo& b = report.frames[report.analysed[to]];
     std::string what = from == to ? b.name : fmt::format("{} … {}", a.name, b.name);
     if (!b.subject.empty()) what += "  " + b.subject;
+    what = escape_text(what);
     // One line per column, cut to the terminal: the full subjects are in the log.
     size_t room_for_text = size_t(std::max(options.width - 5, 20));
     if (text_width(what) > room_for_text) {

@@ -2,15 +2,19 @@
 // difftool.
 #include <catch2/catch.hpp>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
+#include "io/model_bytes.hpp"
 #include "support/git_repo.hpp"
 #include "support/meshlog_runner.hpp"
 #include "support/run_process.hpp"
 #include "support/table_model.hpp"
 
 using namespace meshlog::test;
+using meshlog::test::instanced_gltf;
+using meshlog::test::triangle_buffer;
 
 namespace {
 
@@ -112,8 +116,12 @@ TEST_CASE("diff: git log -p --ext-diff with diff.external", "[cli]") {
   CHECK(contains(r.out, "new file: 5 parts, 60 polygons"));
   // Newest first, each commit's operations after its subject.
   CHECK(r.out.find("deleted file") < r.out.find("\"lamp\" added"));
-  CHECK(r.out.find("\"lamp\" added") < r.out.find("\"leg\" deleted"));
-  CHECK(r.out.find("\"leg\" deleted") < r.out.find("new file"));
+  // The deleted file lists every part as deleted: the leg of "Remove a leg" is the one at
+  // (0.9, 0.4), which the deleted file no longer had.
+  const std::string leg = "\"leg\" deleted after 1 version (was at (0.9, 0.4, 0.5))";
+  CHECK(count(r.out, leg) == 1);
+  CHECK(r.out.find("\"lamp\" added") < r.out.find(leg));
+  CHECK(r.out.find(leg) < r.out.find("new file"));
 
   // GIT_EXTERNAL_DIFF against the work tree (the file staged again, the top lifted): git may pass
   // the work tree file itself rather than a temporary copy.
@@ -148,10 +156,14 @@ TEST_CASE("diff: malformed input gives a clear message and the documented exit c
     CHECK(r.exit_code == 128);
     CHECK(contains(r.err, "fatal: cannot read"));
   }
-  SECTION("a file that is not a model is fatal in the two-file form") {
+  SECTION("a file that is not a model is reported, exit 0, in the two-file form too") {
+    // Issue 11: difftool calls `diff old new`, and a fatal exit stopped the whole difftool run.
     ProcessResult r = diff(dir.dir(), {good, bad});
-    CHECK(r.exit_code == 128);
-    CHECK(contains(r.err, "fatal: '" + bad + "' is unreadable: "));
+    CHECK(r.exit_code == 0);
+    CHECK(contains(r.out, "unreadable " + bad + ": obj: "));
+    ProcessResult json = diff(dir.dir(), {"--format=json", good, bad});
+    CHECK(json.exit_code == 0);
+    CHECK(contains(json.out, "\"status\": \"unreadable\""));
   }
   SECTION("in the external-diff form it is printed, exit 0, so git goes on") {
     ProcessResult r = diff(dir.dir(), {"model.obj", good, "1111", "100644", bad, "2222", "100644"});
@@ -175,4 +187,65 @@ TEST_CASE("diff: malformed input gives a clear message and the documented exit c
     CHECK(index.exit_code == 128);
     CHECK(contains(index.err, "the index is not supported"));
   }
+}
+
+TEST_CASE("diff: /dev/null is an empty model, so every part is added or deleted", "[cli]") {
+  // Issue 11: `git difftool -t meshlog` on a commit that adds a model calls
+  // `diff /dev/null new.obj`, which was "fatal: '/dev/null' is unreadable".
+  TempDir dir;
+  std::string table = write_file(dir, "table.obj", table_obj());
+  ProcessResult add = diff(dir.dir(), {"/dev/null", table});
+  INFO(add.out << add.err);
+  CHECK(add.exit_code == 0);
+  CHECK(contains(add.out, "new file: 5 parts, 60 polygons"));
+  CHECK(count(add.out, " added at ") == 5);
+  ProcessResult del = diff(dir.dir(), {"--exit-code", table, "/dev/null"});
+  INFO(del.out << del.err);
+  CHECK(del.exit_code == 1);
+  CHECK(count(del.out, " deleted after ") == 5);
+  CHECK(diff(dir.dir(), {"/dev/null", "/dev/null"}).exit_code == 129);
+}
+
+TEST_CASE("diff: difftool on a commit that adds a model, through the real git", "[cli]") {
+  GitRepo repo;
+  repo.write("first.obj", table_obj());
+  repo.commit("first");
+  repo.write("model.obj", table_obj({.lamp = true}));
+  repo.commit("add the model");
+  ProcessResult r = run_process(
+      {"git", "-c", "difftool.meshlog.cmd=git-meshlog diff \"$LOCAL\" \"$REMOTE\"",
+       "difftool", "--no-prompt", "-t", "meshlog", "HEAD~1", "HEAD", "--", "model.obj"},
+      repo.dir(), git_env(repo.dir()));
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(count(r.out, " added at ") == 6);
+}
+
+TEST_CASE("diff: <rev>:<path> of a .gltf reads its .bin from the same commit's tree", "[cli]") {
+  GitRepo repo;
+  repo.write("m.gltf", instanced_gltf("tri.bin"));
+  repo.write("tri.bin", triangle_buffer());
+  repo.commit("first");
+  std::string moved = triangle_buffer();
+  for (size_t i = 0; i < 4; ++i) moved[i] = 0;  // x of the first corner: 0 -> 0, same bytes
+  float x = 0.5f;
+  std::memcpy(moved.data() + 12, &x, 4);  // the second corner moves from x 1 to 0.5
+  repo.write("tri.bin", moved);
+  repo.commit("move a corner");
+  ProcessResult r = diff(repo.dir(), {"HEAD~1:m.gltf", "HEAD:m.gltf"});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(contains(r.out, "parts 2 → 2"));
+  CHECK_FALSE(contains(r.out, "no part changed"));
+  // On disk, the .bin beside the file; one outside its folder is never read.
+  TempDir dir;
+  write_file(dir, "tri.bin", triangle_buffer());
+  std::string inside = write_file(dir, "m.gltf", instanced_gltf("tri.bin"));
+  std::filesystem::create_directory(dir.dir() + "/sub");
+  std::string outside = write_file(dir, "sub/m.gltf", instanced_gltf("../tri.bin"));
+  ProcessResult ok = diff(dir.dir(), {inside, inside});
+  CHECK(contains(ok.out, "parts 2 → 2"));
+  ProcessResult refused = diff(dir.dir(), {inside, outside});
+  CHECK(refused.exit_code == 0);
+  CHECK(contains(refused.out, "unreadable"));
 }

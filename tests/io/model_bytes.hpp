@@ -166,3 +166,53 @@ inline std::string instanced_gltf(const std::string& buffer_uri) {
 }
 
 }  // namespace meshlog::test
+
+namespace meshlog::test {
+
+// A COLLADA 1.4.1 document with one node "tri" drawing one triangle (0,0,0) (1,0,0) (0,1,0).
+// `count` is the float_array's count attribute and `p` the index list, so the hostile variants
+// of issue 11 are one argument away from a valid file.
+inline std::string triangle_collada(const std::string& count = "9", const std::string& p = "0 1 2") {
+  return fmt::format(R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="mesh0" name="mesh0">
+      <mesh>
+        <source id="mesh0-pos">
+          <float_array id="mesh0-pos-array" count="{}">0 0 0 1 0 0 0 1 0</float_array>
+          <technique_common>
+            <accessor source="#mesh0-pos-array" count="3" stride="3">
+              <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+            </accessor>
+          </technique_common>
+        </source>
+        <vertices id="mesh0-vtx"><input semantic="POSITION" source="#mesh0-pos"/></vertices>
+        <triangles count="1"><input semantic="VERTEX" source="#mesh0-vtx" offset="0"/><p>{}</p></triangles>
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="scene" name="scene">
+      <node id="tri" name="tri"><instance_geometry url="#mesh0"/></node>
+    </visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)",
+                     count, p);
+}
+
+// A GLB container (glTF 2.0 binary): the 12-byte header, then a JSON chunk whose length field is
+// `json_length` (the true length when 0) and the JSON itself, padded to 4 bytes.
+inline std::string glb(std::string json, uint32_t json_length = 0) {
+  while (json.size() % 4) json += ' ';
+  std::string out = "glTF";
+  put<uint32_t>(out, 2);
+  put<uint32_t>(out, uint32_t(12 + 8 + json.size()));
+  put<uint32_t>(out, json_length ? json_length : uint32_t(json.size()));
+  put<uint32_t>(out, 0x4E4F534A);  // "JSON"
+  return out + json;
+}
+
+}  // namespace meshlog::test

@@ -86,15 +86,39 @@ TEST_CASE("read_stl: binary count that disagrees with the length is an error", "
   CHECK(r.mesh.triangles.empty());
 }
 
-TEST_CASE("read_stl: truncated binary file is an error", "[io]") {
+TEST_CASE("read_stl: truncated binary file is an error that says shorter", "[io]") {
   std::string bytes = binary_stl(cube_facets(box_cube()));
   bytes.resize(bytes.size() - 20);  // cut inside the last facet
   LoadResult r = read_stl(bytes);
   REQUIRE_FALSE(r.ok());
-  CHECK_THAT(r.error, Catch::Contains("truncated"));
+  CHECK_THAT(r.error, Catch::Contains("20 bytes shorter"));
   LoadResult tiny = read_stl(std::string("\x01\x02\x03", 3));
   REQUIRE_FALSE(tiny.ok());
-  CHECK_THAT(tiny.error, Catch::StartsWith("stl: truncated"));
+  CHECK_THAT(tiny.error, Catch::StartsWith("stl: 3 bytes is shorter"));
+}
+
+TEST_CASE("read_stl: bytes after the last facet are ignored with a warning", "[io]") {
+  // Issue 11: sloppy exporters append a newline, one byte or a padding block; the facets the
+  // count names are all there.
+  auto facets = cube_facets(box_cube());
+  for (std::string tail : {std::string("\n"), std::string(1, '\0'), std::string(50, ' ')}) {
+    INFO(tail.size());
+    LoadResult r = read_stl(binary_stl(facets) + tail);
+    INFO(r.error);
+    REQUIRE(r.ok());
+    require_soup(r.mesh, facets);
+    CHECK(r.warning == fmt::format("stl: {} after the last of the 12 facets ignored",
+                                   tail.size() == 1 ? "1 byte" : "50 bytes"));
+  }
+}
+
+TEST_CASE("read_stl: a facet count of 0 before whole facets is read from the length", "[io]") {
+  auto facets = cube_facets(box_cube());
+  LoadResult r = read_stl(binary_stl(facets, "streamed", 0));
+  INFO(r.error);
+  REQUIRE(r.ok());
+  require_soup(r.mesh, facets);
+  CHECK(r.warning == "stl: the facet count is 0; read 12 facets from the length");
 }
 
 TEST_CASE("read_stl: non-finite binary coordinate names its byte offset", "[io]") {

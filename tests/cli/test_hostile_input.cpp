@@ -1,0 +1,143 @@
+// End-to-end: the hostile and careless input of issue 11 — special files, sizes over the limit,
+// names that would drive the terminal, importers that crash — through the real binary.
+#include <sys/stat.h>
+
+#include <catch2/catch.hpp>
+#include <string>
+
+#include "io/model_bytes.hpp"
+#include "support/git_repo.hpp"
+#include "support/meshlog_runner.hpp"
+#include "support/run_process.hpp"
+#include "support/table_model.hpp"
+
+using namespace meshlog::test;
+
+namespace {
+
+ProcessResult run_git_meshlog(const std::string& cwd, const std::vector<std::string>& args) {
+  std::vector<std::string> argv = {MESHLOG_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return run_process(argv, cwd, git_env(cwd));
+}
+
+// An OBJ whose one part is named with the bytes of issue 11: an OSC that sets the window title,
+// a BEL, and a CSI that clears the screen.
+std::string evil_obj(double lift = 0) {
+  return "o evil\x1b]0;TITLE\a\x1b[2J\nv 0 0 " + std::to_string(lift) + "\nv 1 0 " +
+         std::to_string(lift) + "\nv 0 1 " + std::to_string(lift) + "\nf 1 2 3\n";
+}
+
+bool has_control_bytes(const std::string& text) {
+  for (char c : text)
+    if (c == '\x1b' || c == '\a') return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("hostile: /dev/zero, a FIFO and a directory get a clear error at once", "[cli]") {
+  TempDir dir;
+  std::string fifo = dir.dir() + "/pipe.obj";
+  REQUIRE(mkfifo(fifo.c_str(), 0600) == 0);
+  for (const std::string& sub : {std::string("summary"), std::string("--no-index")}) {
+    ProcessResult zero = run_git_meshlog(dir.dir(), {sub, "/dev/zero"});
+    CHECK(zero.exit_code == 128);
+    CHECK(zero.err == "fatal: cannot read '/dev/zero': not a regular file (a character device)\n");
+    ProcessResult pipe = run_git_meshlog(dir.dir(), {sub, fifo});
+    CHECK(pipe.exit_code == 128);
+    CHECK(contains(pipe.err, "not a regular file (a FIFO)"));
+    ProcessResult folder = run_git_meshlog(dir.dir(), {sub, dir.dir()});
+    CHECK(folder.exit_code == 128);
+    CHECK(contains(folder.err, "is a directory"));
+  }
+}
+
+TEST_CASE("hostile: a file over the size limit names the limit and meshlog.maxSize", "[cli]") {
+  GitRepo repo;
+  repo.write("model.obj", table_obj());
+  repo.commit("a table");
+  repo.git("config meshlog.maxSize 1k");
+  ProcessResult small = run_git_meshlog(repo.dir(), {"model.obj"});
+  INFO(small.out << small.err);
+  CHECK(small.exit_code == 0);
+  CHECK(contains(small.out, "is over the size limit of 1 KiB; raise it with `git config "
+                            "meshlog.maxSize "));
+  ProcessResult summary = run_git_meshlog(repo.dir(), {"summary", "model.obj"});
+  CHECK(contains(summary.out, "unreadable: "));
+  CHECK(contains(summary.out, "over the size limit of 1 KiB"));
+  repo.git("config meshlog.maxSize 10m");
+  CHECK(contains(run_git_meshlog(repo.dir(), {"model.obj"}).out, "5 parts"));
+  repo.git("config meshlog.maxSize lots");
+  ProcessResult bad = run_git_meshlog(repo.dir(), {"model.obj"});
+  CHECK(bad.exit_code == 128);
+  CHECK(contains(bad.err, "bad config value 'lots' for 'meshlog.maxSize'"));
+}
+
+TEST_CASE("hostile: escape bytes in a part name reach no text output raw", "[cli]") {
+  GitRepo repo;
+  repo.write("model.obj", evil_obj());
+  repo.commit("first");
+  repo.write("model.obj", evil_obj(5));
+  repo.commit("lift");
+  for (std::vector<std::string> args :
+       {std::vector<std::string>{"model.obj"}, {"--oneline", "model.obj"},
+        {"--timeline", "model.obj"}, {"summary", "model.obj"}, {"blame", "model.obj"},
+        {"diff", "HEAD~1:model.obj", "HEAD:model.obj"}}) {
+    ProcessResult r = run_git_meshlog(repo.dir(), args);
+    INFO(args[0] << ": " << r.out << r.err);
+    CHECK(r.exit_code == 0);
+    CHECK_FALSE(has_control_bytes(r.out));
+    CHECK_FALSE(has_control_bytes(r.err));
+  }
+  CHECK(contains(run_git_meshlog(repo.dir(), {"model.obj"}).out, "\"evil\\x1b]0;TITLE\\x07\\x1b[2J\""));
+  // JSON keeps its own escapes.
+  ProcessResult json = run_git_meshlog(repo.dir(), {"--format=json", "model.obj"});
+  CHECK(contains(json.out, "evil\\u001b]0;TITLE\\u0007\\u001b[2J"));
+}
+
+TEST_CASE("hostile: a COLLADA that crashes Assimp is one unreadable frame", "[cli]") {
+  // Issue 11: every command died of SIGSEGV (exit 139), `check` included, so bisect aborted.
+  GitRepo repo;
+  repo.write("model.dae", triangle_collada());
+  repo.commit("good");
+  repo.write("model.dae", triangle_collada("e"));
+  repo.commit("crashes the importer");
+  repo.write("model.dae", triangle_collada());
+  repo.commit("good again");
+  ProcessResult r = run_git_meshlog(repo.dir(), {"model.dae"});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(contains(r.out, "the COLLADA importer crashed on this file"));
+  ProcessResult json = run_git_meshlog(repo.dir(), {"--format=json", "model.dae"});
+  CHECK(json.exit_code == 0);
+  CHECK(count(json.out, "\"status\": \"ok\"") == 2);
+  ProcessResult blame = run_git_meshlog(repo.dir(), {"blame", "model.dae"});
+  CHECK(blame.exit_code == 0);
+}
+
+TEST_CASE("hostile: two different unreadable versions give different textconv lines", "[cli]") {
+  TempDir dir;
+  std::string a = write_file(dir, "a.obj", "v 0 0 0\nf 1 2 9\n");
+  std::string b = write_file(dir, "b.obj", "v 0 0 1\nf 1 2 9\n");
+  std::string pa = write_file(dir, "pa.obj",
+                              "version https://git-lfs.github.com/spec/v1\noid sha256:" +
+                                  std::string(64, 'a') + "\nsize 1234\n");
+  ProcessResult ra = run_git_meshlog(dir.dir(), {"summary", a});
+  ProcessResult rb = run_git_meshlog(dir.dir(), {"summary", b});
+  CHECK(contains(ra.out, "unreadable: 16 bytes, blob "));
+  CHECK(ra.out != rb.out);
+  ProcessResult rp = run_git_meshlog(dir.dir(), {"summary", pa});
+  CHECK(contains(rp.out, "Git LFS pointer, oid sha256:" + std::string(64, 'a') + ", size 1234"));
+}
+
+TEST_CASE("hostile: a padded binary STL is read, with a warning from summary", "[cli]") {
+  TempDir dir;
+  std::string stl =
+      write_file(dir, "pad.stl", binary_stl(cube_facets(box_cube())) + std::string("\n"));
+  ProcessResult r = run_git_meshlog(dir.dir(), {"summary", stl});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(contains(r.out, "parts 1"));
+  CHECK(r.err == "warning: stl: 1 byte after the last of the 12 facets ignored\n");
+}
