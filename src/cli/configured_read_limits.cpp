@@ -2,13 +2,15 @@
 
 #include <fmt/format.h>
 
+#include "git/command_line_config.hpp"
 #include "util/errors.hpp"
 #include "util/format_bytes.hpp"
 
 namespace meshlog {
 
-// meshlog.maxSize from the config files.
+// meshlog.maxSize from `git -c`, else from the config files.
 static std::optional<std::string> max_size_setting(const Repository* repo) {
+  if (auto given = command_line_config("meshlog.maxSize")) return given;
   Libgit2Session session;
   // Outside a given repository, the one around the current directory (git runs a textconv
   // there), else the user's and the system's config.

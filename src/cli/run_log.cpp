@@ -11,6 +11,7 @@
 #include "cli/progress.hpp"
 #include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
+#include "git/command_line_config.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
 #include "render/render_history.hpp"
@@ -23,10 +24,12 @@ namespace meshlog {
 
 // git config values that fill what the command line left unset.
 struct Config {
-  std::optional<std::string> alpha, sigma, tolerance, compress, color_ui, core_pager;
+  std::optional<std::string> alpha, sigma, tolerance, compress, color_ui, core_pager, pager_meshlog;
 };
 
+// `git -c name=value` first, as git reads it, then the config files.
 static std::optional<std::string> config_string(git_config* config, const char* name) {
+  if (auto given = command_line_config(name)) return given;
   git_buf buf = GIT_BUF_INIT;
   if (git_config_get_string_buf(&buf, config, name) < 0) return std::nullopt;
   std::string value(buf.ptr, buf.size);
@@ -46,6 +49,7 @@ static Config read_config(const Repository& repo) {
   c.color_ui = config_string(raw, "color.meshlog");
   if (!c.color_ui) c.color_ui = config_string(raw, "color.ui");
   c.core_pager = config_string(raw, "core.pager");
+  c.pager_meshlog = config_string(raw, "pager.meshlog");
   return c;
 }
 
@@ -144,8 +148,16 @@ int run_log(Command cmd) {
         cmd.skip > 0 || !cmd.since.empty() || !cmd.until.empty() || !cmd.revisions.empty();
     out = render_history(report, h, style);
   }
-  bool page = cmd.pager.value_or(true) && cmd.format == OutputFormat::text;
-  Pager pager(page ? choose_pager(config.core_pager.value_or("")) : "");
+  // pager.meshlog: a boolean turns paging off or on; any other value is the pager to run.
+  std::string pager_program = config.core_pager.value_or("");
+  bool page_default = true;
+  if (config.pager_meshlog) {
+    const std::string& v = *config.pager_meshlog;
+    if (v == "false" || v == "no" || v == "off" || v == "0") page_default = false;
+    else if (v != "true" && v != "yes" && v != "on" && v != "1") pager_program = v;
+  }
+  bool page = cmd.pager.value_or(page_default) && cmd.format == OutputFormat::text;
+  Pager pager(page ? choose_pager(pager_program) : "");
   std::fwrite(out.data(), 1, out.size(), stdout);
   return 0;
 }

@@ -19,6 +19,16 @@ std::string format_count(uint64_t n) {
 
 std::string format_length(double x, double scale) {
   if (!std::isfinite(x)) return fmt::format("{}", x);
+  bool scaled = scale > 0 && std::isfinite(scale);
+  // Where fixed decimals would print 300 digits (1e300) or round everything to 0 (a model 1e-160
+  // across): significant digits down to the same ten-thousandth of the model size, with an
+  // exponent.
+  if (std::abs(x) >= 1e15 || (scaled && scale < 1e-8)) {
+    double unit = (scaled ? scale : std::abs(x)) * 1e-4;
+    if (std::abs(x) < unit / 2) return "0";
+    int digits = std::clamp(int(std::ceil(std::log10(std::abs(x) / unit))), 1, 17);
+    return fmt::format("{:.{}g}", x, digits);
+  }
   int decimals = 4;
   if (scale > 0 && std::isfinite(scale)) {
     decimals = std::clamp(int(std::ceil(-std::log10(scale * 1e-4))), 0, 12);

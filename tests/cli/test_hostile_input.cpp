@@ -141,3 +141,22 @@ TEST_CASE("hostile: a padded binary STL is read, with a warning from summary", "
   CHECK(contains(r.out, "parts 1"));
   CHECK(r.err == "warning: stl: 1 byte after the last of the 12 facets ignored\n");
 }
+
+TEST_CASE("hostile: git -c settings are honoured and validated like config files", "[cli]") {
+  // Issue 11: `git -c color.ui=never` still coloured, `git -c meshlog.alpha=5` was accepted.
+  GitRepo repo;
+  repo.write("model.obj", table_obj());
+  repo.commit("a table");
+  auto git_c = [&](const std::string& setting) {
+    return run_process({"git", "-c", setting, "meshlog", "model.obj"}, repo.dir(),
+                       git_env(repo.dir()));
+  };
+  ProcessResult bad = git_c("meshlog.alpha=5");
+  CHECK(bad.exit_code == 128);
+  CHECK(contains(bad.err, "bad config value '5' for 'meshlog.alpha'"));
+  CHECK(contains(git_c("color.ui=always").out, "\x1b["));
+  repo.git("config color.ui always");
+  CHECK_FALSE(contains(git_c("color.ui=never").out, "\x1b["));
+  ProcessResult small = git_c("meshlog.maxSize=1k");
+  CHECK(contains(small.out, "over the size limit of 1 KiB"));
+}
