@@ -135,7 +135,8 @@ _revision-range_
 	Run as if started in _dir_.
 
 *-h*
-	Print the usage. *--help* opens this page.
+	Print the usage. *--help* opens this page, or prints the usage when the page is not
+	installed.
 
 *--version*
 	Print the version.

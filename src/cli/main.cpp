@@ -1,7 +1,10 @@
 // git-meshlog: parse the command line, dispatch, map the outcome to an exit code.
+#include <fcntl.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -31,6 +34,23 @@ constexpr Subcommand kSubcommands[] = {
     {"setup", meshlog::run_setup},
 };
 
+// Whether `man -w git-meshlog` finds the page (its output and errors go to /dev/null).
+bool man_page_installed() {
+  pid_t pid = fork();
+  if (pid < 0) return false;
+  if (pid == 0) {
+    int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    dup2(null, STDERR_FILENO);
+    execlp("man", "man", "-w", "git-meshlog", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -48,8 +68,10 @@ int main(int argc, char** argv) {
     switch (cmd.kind) {
       case Command::Kind::help: std::fputs(kUsage, stdout); return 0;
       case Command::Kind::man:
-        // `git meshlog --help` reaches us only when git did not open the page itself.
-        execlp("man", "man", "git-meshlog", static_cast<char*>(nullptr));
+        // `git meshlog --help` reaches us only when git did not open the page itself. Without
+        // an installed page, man would exit 16 with "No manual entry": print the usage instead.
+        if (man_page_installed())
+          execlp("man", "man", "git-meshlog", static_cast<char*>(nullptr));
         std::fputs(kUsage, stdout);
         return 0;
       case Command::Kind::version: std::printf("git-meshlog %s\n", MESHLOG_VERSION); return 0;

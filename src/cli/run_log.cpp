@@ -4,6 +4,8 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <filesystem>
+#include <optional>
 #include <cstdio>
 
 #include "cli/configured_read_limits.hpp"
@@ -91,7 +93,23 @@ int run_log(Command cmd) {
     if (!getcwd(cwd, sizeof cwd)) throw fatal("cannot read the current directory");
     start_dir = cwd;
   }
-  Repository repo = open_repository(cmd.start_dir, env);
+  std::optional<Repository> opened;
+  try {
+    opened.emplace(open_repository(cmd.start_dir, env));
+  } catch (const FatalError& e) {
+    // `git meshlog a.obj` outside a repository most likely meant the files themselves.
+    std::error_code ec;
+    bool is_file = !cmd.path.empty() && std::filesystem::is_regular_file(
+                                            std::filesystem::path(start_dir) / cmd.path, ec);
+    if (!is_file || std::string_view(e.what()).find("not a git repository") ==
+                        std::string_view::npos)
+      throw;
+    throw FatalError(fmt::format("{}\nhint: to read files outside a repository, use `git "
+                                 "meshlog --no-index {}`",
+                                 e.what(), cmd.path),
+                     e.exit_code);
+  }
+  Repository& repo = *opened;
   Config config = read_config(repo);
   apply_config(cmd, config);
 

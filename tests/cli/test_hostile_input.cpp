@@ -160,3 +160,20 @@ TEST_CASE("hostile: git -c settings are honoured and validated like config files
   ProcessResult small = git_c("meshlog.maxSize=1k");
   CHECK(contains(small.out, "over the size limit of 1 KiB"));
 }
+
+TEST_CASE("hostile: the smaller ones — --help without a page, a hint for --no-index", "[cli]") {
+  TempDir dir;
+  // No page under MANPATH: man would exit 16 with "No manual entry"; the usage is printed.
+  ProcessResult help =
+      run_process({MESHLOG_BINARY, "--help"}, dir.dir(), {"MANPATH=" + dir.dir(), "MANWIDTH=80"});
+  CHECK(help.exit_code == 0);
+  CHECK(contains(help.out, "usage: git meshlog"));
+  // Outside a repository, an existing file gets the hint.
+  write_file(dir, "a.obj", table_obj());
+  ProcessResult outside = run_git_meshlog(dir.dir(), {"a.obj"});
+  CHECK(outside.exit_code == 128);
+  CHECK(contains(outside.err, "not a git repository"));
+  CHECK(contains(outside.err, "hint: to read files outside a repository, use `git meshlog "
+                              "--no-index a.obj`"));
+  CHECK_FALSE(contains(run_git_meshlog(dir.dir(), {"b.obj"}).err, "hint:"));
+}
