@@ -105,6 +105,17 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
     if (v.kind == VersionKind::deleted) {
       src.status = "deleted";
       src.error = "the commit removed the file";
+    } else if (v.symlink) {
+      // The blob holds the link's target; reading it as a model said "no triangles".
+      std::string target;
+      {
+        std::lock_guard lock(git_lock);
+        if (blob_size(repo, v.blob_id) <= 4096) target = read_blob(repo, v.blob_id);
+      }
+      src.status = "symlink";
+      src.error = fmt::format("a symbolic link to '{}', not a model file; name the file it "
+                              "points to",
+                              target);
     } else {
       src.key = v.blob_id;
       src.read = [&repo, &git_lock, &store, &limits, blob = v.blob_id] {

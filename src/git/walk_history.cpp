@@ -135,6 +135,7 @@ void add_revisions(const Repository& repo, git_revwalk* walk,
 struct Entry {
   bool file = false;
   bool directory = false;
+  bool submodule = false;  // a gitlink: a commit of another repository
   git_oid id = {};
   git_filemode_t mode = GIT_FILEMODE_UNREADABLE;
 };
@@ -150,7 +151,8 @@ Entry entry_at(git_tree* tree, const std::string& path) {
   TreeEntryHandle entry(raw);
   git_object_t type = git_tree_entry_type(entry.get());
   result.file = type == GIT_OBJECT_BLOB;
-  result.directory = type == GIT_OBJECT_TREE;  // submodules (commits) are neither
+  result.directory = type == GIT_OBJECT_TREE;
+  result.submodule = type == GIT_OBJECT_COMMIT;
   result.id = *git_tree_entry_id(entry.get());
   result.mode = git_tree_entry_filemode(entry.get());
   return result;
@@ -317,6 +319,7 @@ std::vector<Version> walk_history(const Repository& repo, const WalkOptions& opt
   bool walked_any = false;
   bool seen_file = false;
   bool seen_directory = false;
+  bool seen_submodule = false;
   git_oid id;
   while (!wanted || newest_first.size() < *wanted) {
     int rc = git_revwalk_next(&id, walk.get());
@@ -335,6 +338,7 @@ std::vector<Version> walk_history(const Repository& repo, const WalkOptions& opt
     Entry here = entry_at(tree.get(), path);
     seen_file |= here.file;
     seen_directory |= here.directory;
+    seen_submodule |= here.submodule;
 
     unsigned parents = git_commit_parentcount(commit.get());
     unsigned walked_parents = options.first_parent ? std::min(parents, 1u) : parents;
@@ -374,6 +378,7 @@ std::vector<Version> walk_history(const Repository& repo, const WalkOptions& opt
     version.path = path;
     if (here.file) {
       version.blob_id = oid_hex(&here.id);
+      version.symlink = here.mode == GIT_FILEMODE_LINK;
       version.kind = first_parent_source.empty() ? VersionKind::changed : VersionKind::renamed;
       version.renamed_from = first_parent_source;
     } else {
@@ -385,6 +390,10 @@ std::vector<Version> walk_history(const Repository& repo, const WalkOptions& opt
   if (newest_first.empty() && walked_any && !seen_file) {
     if (seen_directory) {
       throw fatal("path '" + *start_path + "' is a directory; give the path of one model file");
+    }
+    if (seen_submodule) {
+      throw fatal("path '" + *start_path +
+                  "' is a submodule; run git meshlog inside it, on a model file there");
     }
     throw_missing(repo, options);
   }

@@ -30,6 +30,7 @@ struct Version {
   std::string subject;       // first paragraph of the message on one line (git's %s)
   std::string path;          // the file's path at this commit (for deleted: the removed path)
   std::string blob_id;       // 40 hex digits; empty when kind == deleted
+  bool symlink = false;      // the blob is a symbolic link's target, not the file's bytes
   std::string renamed_from;  // the path in the first parent when kind == renamed, else empty
   VersionKind kind = VersionKind::changed;
 };

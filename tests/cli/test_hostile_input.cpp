@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <catch2/catch.hpp>
+#include <filesystem>
 #include <string>
 
 #include "io/model_bytes.hpp"
@@ -176,4 +177,24 @@ TEST_CASE("hostile: the smaller ones — --help without a page, a hint for --no-
   CHECK(contains(outside.err, "hint: to read files outside a repository, use `git meshlog "
                               "--no-index a.obj`"));
   CHECK_FALSE(contains(run_git_meshlog(dir.dir(), {"b.obj"}).err, "hint:"));
+}
+
+TEST_CASE("hostile: a committed symlink and a submodule get their own message", "[cli]") {
+  // Issue 11: a symlink read as "no triangles", a submodule as "does not exist".
+  GitRepo repo;
+  repo.write("real.obj", table_obj());
+  repo.commit("a table");
+  std::filesystem::create_symlink("real.obj", repo.dir() + "/link.obj");
+  repo.git("add link.obj");
+  repo.commit("a link to it");
+  ProcessResult link = run_git_meshlog(repo.dir(), {"--format=json", "link.obj"});
+  INFO(link.out << link.err);
+  CHECK(link.exit_code == 0);
+  CHECK(contains(link.out, "\"status\": \"symlink\""));
+  CHECK(contains(link.out, "a symbolic link to 'real.obj', not a model file"));
+  repo.git("update-index --add --cacheinfo 160000," + std::string(40, '1') + ",sub");
+  repo.commit("a submodule");
+  ProcessResult sub = run_git_meshlog(repo.dir(), {"sub"});
+  CHECK(sub.exit_code == 128);
+  CHECK(contains(sub.err, "fatal: path 'sub' is a submodule"));
 }
