@@ -36,7 +36,9 @@ Git LFS pointer whose object is not in the local LFS store) is shown with the re
 analysis goes on around it. Models in Git LFS are read from the local LFS store; see GIT LFS.
 
 With *--no-index*, the keyframes are files given on the command line, oldest first (the "disk
-full of models" case); no repository is needed.
+full of models" case); no repository is needed. *--oneline*, *--stat*, *-n*, *--reverse*
+and *--part* work as in the log, each file in the place of a commit (newest first unless
+*--reverse*; *-n* reads the file before the window as context).
 
 The method is that of "3D Timeline: Reverse Engineering of a Part-based Provenance from
 Consecutive 3D Models" (Doboš, Mitra, Steed, 2014): parts are described by area-weighted PCA

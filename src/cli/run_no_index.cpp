@@ -9,6 +9,8 @@
 #include "cli/load_frames.hpp"
 #include "cli/progress.hpp"
 #include "cli/read_disk_file.hpp"
+#include "cli/select_part.hpp"
+#include "render/render_history.hpp"
 #include "render/render_json.hpp"
 #include "render/render_log.hpp"
 #include "render/render_timeline.hpp"
@@ -18,11 +20,18 @@ namespace meshlog {
 
 int run_no_index(const Command& cmd) {
   ReadLimits limits = configured_read_limits(nullptr);
+  // -n keeps the newest n files, and reads the one before them as context for the first step,
+  // as the log does.
+  size_t first = 0;
+  if (cmd.max_count && cmd.files.size() > *cmd.max_count + 1)
+    first = cmd.files.size() - *cmd.max_count - 1;
   std::vector<FrameSource> sources;
-  for (const std::string& path : cmd.files) {
+  for (size_t i = 0; i < cmd.files.size(); ++i) {
+    const std::string& path = cmd.files[i];
     // A missing, unreadable or special path (a directory, /dev/zero, a FIFO) is the user's
     // typo, not a damaged keyframe: stop at once, like git.
     require_regular_file(path);
+    if (i < first) continue;
     FrameSource src;
     src.name = path;
     src.file_name = path;
@@ -36,6 +45,10 @@ int run_no_index(const Command& cmd) {
     load_frames(sources, cmd.analysis, report, &progress, limits);
   }
   analyze_report(report, cmd.analysis);
+  bool has_context = cmd.max_count && report.frames.size() > *cmd.max_count;
+  if (has_context) report.frames[0].context = true;
+  for (FrameInfo& f : report.frames) f.short_id = f.name;  // the log's header names the file
+  if (!cmd.part.empty()) keep_only_parts(report, select_parts(report, cmd.part));
 
   Style style{use_color(cmd.color)};
   std::string out;
@@ -45,6 +58,14 @@ int run_no_index(const Command& cmd) {
     out = render_timeline(report, {cmd.compress.value_or(true), terminal_width()}, style);
   } else if (cmd.compress.value_or(false)) {
     out = render_compressed_log(report, style);
+  } else if (cmd.view != LogView::full || cmd.reverse || cmd.max_count || has_context) {
+    // The log's views, files in the place of commits: newest first unless --reverse.
+    HistoryOptions h;
+    h.view = cmd.view == LogView::oneline ? HistoryView::oneline
+             : cmd.view == LogView::stat  ? HistoryView::stat
+                                          : HistoryView::full;
+    h.newest_first = !cmd.reverse;
+    out = render_history(report, h, style);
   } else {
     out = render_log(report, style);
   }

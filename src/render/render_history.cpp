@@ -64,7 +64,9 @@ std::string count_operations(const std::vector<const Event*>& events) {
 }
 
 static std::string header(const FrameInfo& f, const Style& style) {
-  return fmt::format("{} {}", style.paint(f.short_id, "33"), style.bold(escape_text(f.subject)));
+  if (f.subject.empty()) return style.paint(escape_text(f.short_id), "33");
+  return fmt::format("{} {}", style.paint(escape_text(f.short_id), "33"),
+                     style.bold(escape_text(f.subject)));
 }
 
 std::string render_history(const Report& report, const HistoryOptions& options,
@@ -118,7 +120,8 @@ std::string render_history(const Report& report, const HistoryOptions& options,
     }
 
     out += header(f, style) + "\n";
-    out += style.dim(fmt::format("    {}, {}", f.author, f.date)) + "\n";
+    if (!f.author.empty())  // files given with --no-index have none
+      out += style.dim(fmt::format("    {}, {}", escape_text(f.author), f.date)) + "\n";
     if (!note.empty()) out += "    " + note + "\n";
     if (options.view == HistoryView::stat) {
       if (f.status == "ok" && !f.deleted) {

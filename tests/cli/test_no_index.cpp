@@ -109,3 +109,34 @@ TEST_CASE("no-index: --compress merges independent steps", "[cli]") {
   CHECK(contains(r.out, "deleted"));
   CHECK(contains(r.out, "added"));
 }
+
+TEST_CASE("no-index: the log's view options, files in the place of commits", "[cli]") {
+  // Issue 11: --no-index ignored --oneline, --stat, -n, --reverse and --part.
+  TempDir dir;
+  std::vector<std::string> files = {
+      write_file(dir, "0.obj", table_obj()),
+      write_file(dir, "1.obj", table_obj({.drop_leg = true})),
+      write_file(dir, "2.obj", table_obj({.drop_leg = true, .lamp = true})),
+  };
+  auto run = [&](std::vector<std::string> options) {
+    options.insert(options.begin(), "--no-index");
+    options.insert(options.end(), files.begin(), files.end());
+    ProcessResult r = run_meshlog(options);
+    CHECK(r.exit_code == 0);
+    return r.out;
+  };
+  std::vector<std::string> oneline = split_lines(run({"--oneline"}));
+  REQUIRE(oneline.size() == 3);
+  CHECK(oneline[0] == files[2] + " (+1 part)");
+  CHECK(oneline[2] == files[0] + " (first version)");
+  std::vector<std::string> reverse = split_lines(run({"--oneline", "--reverse"}));
+  REQUIRE(reverse.size() == 3);
+  CHECK(reverse[0] == files[0] + " (first version)");
+  std::vector<std::string> newest = split_lines(run({"--oneline", "-n", "1"}));
+  REQUIRE(newest.size() == 1);
+  CHECK(newest[0] == files[2] + " (+1 part)");  // 1.obj was read as context for the step
+  CHECK(contains(run({"--stat"}), "parts 4 → 5 (+1)"));
+  std::string lamp = run({"--part=lamp"});
+  CHECK(contains(lamp, "\"lamp\" added"));
+  CHECK_FALSE(contains(lamp, "\"leg\""));
+}
