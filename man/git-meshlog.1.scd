@@ -53,8 +53,9 @@ Assimp, with files they refer to (a *.gltf*'s *.bin*) taken from the same commit
 # OPTIONS
 
 *-n* _n_, *--max-count*=_n_, *-*_n_
-	Show at most the _n_ newest versions. The version before them is read too, so that the
-	oldest one shown has its operations; in JSON it is a frame marked *context*.
+	Show at most the _n_ newest versions. The newest readable version before them is read
+	too, so that the oldest one shown has its operations (versions that cannot be read, such
+	as LFS pointers, are passed over); in JSON these are frames marked *context*.
 
 *--skip*=_n_
 	Skip the _n_ newest versions.

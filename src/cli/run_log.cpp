@@ -124,11 +124,12 @@ int run_log(Command cmd) {
   walk.skip = cmd.skip;
   walk.since = cmd.since;
   walk.until = cmd.until;
+  ReadLimits limits = configured_read_limits(&repo);
+  bool lfs_fetch = lfs_fetch_wanted(repo, cmd.lfs_fetch);
   Report report;
   try {
     Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
-    report = read_history(repo, walk, cmd.analysis, lfs_fetch_wanted(repo, cmd.lfs_fetch),
-                          &progress, configured_read_limits(&repo));
+    report = read_history(repo, walk, cmd.analysis, lfs_fetch, &progress, limits);
   } catch (const FatalError& e) {
     // `git meshlog blam model.obj` reads "blam" as a revision: suggest the subcommand.
     const std::string_view what = e.what();
@@ -142,8 +143,33 @@ int run_log(Command cmd) {
     }
     throw;
   }
+  // -n: the context is the newest readable version before the window. When the one before it
+  // cannot be read (an LFS pointer, a broken file), look further back and read again from the
+  // newest readable one found; the versions between it and the window stay hidden.
+  auto unreadable = [](const FrameInfo& f) { return f.status != "ok" && !f.deleted; };
+  for (size_t extra = 1; cmd.max_count && extra < 64;) {
+    size_t n = *cmd.max_count, before = report.frames.size() > n ? report.frames.size() - n : 0;
+    size_t readable = before;  // the newest readable frame before the window, if any
+    for (size_t i = before; i-- > 0;)
+      if (!unreadable(report.frames[i])) {
+        readable = i;
+        break;
+      }
+    if (before == 0 || readable == 0) break;  // none before, or the oldest read is the context
+    if (readable < before) {
+      walk.max_count = n + before - readable;
+    } else if (before == extra) {
+      extra *= 4;  // every version read before the window is unreadable: look further back
+      walk.max_count = n + extra;
+    } else {
+      break;  // the history starts within what was read
+    }
+    report = read_history(repo, walk, cmd.analysis, lfs_fetch, nullptr, limits);
+    if (readable < before) break;
+  }
   bool has_context = cmd.max_count && report.frames.size() > *cmd.max_count;
-  if (has_context) report.frames[0].context = true;
+  for (size_t i = 0; has_context && i + *cmd.max_count < report.frames.size(); ++i)
+    report.frames[i].context = true;
   if (!cmd.part.empty()) keep_only_parts(report, select_parts(report, cmd.part));
 
   Style style{use_color(cmd.color)};

@@ -198,3 +198,21 @@ TEST_CASE("hostile: a committed symlink and a submodule get their own message", 
   CHECK(sub.exit_code == 128);
   CHECK(contains(sub.err, "fatal: path 'sub' is a submodule"));
 }
+
+TEST_CASE("hostile: -n takes the newest readable version before the window as context", "[cli]") {
+  // Issue 11: `-n 1` right after an LFS-pointer version showed the newest as "(first version)".
+  GitRepo repo;
+  repo.write("model.obj", table_obj());
+  repo.commit("a table");
+  repo.write("model.obj", "version https://git-lfs.github.com/spec/v1\noid sha256:" +
+                              std::string(64, 'b') + "\nsize 99\n");
+  repo.commit("an LFS pointer");
+  repo.write("model.obj", table_obj({.lamp = true}));
+  repo.commit("a lamp");
+  ProcessResult r = run_git_meshlog(repo.dir(), {"--oneline", "-n", "1", "model.obj"});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  std::vector<std::string> lines = split_lines(r.out);
+  REQUIRE(lines.size() == 1);
+  CHECK(contains(lines[0], "a lamp (+1 part)"));
+}
