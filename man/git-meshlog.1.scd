@@ -242,7 +242,10 @@ git bisect run git meshlog check model.obj --part leg --against good
 	Writes the textconv, cachetextconv and difftool settings into the repository's config and
 	the model patterns (*\*.obj diff=mesh*, ...) into *.git/info/attributes*, or with
 	*--global* into the user's config and attributes file; prints every line it adds and adds
-	nothing twice. The only command that writes.
+	nothing twice. Both files are staged beside themselves and renamed over only when both
+	were staged, so a failure half way writes neither. A pattern the user already gave an
+	attribute of their own (*\*.obj -diff*) is left alone, with a warning. The only command
+	that writes.
 
 # CONFIGURATION
 

@@ -7,10 +7,12 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <system_error>
+#include <tuple>
 
 #include "git/libgit2.hpp"
 #include "git/repository.hpp"
@@ -164,13 +166,18 @@ int collect_value(const git_config_entry* entry, void* payload) {
 
 // Writes the settings into the one config file at `path` (created when absent). Returns the
 // lines to print, one per variable added or changed.
-std::vector<std::string> write_config(const fs::path& path) {
+// Works on a copy at `staged`, so that the file itself changes only when run_setup renames the
+// copy over it, after every check passed; messages name `path`.
+std::vector<std::string> stage_config(const fs::path& path, const fs::path& staged) {
   std::error_code ec;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
   std::string shown = display_path(path);
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec))
+    throw fatal(fmt::format("cannot write {}: not a regular file", shown));
+  if (fs::exists(path, ec)) fs::copy_file(path, staged, fs::copy_options::overwrite_existing, ec);
+  if (ec) throw fatal(fmt::format("cannot write {}: {}", shown, ec.message()));
   std::string what = "opening " + shown;
   git_config* raw = nullptr;
-  check(git_config_open_ondisk(&raw, path.c_str()), what.c_str());
+  check(git_config_open_ondisk(&raw, staged.c_str()), what.c_str());
   ConfigHandle config(raw);
   std::vector<std::string> printed;
   for (const ConfigSetting& setting : mesh_config_settings()) {
@@ -207,9 +214,10 @@ std::string trim(const std::string& line) {
   return line.substr(begin, end - begin + 1);
 }
 
-// Appends the attribute lines missing from the file at `path` (creating it and its folder).
-// Returns the lines to print, one per line added.
-std::vector<std::string> write_attributes(const fs::path& path) {
+// Writes the file at `path` with the attribute lines it misses appended to `staged`, when any is
+// missing. A pattern the user already gave an attribute of their own (`*.obj -diff`) is left
+// alone with a warning on stderr. Returns the lines to print, one per line added.
+std::vector<std::string> stage_attributes(const fs::path& path, const fs::path& staged) {
   std::string shown = display_path(path);
   std::error_code ec;
   if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) {
@@ -224,27 +232,50 @@ std::vector<std::string> write_attributes(const fs::path& path) {
     existing = buffer.str();
   }
   std::set<std::string> present;
+  std::map<std::string, std::string> by_pattern;  // the user's first line for each pattern
   std::istringstream lines(existing);
-  for (std::string line; std::getline(lines, line);) present.insert(trim(line));
+  for (std::string line; std::getline(lines, line);) {
+    std::string t = trim(line);
+    present.insert(t);
+    std::string pattern = t.substr(0, t.find_first_of(" \t"));
+    if (!t.empty() && t[0] != '#') by_pattern.emplace(pattern, t);
+  }
 
   std::string append;
   std::vector<std::string> printed;
   for (const std::string& line : mesh_attribute_lines()) {
     if (present.count(line) != 0) continue;
+    std::string pattern = line.substr(0, line.find(' '));
+    if (auto own = by_pattern.find(pattern); own != by_pattern.end()) {
+      // Appended after it, ours would silently override the user's choice.
+      std::fprintf(stderr, "warning: %s already has '%s'; left alone, so %s is not diffed in parts\n",
+                   shown.c_str(), own->second.c_str(), pattern.c_str());
+      continue;
+    }
     append += line + "\n";
     printed.push_back(fmt::format("added to {}: {}", shown, line));
   }
   if (append.empty()) return printed;
   if (!existing.empty() && existing.back() != '\n') append = "\n" + append;
+  std::ofstream out(staged, std::ios::binary | std::ios::trunc);
+  out << existing << append;
+  out.flush();
+  if (!out) throw fatal(fmt::format("cannot write {}", shown));
+  return printed;
+}
+
+// A file beside `path` to stage its new content in: the rename over `path` is then atomic.
+fs::path staging_path(const fs::path& path) {
+  return path.parent_path() / ("." + path.filename().string() + ".meshlog-setup");
+}
+
+// Creates the folder a file goes in (a user's ~/.config/git may not exist yet).
+void create_folder_of(const fs::path& path) {
+  std::error_code ec;
   if (path.has_parent_path()) fs::create_directories(path.parent_path(), ec);
   if (ec)
     throw fatal(
         fmt::format("cannot create {}: {}", display_path(path.parent_path()), ec.message()));
-  std::ofstream out(path, std::ios::binary | std::ios::app);
-  out << append;
-  out.flush();
-  if (!out) throw fatal(fmt::format("cannot write {}", shown));
-  return printed;
 }
 
 }  // namespace
@@ -272,8 +303,36 @@ int run_setup(const std::vector<std::string>& args) {
     attributes_path = common / "info" / "attributes";
   }
 
-  std::vector<std::string> printed = write_config(config_path);
-  std::vector<std::string> attributes = write_attributes(attributes_path);
+  // Both files are staged beside themselves first and renamed over only when both were staged:
+  // a failure half way (an unwritable attributes folder) leaves the config untouched too.
+  create_folder_of(config_path);
+  create_folder_of(attributes_path);
+  fs::path config_staged = staging_path(config_path);
+  fs::path attributes_staged = staging_path(attributes_path);
+  auto discard = [&] {
+    std::error_code ec;
+    fs::remove(config_staged, ec);
+    fs::remove(attributes_staged, ec);
+  };
+  std::vector<std::string> printed, attributes;
+  try {
+    printed = stage_config(config_path, config_staged);
+    attributes = stage_attributes(attributes_path, attributes_staged);
+  } catch (...) {
+    discard();
+    throw;
+  }
+  for (const auto& [changed, staged, path] :
+       {std::tuple{!printed.empty(), config_staged, config_path},
+        std::tuple{!attributes.empty(), attributes_staged, attributes_path}}) {
+    std::error_code ec;
+    if (changed) fs::rename(staged, path, ec);
+    if (ec) {
+      discard();
+      throw fatal(fmt::format("cannot write {}: {}", display_path(path), ec.message()));
+    }
+  }
+  discard();
   printed.insert(printed.end(), attributes.begin(), attributes.end());
   if (printed.empty()) {
     std::printf("git-meshlog is already set up in %s and %s\n", display_path(config_path).c_str(),

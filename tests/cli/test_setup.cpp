@@ -322,3 +322,30 @@ for w in "${COMPREPLY[@]}"; do printf '%s\n' "${w% }"; done
   CHECK(!has(models, "notes.txt"));
   CHECK(!has(models, "diff"));  // subcommands only right after `meshlog`
 }
+
+TEST_CASE("setup: a user's own attribute for a pattern is left alone, with a warning", "[cli]") {
+  // Issue 11: `*.obj diff=mesh` appended after the user's `*.obj -diff` silently overrode it.
+  GitRepo repo;
+  TempDir home;
+  write_text(fs::path(repo.dir()) / ".git/info/attributes", "*.obj -diff\n");
+  ProcessResult r = git_meshlog(repo.dir(), home.dir(), {"setup"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(contains(r.err, "warning: .git/info/attributes already has '*.obj -diff'; left alone"));
+  std::string attributes = read_text(fs::path(repo.dir()) / ".git/info/attributes");
+  CHECK(count_lines(attributes, "*.obj diff=mesh") == 0);
+  CHECK(count_lines(attributes, "*.OBJ diff=mesh") == 1);
+}
+
+TEST_CASE("setup --global: a failure half way writes neither file", "[cli]") {
+  // Issue 11: when the attributes file could not be written, ~/.gitconfig already had been.
+  TempDir home, cwd;
+  fs::create_directories(fs::path(home.dir()) / ".config/git/attributes");  // a folder
+  auto before = hash_tree(home.dir());
+  ProcessResult r = git_meshlog(cwd.dir(), home.dir(), {"setup", "--global"});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 128);
+  CHECK(contains(r.err, "not a regular file"));
+  CHECK(hash_tree(home.dir()) == before);
+  CHECK_FALSE(fs::exists(fs::path(home.dir()) / ".gitconfig"));
+}
