@@ -216,3 +216,35 @@ TEST_CASE("hostile: -n takes the newest readable version before the window as co
   REQUIRE(lines.size() == 1);
   CHECK(contains(lines[0], "a lamp (+1 part)"));
 }
+
+TEST_CASE("hostile: two different LFS pointers show as a change through git diff", "[cli]") {
+  // Issue 11: both converted to the same "unreadable: ..." text, so git diff showed nothing.
+  GitRepo repo;
+  repo.git("config diff.mesh.textconv 'git-meshlog summary'");
+  repo.write(".gitattributes", "*.obj diff=mesh\n");
+  auto pointer = [](char digit) {
+    return "version https://git-lfs.github.com/spec/v1\noid sha256:" + std::string(64, digit) +
+           "\nsize 1234\n";
+  };
+  repo.write("model.obj", pointer('a'));
+  repo.commit("pointer a");
+  repo.write("model.obj", pointer('b'));
+  repo.commit("pointer b");
+  ProcessResult r = run_process({"git", "diff", "HEAD~1", "HEAD", "--", "model.obj"}, repo.dir(),
+                                git_env(repo.dir()));
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(contains(r.out, "-unreadable: Git LFS pointer, oid sha256:" + std::string(64, 'a')));
+  CHECK(contains(r.out, "+unreadable: Git LFS pointer, oid sha256:" + std::string(64, 'b')));
+}
+
+TEST_CASE("hostile: summary and --no-index of a .gltf read the .bin beside it", "[cli]") {
+  TempDir dir;
+  write_file(dir, "tri.bin", triangle_buffer());
+  std::string gltf = write_file(dir, "m.gltf", instanced_gltf("tri.bin"));
+  ProcessResult summary = run_git_meshlog(dir.dir(), {"summary", gltf});
+  INFO(summary.out << summary.err);
+  CHECK(contains(summary.out, "parts 2"));
+  ProcessResult no_index = run_git_meshlog(dir.dir(), {"--no-index", gltf});
+  CHECK(contains(no_index.out, "2 parts"));
+}
