@@ -54,7 +54,8 @@ Mesh grid(int n) {
 
 std::string collada(const Mesh& m) {
   std::string floats, indices;
-  for (const auto& p : m.positions) floats += fmt::format("{:.6f} {:.6f} {:.6f} ", p.x(), p.y(), p.z());
+  for (const auto& p : m.positions)
+    floats += fmt::format("{:.6f} {:.6f} {:.6f} ", p.x(), p.y(), p.z());
   for (const auto& t : m.triangles) indices += fmt::format("{} {} {} ", t[0], t[1], t[2]);
   return fmt::format(R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
@@ -76,7 +77,8 @@ std::string collada(const Mesh& m) {
 
 std::string off(const Mesh& m) {
   std::string out = fmt::format("OFF\n{} {} 0\n", m.positions.size(), m.triangles.size());
-  for (const auto& p : m.positions) out += fmt::format("{:.6f} {:.6f} {:.6f}\n", p.x(), p.y(), p.z());
+  for (const auto& p : m.positions)
+    out += fmt::format("{:.6f} {:.6f} {:.6f}\n", p.x(), p.y(), p.z());
   for (const auto& t : m.triangles) out += fmt::format("3 {} {} {}\n", t[0], t[1], t[2]);
   return out;
 }
@@ -103,9 +105,8 @@ void assimp_row(const std::string& what, const std::string& bytes, const std::st
   double direct = 1e300, guarded = 1e300;
   for (int r = 0; r < 5; ++r) {
     direct = std::min(direct, best_ms([&] { return meshlog::read_assimp(bytes, ext); }, 1));
-    guarded = std::min(guarded, best_ms([&] {
-      return meshlog::read_assimp_guarded(bytes, ext, {}, limits);
-    }, 1));
+    guarded = std::min(
+        guarded, best_ms([&] { return meshlog::read_assimp_guarded(bytes, ext, {}, limits); }, 1));
   }
   fmt::print("{:<28} {:>9} {:>10.2f} {:>10.2f} {:>10.2f} {:>+8.1f}%\n", what, triangles, direct,
              guarded, guarded - direct, 100 * (guarded - direct) / direct);
@@ -157,8 +158,8 @@ int main() {
     native_row("off", off(*m), "m.off", meshlog::read_off, m->triangles.size());
   }
   fmt::print(
-      "cost = via - direct. direct reuses this process's warm heap; the child starts with none, so\n"
-      "a big import pays a page fault per 4 KiB it allocates. Native formats never fork (load_mesh\n"
-      "picks their reader before the guard).\n");
+      "cost = via - direct. direct reuses this process's warm heap; the child starts\n"
+      "with none, so a big import pays a page fault per 4 KiB it allocates. Native\n"
+      "formats never fork (load_mesh picks their reader before the guard).\n");
   return 0;
 }

@@ -35,9 +35,10 @@ ReadLimits configured_read_limits(const Repository* repo) {
   const std::string& text = *setting;
   std::optional<uint64_t> size = parse_bytes(text);
   if (!size || *size == 0)
-    throw fatal(fmt::format("bad config value '{}' for 'meshlog.maxSize': expected a size such "
-                            "as 1g or 800m",
-                            text));
+    throw fatal(
+        fmt::format("bad config value '{}' for 'meshlog.maxSize': expected a size such "
+                    "as 1g or 800m",
+                    text));
   return read_limits_for_max_size(*size);
 }
 

@@ -70,8 +70,7 @@ int main(int argc, char** argv) {
       case Command::Kind::man:
         // `git meshlog --help` reaches us only when git did not open the page itself. Without
         // an installed page, man would exit 16 with "No manual entry": print the usage instead.
-        if (man_page_installed())
-          execlp("man", "man", "git-meshlog", static_cast<char*>(nullptr));
+        if (man_page_installed()) execlp("man", "man", "git-meshlog", static_cast<char*>(nullptr));
         std::fputs(kUsage, stdout);
         return 0;
       case Command::Kind::version: std::printf("git-meshlog %s\n", MESHLOG_VERSION); return 0;

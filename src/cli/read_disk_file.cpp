@@ -43,7 +43,8 @@ Fd open_regular_file(const std::string& path, uint64_t& size) {
   if (err) throw fatal(fmt::format("cannot read '{}': {}", path, std::strerror(err)));
   if (S_ISDIR(st.st_mode)) throw fatal(fmt::format("'{}' is a directory", path));
   if (!S_ISREG(st.st_mode))
-    throw fatal(fmt::format("cannot read '{}': not a regular file ({})", path, kind_of(st.st_mode)));
+    throw fatal(
+        fmt::format("cannot read '{}': not a regular file ({})", path, kind_of(st.st_mode)));
   size = uint64_t(st.st_size);
   return file;
 }
@@ -66,8 +67,7 @@ std::string read_disk_file(const std::string& path, const ReadLimits& limits) {
   while (got < size) {
     ssize_t n = read(file.fd, bytes.data() + got, size - got);
     if (n < 0 && errno == EINTR) continue;
-    if (n < 0)
-      throw fatal(fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
+    if (n < 0) throw fatal(fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
     if (n == 0) break;  // shrank while being read
     got += size_t(n);
   }

@@ -113,9 +113,10 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
         if (blob_size(repo, v.blob_id) <= 4096) target = read_blob(repo, v.blob_id);
       }
       src.status = "symlink";
-      src.error = fmt::format("a symbolic link to '{}', not a model file; name the file it "
-                              "points to",
-                              target);
+      src.error = fmt::format(
+          "a symbolic link to '{}', not a model file; name the file it "
+          "points to",
+          target);
     } else {
       src.key = v.blob_id;
       src.read = [&repo, &git_lock, &store, &limits, blob = v.blob_id] {

@@ -192,8 +192,8 @@ static std::vector<Selected> select_components(const Repository& repo, const std
     WalkOptions walk;
     walk.revisions = {o.against};
     walk.path = path;
-    Report history =
-        read_history(repo, walk, AnalysisOptions{}, lfs_fetch, nullptr, configured_read_limits(&repo));
+    Report history = read_history(repo, walk, AnalysisOptions{}, lfs_fetch, nullptr,
+                                  configured_read_limits(&repo));
     // The newest keyframe must be the known-good version itself for its component indices to
     // be those of `good`.
     if (history.keyframes.empty() || history.frames.back().status != "ok" ||

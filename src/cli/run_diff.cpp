@@ -212,7 +212,8 @@ int run_diff(const std::vector<std::string>& args) {
     added = ops[1] == "/dev/null";
     deleted = ops[4] == "/dev/null";
     if (added && deleted) throw diff_usage("both sides are /dev/null");
-    header = style.bold(escape_text(fmt::format("diff --meshlog a/{} b/{}", path, new_path))) + "\n";
+    header =
+        style.bold(escape_text(fmt::format("diff --meshlog a/{} b/{}", path, new_path))) + "\n";
     for (int side = 0; side < 2; ++side) {
       const std::string& file = ops[side == 0 ? 1 : 4];
       if (file == "/dev/null") {
@@ -225,7 +226,8 @@ int run_diff(const std::vector<std::string>& args) {
                                     side == 0 ? path : new_path, limits));
     }
   } else {
-    if (ops[0] == "/dev/null" && ops[1] == "/dev/null") throw diff_usage("both sides are /dev/null");
+    if (ops[0] == "/dev/null" && ops[1] == "/dev/null")
+      throw diff_usage("both sides are /dev/null");
     added = ops[0] == "/dev/null";
     deleted = ops[1] == "/dev/null";
     Operand a = keyframe_source(ops[0], repo, store, git_lock, limits),

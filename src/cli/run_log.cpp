@@ -4,9 +4,9 @@
 #include <unistd.h>
 
 #include <charconv>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
-#include <cstdio>
 
 #include "cli/configured_read_limits.hpp"
 #include "cli/pager.hpp"
@@ -101,8 +101,8 @@ int run_log(Command cmd) {
     std::error_code ec;
     bool is_file = !cmd.path.empty() && std::filesystem::is_regular_file(
                                             std::filesystem::path(start_dir) / cmd.path, ec);
-    if (!is_file || std::string_view(e.what()).find("not a git repository") ==
-                        std::string_view::npos)
+    if (!is_file ||
+        std::string_view(e.what()).find("not a git repository") == std::string_view::npos)
       throw;
     throw FatalError(fmt::format("{}\nhint: to read files outside a repository, use `git "
                                  "meshlog --no-index {}`",
@@ -197,8 +197,10 @@ int run_log(Command cmd) {
   bool page_default = true;
   if (config.pager_meshlog) {
     const std::string& v = *config.pager_meshlog;
-    if (v == "false" || v == "no" || v == "off" || v == "0") page_default = false;
-    else if (v != "true" && v != "yes" && v != "on" && v != "1") pager_program = v;
+    if (v == "false" || v == "no" || v == "off" || v == "0")
+      page_default = false;
+    else if (v != "true" && v != "yes" && v != "on" && v != "1")
+      pager_program = v;
   }
   bool page = cmd.pager.value_or(page_default) && cmd.format == OutputFormat::text;
   Pager pager(page ? choose_pager(pager_program) : "");

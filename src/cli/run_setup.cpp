@@ -248,7 +248,8 @@ std::vector<std::string> stage_attributes(const fs::path& path, const fs::path& 
     std::string pattern = line.substr(0, line.find(' '));
     if (auto own = by_pattern.find(pattern); own != by_pattern.end()) {
       // Appended after it, ours would silently override the user's choice.
-      std::fprintf(stderr, "warning: %s already has '%s'; left alone, so %s is not diffed in parts\n",
+      std::fprintf(stderr,
+                   "warning: %s already has '%s'; left alone, so %s is not diffed in parts\n",
                    shown.c_str(), own->second.c_str(), pattern.c_str());
       continue;
     }

@@ -36,7 +36,7 @@ struct Reader {
     }
     std::memcpy(&v, in.data(), sizeof(T));
     in.remove_prefix(sizeof(T));
-      return v;
+    return v;
   }
   // A count of elements of `element_bytes` each that must fit in what is left.
   uint64_t count(size_t element_bytes) {

@@ -9,8 +9,9 @@
 
 namespace meshlog {
 
-// In native byte order (both ends are the same binary), length-prefixed: "MLW1", then the counts and arrays of positions (3 doubles),
-// triangles (3 uint32), triangle_names (uint32), names, format and error (uint32 length + bytes).
+// In native byte order (both ends are the same binary), length-prefixed: "MLW1", then the counts
+// and arrays of positions (3 doubles), triangles (3 uint32), triangle_names (uint32), names, format
+// and error (uint32 length + bytes).
 std::string encode_load_result(const LoadResult& result);
 
 // The inverse. Nothing when the bytes are not exactly one well-formed record: every count is

@@ -4,14 +4,13 @@
 #include "io/read_assimp_guarded.hpp"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <poll.h>
 #include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
-
-#include <fmt/format.h>
 
 #include <cctype>
 #include <cerrno>
@@ -75,7 +74,9 @@ std::optional<std::string> ask_parent(int fd, std::string_view path) {
   return bytes;
 }
 
-void exit_out_of_memory() { _exit(kExitOutOfMemory); }
+void exit_out_of_memory() {
+  _exit(kExitOutOfMemory);
+}
 
 // The address space the process has mapped now (the fork copied the parent's).
 // field 0 of /proc/self/statm: the address space mapped now (the fork copied the parent's);
@@ -115,13 +116,20 @@ uint64_t statm_bytes(int field) {
 
 std::string signal_name(int sig) {
   switch (sig) {
-    case SIGSEGV: return "SIGSEGV";
-    case SIGBUS: return "SIGBUS";
-    case SIGFPE: return "SIGFPE";
-    case SIGILL: return "SIGILL";
-    case SIGABRT: return "SIGABRT";
-    case SIGKILL: return "SIGKILL";
-    default: return fmt::format("signal {}", sig);
+    case SIGSEGV:
+      return "SIGSEGV";
+    case SIGBUS:
+      return "SIGBUS";
+    case SIGFPE:
+      return "SIGFPE";
+    case SIGILL:
+      return "SIGILL";
+    case SIGABRT:
+      return "SIGABRT";
+    case SIGKILL:
+      return "SIGKILL";
+    default:
+      return fmt::format("signal {}", sig);
   }
 }
 
@@ -175,7 +183,8 @@ LoadResult read_assimp_guarded(std::string_view bytes, std::string_view hint,
   // 40 bytes a triangle is more than mesh_wire needs for a mesh within the triangle budget
   // (3 positions of 24 bytes are shared by ~2 triangles on average; 12 + 4 for the triangle).
   const uint64_t max_reply = 64 * 1024 + 40 * limits.max_triangles;
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(limits.importer_wall_seconds);
+  auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(limits.importer_wall_seconds);
   std::string buffer, reply;
   bool replied = false, timed_out = false, too_big = false;
   char chunk[1 << 16];
@@ -213,8 +222,10 @@ LoadResult read_assimp_guarded(std::string_view bytes, std::string_view hint,
         std::optional<std::string> sibling;
         if (read_sibling && limits.max_bytes > 0) sibling = read_sibling(payload);
         if (sibling && sibling->size() > limits.max_bytes) sibling.reset();
-        if (sibling) send_message(fd, 'Y', *sibling);
-        else send_message(fd, 'N', {});
+        if (sibling)
+          send_message(fd, 'Y', *sibling);
+        else
+          send_message(fd, 'N', {});
       }
     }
     if (too_big) break;
@@ -227,7 +238,9 @@ LoadResult read_assimp_guarded(std::string_view bytes, std::string_view hint,
   }
 
   std::string memory = format_bytes(limits.importer_memory);
-  if (timed_out) return fail(fmt::format("did not finish within {} s on this file", limits.importer_wall_seconds));
+  if (timed_out)
+    return fail(
+        fmt::format("did not finish within {} s on this file", limits.importer_wall_seconds));
   if (too_big) return fail("sent back a malformed or oversized reply for this file");
   if (WIFEXITED(status) && WEXITSTATUS(status) == kExitOutOfMemory)
     return fail(fmt::format("needed more than {} on this file", memory));

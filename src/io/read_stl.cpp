@@ -197,8 +197,7 @@ LoadResult read_stl(std::string_view bytes) {
   LoadResult result;
   if (bytes.size() < kHeaderBytes) {
     result.error = fmt::format(
-        "stl: {} bytes is shorter than the 84-byte binary header and not ASCII STL",
-        bytes.size());
+        "stl: {} bytes is shorter than the 84-byte binary header and not ASCII STL", bytes.size());
     return result;
   }
   uint64_t count = read_u32_le(bytes.data() + 80);
@@ -218,16 +217,14 @@ LoadResult read_stl(std::string_view bytes) {
     uint64_t extra = bytes.size() - kHeaderBytes - kFacetBytes * count;
     result = read_binary(bytes, count);
     if (result.ok())
-      result.warning =
-          fmt::format("stl: {} byte{} after the last of the {} facets ignored", extra,
-                      extra == 1 ? "" : "s", count);
+      result.warning = fmt::format("stl: {} byte{} after the last of the {} facets ignored", extra,
+                                   extra == 1 ? "" : "s", count);
     return result;
   }
   result.error = fmt::format(
       "stl: byte 80: binary facet count {} needs {} bytes; the file is {} bytes shorter "
       "(truncated or corrupt)",
-      count, kHeaderBytes + kFacetBytes * count,
-      kHeaderBytes + kFacetBytes * count - bytes.size());
+      count, kHeaderBytes + kFacetBytes * count, kHeaderBytes + kFacetBytes * count - bytes.size());
   return result;
 }
 

@@ -68,8 +68,8 @@ static std::string author_name(const std::string& author) {
 
 static std::string commit_text(const FrameInfo& f, const Style& style) {
   std::string id = f.short_id.empty() ? f.name : f.short_id;
-  return fmt::format("{} ({}, {})", style.paint(escape_text(id), "33"), escape_text(author_name(f.author)),
-                     f.date.substr(0, 10));
+  return fmt::format("{} ({}, {})", style.paint(escape_text(id), "33"),
+                     escape_text(author_name(f.author)), f.date.substr(0, 10));
 }
 
 // The log's words for a change.

@@ -102,7 +102,8 @@ std::string render_history(const Report& report, const HistoryOptions& options,
                                    : "first version";
     }
     if (!f.renamed_from.empty()) {
-      note += (note.empty() ? "" : "; ") + fmt::format("renamed from {}", escape_text(f.renamed_from));
+      note +=
+          (note.empty() ? "" : "; ") + fmt::format("renamed from {}", escape_text(f.renamed_from));
     }
     if (has_step && size_t(k) < report.timeline.restores.size() &&
         report.timeline.restores[size_t(k)] >= 0) {

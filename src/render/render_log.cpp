@@ -293,8 +293,7 @@ std::string render_log(const Report& report, const Style& style) {
       continue;
     }
     out += fmt::format("{} {}: {} parts, {} polygons\n", head, escape_text(f.name),
-                       format_count(f.components),
-                       format_count(f.polygons));
+                       format_count(f.components), format_count(f.polygons));
     int32_t k = analysed_index[i];
     if (k <= 0) continue;  // the first analysed frame has no step before it
     if (size_t(k) < report.timeline.restores.size() && report.timeline.restores[size_t(k)] >= 0) {

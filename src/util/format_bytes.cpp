@@ -26,10 +26,14 @@ std::optional<uint64_t> parse_bytes(std::string_view text) {
   if (ec != std::errc() || end == text.data()) return std::nullopt;
   std::string_view suffix(end, size_t(text.data() + text.size() - end));
   int shift = 0;
-  if (suffix == "k" || suffix == "K") shift = 10;
-  else if (suffix == "m" || suffix == "M") shift = 20;
-  else if (suffix == "g" || suffix == "G") shift = 30;
-  else if (!suffix.empty()) return std::nullopt;
+  if (suffix == "k" || suffix == "K")
+    shift = 10;
+  else if (suffix == "m" || suffix == "M")
+    shift = 20;
+  else if (suffix == "g" || suffix == "G")
+    shift = 30;
+  else if (!suffix.empty())
+    return std::nullopt;
   if (shift && n > (UINT64_MAX >> shift)) return std::nullopt;
   return n << shift;
 }

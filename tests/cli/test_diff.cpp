@@ -212,10 +212,10 @@ TEST_CASE("diff: difftool on a commit that adds a model, through the real git", 
   repo.commit("first");
   repo.write("model.obj", table_obj({.lamp = true}));
   repo.commit("add the model");
-  ProcessResult r = run_process(
-      {"git", "-c", "difftool.meshlog.cmd=git-meshlog diff \"$LOCAL\" \"$REMOTE\"",
-       "difftool", "--no-prompt", "-t", "meshlog", "HEAD~1", "HEAD", "--", "model.obj"},
-      repo.dir(), git_env(repo.dir()));
+  ProcessResult r =
+      run_process({"git", "-c", "difftool.meshlog.cmd=git-meshlog diff \"$LOCAL\" \"$REMOTE\"",
+                   "difftool", "--no-prompt", "-t", "meshlog", "HEAD~1", "HEAD", "--", "model.obj"},
+                  repo.dir(), git_env(repo.dir()));
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
   CHECK(count(r.out, " added at ") == 6);

@@ -62,8 +62,9 @@ TEST_CASE("hostile: a file over the size limit names the limit and meshlog.maxSi
   ProcessResult small = run_git_meshlog(repo.dir(), {"model.obj"});
   INFO(small.out << small.err);
   CHECK(small.exit_code == 0);
-  CHECK(contains(small.out, "is over the size limit of 1 KiB; raise it with `git config "
-                            "meshlog.maxSize "));
+  CHECK(contains(small.out,
+                 "is over the size limit of 1 KiB; raise it with `git config "
+                 "meshlog.maxSize "));
   ProcessResult summary = run_git_meshlog(repo.dir(), {"summary", "model.obj"});
   CHECK(contains(summary.out, "unreadable: "));
   CHECK(contains(summary.out, "over the size limit of 1 KiB"));
@@ -81,17 +82,20 @@ TEST_CASE("hostile: escape bytes in a part name reach no text output raw", "[cli
   repo.commit("first");
   repo.write("model.obj", evil_obj(5));
   repo.commit("lift");
-  for (std::vector<std::string> args :
-       {std::vector<std::string>{"model.obj"}, {"--oneline", "model.obj"},
-        {"--timeline", "model.obj"}, {"summary", "model.obj"}, {"blame", "model.obj"},
-        {"diff", "HEAD~1:model.obj", "HEAD:model.obj"}}) {
+  for (std::vector<std::string> args : {std::vector<std::string>{"model.obj"},
+                                        {"--oneline", "model.obj"},
+                                        {"--timeline", "model.obj"},
+                                        {"summary", "model.obj"},
+                                        {"blame", "model.obj"},
+                                        {"diff", "HEAD~1:model.obj", "HEAD:model.obj"}}) {
     ProcessResult r = run_git_meshlog(repo.dir(), args);
     INFO(args[0] << ": " << r.out << r.err);
     CHECK(r.exit_code == 0);
     CHECK_FALSE(has_control_bytes(r.out));
     CHECK_FALSE(has_control_bytes(r.err));
   }
-  CHECK(contains(run_git_meshlog(repo.dir(), {"model.obj"}).out, "\"evil\\x1b]0;TITLE\\x07\\x1b[2J\""));
+  CHECK(contains(run_git_meshlog(repo.dir(), {"model.obj"}).out,
+                 "\"evil\\x1b]0;TITLE\\x07\\x1b[2J\""));
   // JSON keeps its own escapes.
   ProcessResult json = run_git_meshlog(repo.dir(), {"--format=json", "model.obj"});
   CHECK(contains(json.out, "evil\\u001b]0;TITLE\\u0007\\u001b[2J"));
@@ -121,9 +125,10 @@ TEST_CASE("hostile: two different unreadable versions give different textconv li
   TempDir dir;
   std::string a = write_file(dir, "a.obj", "v 0 0 0\nf 1 2 9\n");
   std::string b = write_file(dir, "b.obj", "v 0 0 1\nf 1 2 9\n");
-  std::string pa = write_file(dir, "pa.obj",
-                              "version https://git-lfs.github.com/spec/v1\noid sha256:" +
-                                  std::string(64, 'a') + "\nsize 1234\n");
+  std::string pa =
+      write_file(dir, "pa.obj",
+                 "version https://git-lfs.github.com/spec/v1\noid sha256:" + std::string(64, 'a') +
+                     "\nsize 1234\n");
   ProcessResult ra = run_git_meshlog(dir.dir(), {"summary", a});
   ProcessResult rb = run_git_meshlog(dir.dir(), {"summary", b});
   CHECK(contains(ra.out, "unreadable: 16 bytes, blob "));
@@ -174,8 +179,9 @@ TEST_CASE("hostile: the smaller ones — --help without a page, a hint for --no-
   ProcessResult outside = run_git_meshlog(dir.dir(), {"a.obj"});
   CHECK(outside.exit_code == 128);
   CHECK(contains(outside.err, "not a git repository"));
-  CHECK(contains(outside.err, "hint: to read files outside a repository, use `git meshlog "
-                              "--no-index a.obj`"));
+  CHECK(contains(outside.err,
+                 "hint: to read files outside a repository, use `git meshlog "
+                 "--no-index a.obj`"));
   CHECK_FALSE(contains(run_git_meshlog(dir.dir(), {"b.obj"}).err, "hint:"));
 }
 

@@ -1,6 +1,6 @@
-#include "git/command_line_config.hpp"
-
 #include <catch2/catch.hpp>
+
+#include "git/command_line_config.hpp"
 
 namespace meshlog {
 

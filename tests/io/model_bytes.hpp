@@ -172,7 +172,8 @@ namespace meshlog::test {
 // A COLLADA 1.4.1 document with one node "tri" drawing one triangle (0,0,0) (1,0,0) (0,1,0).
 // `count` is the float_array's count attribute and `p` the index list, so the hostile variants
 // of issue 11 are one argument away from a valid file.
-inline std::string triangle_collada(const std::string& count = "9", const std::string& p = "0 1 2") {
+inline std::string triangle_collada(const std::string& count = "9",
+                                    const std::string& p = "0 1 2") {
   return fmt::format(R"(<?xml version="1.0" encoding="utf-8"?>
 <COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
   <asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>

@@ -1,10 +1,9 @@
-#include "io/read_assimp_guarded.hpp"
-
 #include <catch2/catch.hpp>
 
 #include "io/load_mesh.hpp"
 #include "io/mesh_wire.hpp"
 #include "io/model_bytes.hpp"
+#include "io/read_assimp_guarded.hpp"
 
 namespace meshlog {
 namespace {
@@ -64,12 +63,12 @@ TEST_CASE("read_assimp_guarded: the CPU limit ends an importer that does not fin
   ReadLimits limits = test_limits();
   limits.importer_memory = uint64_t{64} << 30;
   limits.importer_cpu_seconds = 1;
-  LoadResult r =
-      read_assimp_guarded(test::triangle_collada("9", "0 1\x01 2"), "dae", {}, limits);
+  LoadResult r = read_assimp_guarded(test::triangle_collada("9", "0 1\x01 2"), "dae", {}, limits);
   INFO(r.error);
   REQUIRE_FALSE(r.ok());
-  bool limit_named = r.error == "dae: the COLLADA importer needed more than 1 s of CPU time on "
-                                "this file" ||
+  bool limit_named = r.error ==
+                         "dae: the COLLADA importer needed more than 1 s of CPU time on "
+                         "this file" ||
                      r.error.find("needed more than 64 GiB") != std::string::npos;
   CHECK(limit_named);
 }
@@ -107,7 +106,9 @@ TEST_CASE("decode_load_result: round trip, and every malformed record refused", 
   SECTION("every truncation is refused") {
     for (size_t n = 0; n < bytes.size(); ++n) CHECK_FALSE(decode_load_result(bytes.substr(0, n)));
   }
-  SECTION("trailing bytes are refused") { CHECK_FALSE(decode_load_result(bytes + "x")); }
+  SECTION("trailing bytes are refused") {
+    CHECK_FALSE(decode_load_result(bytes + "x"));
+  }
   SECTION("an index past the positions is refused") {
     LoadResult bad = in;
     bad.mesh.triangles = {{0, 1, 3}};

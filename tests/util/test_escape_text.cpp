@@ -1,6 +1,6 @@
-#include "util/escape_text.hpp"
-
 #include <catch2/catch.hpp>
+
+#include "util/escape_text.hpp"
 
 namespace meshlog {
 

@@ -1,6 +1,6 @@
-#include "util/format_bytes.hpp"
-
 #include <catch2/catch.hpp>
+
+#include "util/format_bytes.hpp"
 
 namespace meshlog {
 
