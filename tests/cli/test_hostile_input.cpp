@@ -134,7 +134,8 @@ TEST_CASE("hostile: two different unreadable versions give different textconv li
   CHECK(contains(ra.out, "unreadable: 16 bytes, blob "));
   CHECK(ra.out != rb.out);
   ProcessResult rp = run_git_meshlog(dir.dir(), {"summary", pa});
-  CHECK(contains(rp.out, "Git LFS pointer, oid sha256:" + std::string(64, 'a') + ", size 1234"));
+  CHECK(contains(rp.out, "lfs-pointer: a Git LFS pointer (object " + std::string(12, 'a') +
+                            "…, 1234 bytes)"));
 }
 
 TEST_CASE("hostile: a padded binary STL is read, with a warning from summary", "[cli]") {
@@ -240,8 +241,8 @@ TEST_CASE("hostile: two different LFS pointers show as a change through git diff
                                 git_env(repo.dir()));
   INFO(r.out << r.err);
   CHECK(r.exit_code == 0);
-  CHECK(contains(r.out, "-unreadable: Git LFS pointer, oid sha256:" + std::string(64, 'a')));
-  CHECK(contains(r.out, "+unreadable: Git LFS pointer, oid sha256:" + std::string(64, 'b')));
+  CHECK(contains(r.out, "-lfs-pointer: a Git LFS pointer (object " + std::string(12, 'a')));
+  CHECK(contains(r.out, "+lfs-pointer: a Git LFS pointer (object " + std::string(12, 'b')));
 }
 
 TEST_CASE("hostile: summary and --no-index of a .gltf read the .bin beside it", "[cli]") {

@@ -92,9 +92,10 @@ void read_everything(LfsHistory& h, const std::vector<std::string>& env) {
   std::string oid = meshlog::sha256_hex(table_obj({.drop_leg = true}));
   CHECK(
       gone_summary.out.starts_with("lfs-pointer: a Git LFS pointer (object " + oid.substr(0, 12)));
+  // An unreadable side is reported with exit 0, so that git's difftool goes on (issue 11).
   ProcessResult gone_diff = git_meshlog(dir, {"diff", "HEAD:gone.obj", "HEAD:m.obj"}, env);
-  CHECK(gone_diff.exit_code == 128);
-  CHECK(contains(gone_diff.err, "is lfs-pointer: "));
+  CHECK(gone_diff.exit_code == 0);
+  CHECK(contains(gone_diff.out, "lfs-pointer HEAD:gone.obj: a Git LFS pointer (object "));
 }
 
 }  // namespace
