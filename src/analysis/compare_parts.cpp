@@ -8,7 +8,13 @@
 // - Selection by overlap (the share of sampled surface that lies within reach of the other
 //   version, both ways), not by mean distance: a part with one new boss is still best aligned
 //   where the rest of it did not change, although the mean distance would pull it towards the
-//   boss. When nothing overlaps (a part scaled about its centre), the smallest mean distance.
+//   boss. When less than half overlaps (a part scaled about its centre, or remodelled), no turn,
+//   and the centroid's shift only when the part's old and new boxes are mostly apart and the
+//   shift explains the surface clearly better than staying put.
+// - A turn or a move the overlap does not need (it stays within 3% without it) is dropped.
+// - The same triangulation on both sides (vertex i is vertex i) is fitted from the vertices; when
+//   that fit explains every vertex within the tolerance, no surface search is made at all, and
+//   otherwise the vertices' moves bound the distance and give the changed faces.
 // - Overlap ties (within 3%) go to the smaller motion, and a motion that moves no point of the
 //   part by more than the tolerance is no motion: a symmetric part, or ICP's sub-tolerance drift
 //   on a reshaped one, is not reported as turned or moved.

@@ -47,10 +47,11 @@ struct CompareOptions {
 // Parts without a kept surface (keyframes built from descriptors) are compared by their
 // descriptors: the centroid's move, the PCA extents, no turn, no regions.
 // Registration: candidate motions are the identity, the centroid shift, the vertex-to-vertex fit
-// when both versions share their triangulation, and the 24 axis permutations and sign flips that
-// map one PCA frame onto the other; the best are refined by trimmed point-to-plane ICP on
-// area-weighted samples, and the one that lays the most surface within reach of the other
-// wins, ties going to the smaller motion (a symmetric part turned onto itself did not turn).
+// when both versions share their triangulation (exact for a rigid copy: then nothing else is
+// searched), and the 24 axis permutations and sign flips that map one PCA frame onto the other;
+// the promising ones are refined by trimmed point-to-plane ICP on area-weighted samples, and the
+// one that lays the most surface within reach of the other wins, ties going to the smaller
+// motion (a symmetric part turned onto itself did not turn). See compare_parts.cpp for the rules.
 // Cost: bounded samples per part (a few hundred for the fit, up to 4096 vertices for the verdict)
 // with closest-point queries on a triangle tree; regions visit every face once.
 PartComparison compare_parts(const PartSurface& before, const Component& old_part,
