@@ -26,6 +26,7 @@ namespace {
 
 // One described event: the glyph, the text after the part label, and detail lines (regions).
 struct Described {
+  Op op = Op::added;
   std::string glyph;
   std::string text;
   std::vector<std::string> details;
@@ -102,7 +103,7 @@ std::vector<std::string> region_lines(const std::vector<Region>& regions, const 
 
 Described describe(const Timeline& timeline, const Event& e, bool duplicate, double scale,
                    const Style& style) {
-  Described d{style.op(op_glyph(e.op), e.op), {}, {}};
+  Described d{e.op, style.op(op_glyph(e.op), e.op), {}, {}};
   auto template_label = [&] { return part_label(timeline, uint32_t(e.template_flow), style); };
   switch (e.op) {
     case Op::added:
@@ -235,9 +236,11 @@ std::vector<std::string> describe_step(const Timeline& timeline,
     std::string key;
     if (e.flow == 0) return key;
     for (const Described& d : e.lines) {
-      if (!d.details.empty() || d.text.find("added") == 0 || d.text.find("deleted") == 0 ||
-          d.text.find("duplicated") == 0 || d.text.find("repeated") == 0)
-        return std::string();
+      // Births and deaths name places and templates: each stays on its own line.
+      const bool birth_or_death = d.op == Op::added || d.op == Op::deleted ||
+                                  d.op == Op::duplicated || d.op == Op::instanced ||
+                                  d.op == Op::repeated_copy;
+      if (!d.details.empty() || birth_or_death) return std::string();
       key += d.glyph + d.text + "\n";
     }
     if (key.empty()) return key;
