@@ -111,7 +111,7 @@ std::string read_file(const std::filesystem::path& path) {
 }
 
 TEST_CASE("load_mesh: the real furniture models have their documented triangle counts", "[io]") {
-  // Counts from /work/shared/data/models/SOURCES.md; the quads and n-gons in these files make
+  // Counts from ../shared/data/models/SOURCES.md; the quads and n-gons in these files make
   // them a check of fan triangulation at scale.
   std::filesystem::path dir = std::filesystem::path(MESHLOG_SHARED_DIR) / "data" / "models";
   if (!std::filesystem::is_directory(dir)) {
