@@ -8,14 +8,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fmt/format.h>
-#include <cctype>
 #include <map>
 #include <numbers>
 #include <optional>
 #include <tuple>
-#include <unistd.h>
-#include <memory>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -24,6 +20,7 @@
 #include "generate_sequence.hpp"
 #include "io/load_mesh.hpp"
 #include "split_parts.hpp"
+#include "support/shared_histories.hpp"
 
 using namespace meshlog;
 
@@ -276,22 +273,6 @@ std::vector<GenerateOptions> suite() {
 }
 
 // Runs a shell command; returns its stdout, or nothing when it failed.
-std::optional<std::string> run(const std::string& command) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) return std::nullopt;
-  std::string out;
-  char buffer[65536];
-  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe.get())) > 0;) out.append(buffer, n);
-  if (pclose(pipe.release()) != 0) return std::nullopt;
-  return out;
-}
-
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
-
 // Runs the engine over every sequence of `suite`, scoring it by `rules`.
 Tally run_suite(const std::vector<GenerateOptions>& sequences, const Rules& rules = {}) {
   Tally tally;
@@ -485,49 +466,23 @@ TEST_CASE("analyze: finds turned, reshaped, stretched and re-exported parts and 
 }
 
 TEST_CASE("analyze: the real histories load and analyse frame by frame", "[accuracy]") {
-  const std::filesystem::path histories = MESHLOG_SHARED_DIR "/data/histories";
+  const std::filesystem::path histories = test::shared_histories();
   if (!std::filesystem::exists(histories)) {
     WARN("skipped: " << histories << " is absent");
     return;
   }
-  std::filesystem::path root = std::filesystem::temp_directory_path() /
-                               fmt::format("meshlog-accuracy-{}", static_cast<long>(getpid()));
   int bundles = 0;
   for (const auto& entry : std::filesystem::directory_iterator(histories)) {
     if (entry.path().extension() != ".bundle") continue;
     ++bundles;
-    std::string name = entry.path().stem().string();
-    INFO(name);
-    std::filesystem::path dir = root / name;
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(root);
-    REQUIRE(run("git clone -q " + quote(entry.path().string()) + " " + quote(dir.string()) + " 2>&1"));
-    std::string git = "git -C " + quote(dir.string()) + " ";
-    // The model is the repository's one file with a model extension.
-    auto files = run(git + "ls-files");
-    REQUIRE(files);
-    std::string path;
-    std::istringstream lines(*files);
-    for (std::string line; std::getline(lines, line);) {
-      std::string ext = std::filesystem::path(line).extension().string();
-      for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (ext == ".stl" || ext == ".obj" || ext == ".ply" || ext == ".off") path = line;
-    }
-    REQUIRE_FALSE(path.empty());
-    auto log = run(git + "log --format=%H --diff-filter=ACMR -- " + quote(path));  // not deletions
-    REQUIRE(log);
-    std::vector<std::string> commits;
-    std::istringstream hashes(*log);
-    for (std::string line; std::getline(hashes, line);) {
-      if (!line.empty()) commits.insert(commits.begin(), line);  // oldest first
-    }
-    REQUIRE(commits.size() >= 2);
+    INFO(entry.path().stem().string());
+    const std::optional<test::BundleVersions> versions = test::read_bundle(entry.path());
+    REQUIRE(versions);
+    REQUIRE(versions->commits.size() >= 2);
     std::vector<Keyframe> frames;
-    for (const auto& commit : commits) {
-      auto bytes = run(git + "show " + commit + ":" + quote(path));
-      REQUIRE(bytes);
-      LoadResult loaded = load_mesh(*bytes, path);
-      INFO(commit << ": " << loaded.error);
+    for (size_t i = 0; i < versions->bytes.size(); ++i) {
+      LoadResult loaded = load_mesh(versions->bytes[i], versions->path);
+      INFO(versions->commits[i] << ": " << loaded.error);
       REQUIRE(loaded.ok());
       frames.push_back(make_keyframe(loaded.mesh));
       CHECK(!frames.back().components.empty());
@@ -536,6 +491,5 @@ TEST_CASE("analyze: the real histories load and analyse frame by frame", "[accur
     REQUIRE_NOTHROW(timeline = analyze(frames));
     CHECK(timeline.flow_of.size() == frames.size());
   }
-  std::filesystem::remove_all(root);
   CHECK(bundles > 0);
 }

@@ -4,40 +4,19 @@
 // cleanly when its bundle is absent.
 #include <catch2/catch.hpp>
 
-#include <unistd.h>
-
-#include <cstdio>
 #include <filesystem>
-#include <fmt/format.h>
-#include <memory>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "analysis/analyze.hpp"
 #include "analysis/make_keyframe.hpp"
 #include "io/load_mesh.hpp"
+#include "support/shared_histories.hpp"
 
 using namespace meshlog;
 
 namespace {
-
-std::optional<std::string> run(const std::string& command) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> pipe(popen(command.c_str(), "r"), pclose);
-  if (!pipe) return std::nullopt;
-  std::string out;
-  char buffer[65536];
-  for (size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe.get())) > 0;) out.append(buffer, n);
-  if (pclose(pipe.release()) != 0) return std::nullopt;
-  return out;
-}
-
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 // One bundle's model, every version that git log lists for it (deletions left out), oldest first,
 // analysed as the log analyses a segment.
@@ -61,29 +40,17 @@ struct History {
 };
 
 std::optional<History> load_history(const std::string& bundle, const std::string& path) {
-  const std::filesystem::path file =
-      std::filesystem::path(MESHLOG_SHARED_DIR "/data/histories") / (bundle + ".bundle");
+  const std::filesystem::path file = test::shared_histories() / (bundle + ".bundle");
   if (!std::filesystem::exists(file)) return std::nullopt;
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    fmt::format("meshlog-real-{}-{}", bundle, long(getpid()));
-  std::filesystem::remove_all(dir);
-  if (!run("git clone -q " + quote(file.string()) + " " + quote(dir.string()) + " 2>&1"))
-    return std::nullopt;
-  const std::string git = "git -C " + quote(dir.string()) + " ";
+  std::optional<test::BundleVersions> versions = test::read_bundle(file, path);
+  if (!versions) return std::nullopt;
   History h;
-  const auto log = run(git + "log --format=%H --diff-filter=ACMR -- " + quote(path));
-  if (!log) return std::nullopt;
-  std::istringstream lines(*log);
-  for (std::string line; std::getline(lines, line);)
-    if (!line.empty()) h.commits.insert(h.commits.begin(), line);
-  for (const std::string& commit : h.commits) {
-    const auto bytes = run(git + "show " + commit + ":" + quote(path));
-    if (!bytes) return std::nullopt;
-    const LoadResult loaded = load_mesh(*bytes, path);
+  h.commits = std::move(versions->commits);
+  for (const std::string& bytes : versions->bytes) {
+    const LoadResult loaded = load_mesh(bytes, path);
     if (!loaded.ok()) return std::nullopt;
     h.frames.push_back(make_keyframe(loaded.mesh));
   }
-  std::filesystem::remove_all(dir);
   h.timeline = analyze(h.frames);
   return h;
 }
