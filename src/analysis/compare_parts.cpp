@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include "analysis/changed_regions.hpp"
 #include "util/triangle_tree.hpp"
@@ -40,6 +41,10 @@ constexpr int kIcpIterations = 15;
 constexpr size_t kRegionFaceBudget = 500000;  // faces per side beyond which no regions are made
 constexpr size_t kMaxRegions = 16;
 
+double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) {
+  return 0.5 * (b - a).cross(c - a).norm();
+}
+
 // Deterministic area-weighted points on a surface: stratified over the cumulative area, with
 // barycentric coordinates from two golden-ratio sequences.
 std::vector<Vec3> area_samples(std::span<const Vec3> positions,
@@ -48,7 +53,7 @@ std::vector<Vec3> area_samples(std::span<const Vec3> positions,
   double total = 0;
   for (size_t f = 0; f < triangles.size(); ++f) {
     const auto& t = triangles[f];
-    total += 0.5 * (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]]).norm();
+    total += triangle_area(positions[t[0]], positions[t[1]], positions[t[2]]);
     cumulative[f] = total;
   }
   std::vector<Vec3> out;
@@ -239,6 +244,16 @@ RigidMotion kabsch(std::span<const Vec3> from, std::span<const Vec3> to) {
   return m;
 }
 
+// Vertex i is vertex i (the same triangulation): the largest distance between a moved old vertex
+// and its new one, which bounds the distance of the two surfaces.
+double largest_vertex_move(std::span<const Vec3> from, std::span<const Vec3> to,
+                           const RigidMotion& motion) {
+  double worst = 0;
+  for (size_t v = 0; v < from.size(); ++v)
+    worst = std::max(worst, (motion.apply(from[v]) - to[v]).norm());
+  return worst;
+}
+
 // How far the motion moves the part at most: the centre's shift plus the turn at the radius.
 double motion_size(const RigidMotion& m, const Vec3& centre, double radius) {
   const double angle = Eigen::AngleAxisd(m.rotation).angle();
@@ -255,6 +270,31 @@ double largest_distance(const Side& from, const Side& to, const RigidMotion& mot
     for (const Vec3& p : *list) worst = std::max(worst, from.tree.closest(back.apply(p)).distance);
   }
   return worst;
+}
+
+// The box, area-weighted centre, area (as area_added) and largest deviation of some faces of a
+// surface; face_deviation: #F, how far each face lies from the other version.
+Region region_of_faces(const PartSurface& surface, const FaceRegion& faces,
+                       const std::vector<double>& face_deviation) {
+  Region r;
+  r.box_min = Vec3::Constant(std::numeric_limits<double>::infinity());
+  r.box_max = -r.box_min;
+  Vec3 weighted = Vec3::Zero();
+  for (uint32_t f : faces.faces) {
+    const auto& t = surface.triangles[f];
+    const Vec3 &a = surface.positions[t[0]], &b = surface.positions[t[1]],
+               &c = surface.positions[t[2]];
+    const double area = triangle_area(a, b, c);
+    for (const Vec3* v : {&a, &b, &c}) {
+      r.box_min = r.box_min.cwiseMin(*v);
+      r.box_max = r.box_max.cwiseMax(*v);
+    }
+    weighted += area * (a + b + c) / 3;
+    r.area_added += area;
+    r.max_deviation = std::max(r.max_deviation, face_deviation[f]);
+  }
+  r.centroid = r.area_added > 0 ? Vec3(weighted / r.area_added) : Vec3((r.box_min + r.box_max) / 2);
+  return r;
 }
 
 // The changed faces of `side` against `other`, as regions in the new frame. `motion` maps `side`
@@ -281,24 +321,8 @@ std::vector<Region> regions_of(const Side& side, const RigidMotion& motion, cons
   }
   const PartSurface surface{moved, side.triangles};
   for (const FaceRegion& faces : changed_regions(surface, changed)) {
-    Region r;
-    r.box_min = Vec3::Constant(std::numeric_limits<double>::infinity());
-    r.box_max = -r.box_min;
-    double area = 0;
-    Vec3 weighted = Vec3::Zero();
-    for (uint32_t f : faces.faces) {
-      const auto& t = side.triangles[f];
-      const double a = 0.5 * (moved[t[1]] - moved[t[0]]).cross(moved[t[2]] - moved[t[0]]).norm();
-      for (uint32_t v : t) {
-        r.box_min = r.box_min.cwiseMin(moved[v]);
-        r.box_max = r.box_max.cwiseMax(moved[v]);
-      }
-      weighted += a * (moved[t[0]] + moved[t[1]] + moved[t[2]]) / 3;
-      area += a;
-      r.max_deviation = std::max(r.max_deviation, face_deviation[f]);
-    }
-    r.centroid = area > 0 ? Vec3(weighted / area) : Vec3((r.box_min + r.box_max) / 2);
-    (added ? r.area_added : r.area_removed) = area;
+    Region r = region_of_faces(surface, faces, face_deviation);
+    if (!added) std::swap(r.area_added, r.area_removed);
     out.push_back(r);
   }
   return out;
@@ -390,33 +414,21 @@ std::vector<Region> corresponding_regions(std::span<const Vec3> old_positions,
   for (size_t v = 0; v < deviation.size(); ++v)
     deviation[v] = (motion.apply(old_positions[v]) - after.positions[v]).norm();
   std::vector<uint8_t> changed(faces, 0);
+  std::vector<double> face_deviation(faces, 0);
   for (size_t f = 0; f < faces; ++f) {
     const auto& t = after.triangles[f];
-    changed[f] = std::max({deviation[t[0]], deviation[t[1]], deviation[t[2]]}) > tolerance;
+    face_deviation[f] = std::max({deviation[t[0]], deviation[t[1]], deviation[t[2]]});
+    changed[f] = face_deviation[f] > tolerance;
   }
-  auto area = [](const Vec3& a, const Vec3& b, const Vec3& c) {
-    return 0.5 * (b - a).cross(c - a).norm();
-  };
   for (const FaceRegion& faces_of : changed_regions(after, changed)) {
-    Region r;
-    r.box_min = Vec3::Constant(std::numeric_limits<double>::infinity());
-    r.box_max = -r.box_min;
-    Vec3 weighted = Vec3::Zero();
+    Region r = region_of_faces(after, faces_of, face_deviation);
+    // The same faces before: what they covered is what was removed.
     for (uint32_t f : faces_of.faces) {
       const auto& t = after.triangles[f];
-      const Vec3 &a = after.positions[t[0]], &b = after.positions[t[1]], &c = after.positions[t[2]];
-      const double added = area(a, b, c);
-      r.area_added += added;
-      r.area_removed += area(motion.apply(old_positions[t[0]]), motion.apply(old_positions[t[1]]),
-                             motion.apply(old_positions[t[2]]));
-      weighted += added * (a + b + c) / 3;
-      for (uint32_t v : t) {
-        r.box_min = r.box_min.cwiseMin(after.positions[v]);
-        r.box_max = r.box_max.cwiseMax(after.positions[v]);
-        r.max_deviation = std::max(r.max_deviation, deviation[v]);
-      }
+      r.area_removed += triangle_area(motion.apply(old_positions[t[0]]),
+                                      motion.apply(old_positions[t[1]]),
+                                      motion.apply(old_positions[t[2]]));
     }
-    r.centroid = r.area_added > 0 ? Vec3(weighted / r.area_added) : Vec3((r.box_min + r.box_max) / 2);
     out.push_back(r);
   }
   return out;
@@ -480,14 +492,14 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
                          before.positions.size() == after.positions.size() &&
                          std::equal(before.triangles.begin(), before.triangles.end(),
                                     after.triangles.begin());
+  std::optional<RigidMotion> vertex_fit;  // same_mesh: the vertices' own rigid fit
   if (same_mesh) {
     // The same triangulation (vertex i is vertex i): a rigid motion is fitted exactly from the
     // vertices, and when it explains them all within the tolerance nothing else is needed, with
     // no surface search at all (the moved and turned parts of most edits).
-    RigidMotion fit = kabsch(old_positions, after.positions);
-    double worst = 0;
-    for (size_t v = 0; v < old_positions.size(); ++v)
-      worst = std::max(worst, (fit.apply(old_positions[v]) - after.positions[v]).norm());
+    vertex_fit = kabsch(old_positions, after.positions);
+    const RigidMotion& fit = *vertex_fit;
+    const double worst = largest_vertex_move(old_positions, after.positions, fit);
     if (worst <= tolerance) {
       const Vec3 centre = map(old_part.centroid);
       out.centre = centre;
@@ -499,7 +511,6 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
       return out;
     }
   }
-  const std::vector<Vec3> old_copy = same_mesh ? old_positions : std::vector<Vec3>{};
   const Side from = make_side(std::move(old_positions), before, map(old_part.centroid),
                               model.rotation * old_part.axes);
   const Side to = make_side(std::vector<Vec3>(after.positions.begin(), after.positions.end()), after,
@@ -566,9 +577,8 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
   if (!settled && same_mesh) {
     // The same triangulation but not a rigid copy (the exact case returned above): the vertex
     // fit is the start, and ICP on the surface trims what was edited.
-    const RigidMotion fit = kabsch(from.positions, to.positions);
-    consider(fit);
-    consider(icp(from, to, fit, reach, cap, radius, tolerance));
+    consider(*vertex_fit);
+    consider(icp(from, to, *vertex_fit, reach, cap, radius, tolerance));
     settled = true;
   }
   if (!settled) {
@@ -659,13 +669,10 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
   out.size_after = extents_of(to.positions, Eigen::Matrix3d::Identity());
   if (same_mesh) {
     // Vertex i is vertex i: the vertices' own moves bound the distance of the surfaces.
-    double worst = 0;
-    for (size_t v = 0; v < old_copy.size(); ++v)
-      worst = std::max(worst, (motion.apply(old_copy[v]) - after.positions[v]).norm());
-    out.distance = worst;
-    out.same_shape = worst <= tolerance;
+    out.distance = largest_vertex_move(from.positions, after.positions, motion);
+    out.same_shape = out.distance <= tolerance;
     if (!out.same_shape && options.regions)
-      out.regions = merge_regions(corresponding_regions(old_copy, motion, after, tolerance), reach);
+      out.regions = merge_regions(corresponding_regions(from.positions, motion, after, tolerance), reach);
     return out;
   }
   out.distance = largest_distance(from, to, motion);
