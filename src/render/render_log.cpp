@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <map>
+#include <optional>
 
 #include "analysis/compress_timeline.hpp"
 #include "render/format_number.hpp"
@@ -33,14 +34,13 @@ struct Described {
 };
 
 // "z", "-x", or the axis as a vector when it is none of the model's axes (within 0.5°).
-std::string axis_name(const Vec3& axis, double scale) {
+std::string axis_name(const Vec3& axis) {
   static constexpr const char* kNames[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
     if (std::abs(axis[k]) >= std::cos(0.5 * M_PI / 180)) {
       return fmt::format("{}{}", axis[k] < 0 ? "−" : "", kNames[k]);
     }
   }
-  (void)scale;
   return fmt::format("({:.3f}, {:.3f}, {:.3f})", axis.x(), axis.y(), axis.z());
 }
 
@@ -76,14 +76,14 @@ std::string area_text(double x) {
   return fmt::format("{:.3g}", x);
 }
 
-// The largest regions, one line each. A single region as large as the part itself (a uniform
-// resize) says nothing the size line does not, and is left out.
-std::vector<std::string> region_lines(const std::vector<Region>& regions, const Vec3& part_size,
-                                      double scale) {
+// The largest regions, one line each. For a resize (part_size given), a single region as large
+// as the part itself (a uniform resize) says nothing the size line does not, and is left out.
+std::vector<std::string> region_lines(const std::vector<Region>& regions,
+                                      std::optional<Vec3> part_size, double scale) {
   constexpr size_t kShown = 3;
   std::vector<std::string> out;
-  if (regions.size() == 1 &&
-      box_text(regions[0].box_max - regions[0].box_min, scale) == box_text(part_size, scale))
+  if (part_size && regions.size() == 1 &&
+      box_text(regions[0].box_max - regions[0].box_min, scale) == box_text(*part_size, scale))
     return out;
   for (size_t i = 0; i < regions.size() && i < kShown; ++i) {
     const Region& r = regions[i];
@@ -137,7 +137,7 @@ Described describe(const Timeline& timeline, const Event& e, bool duplicate, dou
       break;
     case Op::rotated:
       d.text = fmt::format("turned {} about {}", degrees_text(e.rotation_degrees),
-                           axis_name(e.rotation_axis, scale));
+                           axis_name(e.rotation_axis));
       break;
     case Op::polycount_increased:
     case Op::polycount_decreased:
@@ -155,7 +155,7 @@ Described describe(const Timeline& timeline, const Event& e, bool duplicate, dou
     }
     case Op::reshaped:
       d.text = fmt::format("reshaped within its box {}", box_text(e.size[1], scale));
-      d.details = region_lines(e.regions, Vec3::Constant(-1), scale);
+      d.details = region_lines(e.regions, std::nullopt, scale);
       break;
     case Op::model_transformed: {
       std::vector<std::string> what;
@@ -167,7 +167,7 @@ Described describe(const Timeline& timeline, const Event& e, bool duplicate, dou
           degrees = 360 - degrees;
           axis = -axis;
         }
-        what.push_back(fmt::format("turned {} about {}", degrees_text(degrees), axis_name(axis, scale)));
+        what.push_back(fmt::format("turned {} about {}", degrees_text(degrees), axis_name(axis)));
       }
       if (e.transform.scale != 1) what.push_back(fmt::format("scaled ×{:.4g}", e.transform.scale));
       if (what.empty()) what.push_back(fmt::format("moved by {}", format_vec(e.transform.translation, scale)));
