@@ -127,13 +127,10 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
   }
 
   const Inliers counter(before, after, reach);
-  auto inliers_of = [&](const Similarity& t, std::vector<std::pair<uint32_t, uint32_t>>* out) {
-    return counter.count(t, out);
-  };
   const size_t needed = counter.needed();
 
-  // Most parts where they were: the model did not move (no registration needed).
-  if (model_in_place(before, after, tolerance)) return std::nullopt;
+  // Most parts where they were: the model did not move (model_in_place, on the index built here).
+  if (2 * counter.count(Similarity{}).first >= needed) return std::nullopt;
 
   std::optional<Similarity> best;
   std::pair<size_t, double> best_count{0, 0};
@@ -156,7 +153,7 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
     t.rotation = fit.motion.rotation;
     t.scale = s;
     t.translation = fit.motion.rotation * pre.translation + fit.motion.translation;
-    const auto count = inliers_of(t, nullptr);
+    const auto count = counter.count(t);
     if (count.first > best_count.first ||
         (count.first == best_count.first && count.second > best_count.second)) {
       best = t;
@@ -168,7 +165,7 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
 
   // Least squares for scale and translation with the rotation kept: the centroids of the inliers.
   std::vector<std::pair<uint32_t, uint32_t>> inliers;
-  inliers_of(*best, &inliers);
+  counter.count(*best, &inliers);
   Vec3 mean_a = Vec3::Zero(), mean_b = Vec3::Zero();
   for (auto [p, c] : inliers) {
     mean_a += before.components[p].centroid;
