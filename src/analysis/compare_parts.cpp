@@ -643,6 +643,12 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
       chosen = shift_index;
   }
   RigidMotion motion = candidates[chosen];
+  if (best_overlap >= 0.5 && chosen != 0) {
+    // Lock the moved surface in at the tolerance itself: trimmed at `reach` (half a percent of
+    // the part), a remodelled neighbourhood still biases the fit by more than the tolerance, and
+    // every face would then read as changed.
+    motion = icp(from, to, motion, 2 * tolerance, reach, radius, tolerance);
+  }
   if (best_overlap >= 0.5) {
     // A turn, or a move, that the fit does not need is drift, not an edit: without it the
     // surface overlaps as well (within the tie margin).
