@@ -38,6 +38,7 @@ constexpr uint32_t kFitSamples = 200;     // area samples per side for ICP and t
 constexpr uint32_t kCoarseSamples = 48;   // for ranking the 24 PCA candidates
 constexpr uint32_t kVertexSamples = 4096; // vertices per side for the verdict's largest distance
 constexpr int kIcpIterations = 15;
+constexpr int kFineIterations = 5;  // of those, at most this many on all samples
 constexpr size_t kRegionFaceBudget = 500000;  // faces per side beyond which no regions are made
 constexpr size_t kMaxRegions = 16;
 
@@ -101,18 +102,20 @@ struct Side {
   std::span<const std::array<uint32_t, 3>> triangles;
   Vec3 centroid = Vec3::Zero();
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
+  Vec3 extents = Vec3::Zero();  // PCA box side lengths along `axes`, longest first
   TriangleTree tree;
   std::vector<Vec3> samples;   // area samples
   std::vector<Vec3> vertices;  // vertex samples
 };
 
 Side make_side(std::vector<Vec3> positions, const PartSurface& surface, const Vec3& centroid,
-               const Eigen::Matrix3d& axes) {
+               const Eigen::Matrix3d& axes, const Vec3& extents) {
   Side side;
   side.positions = std::move(positions);
   side.triangles = surface.triangles;
   side.centroid = centroid;
   side.axes = axes;
+  side.extents = extents;
   side.tree = TriangleTree(side.positions, side.triangles);
   side.samples = area_samples(side.positions, side.triangles, kFitSamples);
   side.vertices = vertex_samples(side.positions);
@@ -152,6 +155,17 @@ Score score(const Side& from, const Side& to, const RigidMotion& motion, double 
   return {double(within) / double(count), sum / double(count)};
 }
 
+// Score::overlap alone, on every sample: whether a sample has surface within reach needs no
+// closest point, only the first triangle found within reach.
+double overlap(const Side& from, const Side& to, const RigidMotion& motion, double reach) {
+  const RigidMotion back = inverse(motion);
+  size_t within = 0;
+  for (const Vec3& p : from.samples) within += to.tree.within(motion.apply(p), reach);
+  for (const Vec3& p : to.samples) within += from.tree.within(back.apply(p), reach);
+  const size_t count = from.samples.size() + to.samples.size();
+  return count == 0 ? 0 : double(within) / double(count);
+}
+
 // Trimmed point-to-plane ICP from `start`, old samples against the new surface. The trimming
 // distance starts at `reach_start` and shrinks to three times the median residual (not below
 // `reach`), so a changed region stops pulling once the unchanged surface has locked in.
@@ -159,13 +173,16 @@ RigidMotion icp(const Side& from, const Side& to, RigidMotion motion, double rea
                 double reach_start, double radius, double tolerance) {
   double trim = reach_start;
   std::vector<double> residuals;
+  // Coarse to fine: every fourth sample until the steps are within `reach`, then all of them.
+  size_t stride = from.samples.size() >= 4 * kCoarseSamples ? 4 : 1;
+  int fine = 0;  // iterations on all samples
   for (int iteration = 0; iteration < kIcpIterations; ++iteration) {
     Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
     Eigen::Matrix<double, 6, 1> rhs = Eigen::Matrix<double, 6, 1>::Zero();
     residuals.clear();
     size_t used = 0;
-    for (const Vec3& s : from.samples) {
-      const Vec3 p = motion.apply(s);
+    for (size_t i = 0; i < from.samples.size(); i += stride) {
+      const Vec3 p = motion.apply(from.samples[i]);
       const SurfaceHit hit = to.tree.closest(p, trim);
       if (!std::isfinite(hit.distance)) continue;
       residuals.push_back(hit.distance);
@@ -199,23 +216,36 @@ RigidMotion icp(const Side& from, const Side& to, RigidMotion motion, double rea
     motion.rotation = svd.matrixU() * svd.matrixV().transpose();
     std::nth_element(residuals.begin(), residuals.begin() + residuals.size() / 2, residuals.end());
     trim = std::clamp(3 * residuals[residuals.size() / 2], reach, trim);
-    if (angle * radius + v.norm() < 0.01 * tolerance) break;
+    const double step = angle * radius + v.norm();
+    if (stride > 1) {
+      if (step < reach || iteration + kFineIterations >= kIcpIterations) stride = 1;
+      continue;
+    }
+    if (step < 0.01 * tolerance || ++fine >= kFineIterations) break;
   }
   return motion;
 }
 
 // The rotations that map one PCA frame onto another: every permutation of the axes with every
-// sign, right-handed ones only (24).
-std::vector<Eigen::Matrix3d> frame_rotations(const Eigen::Matrix3d& from, const Eigen::Matrix3d& to) {
+// sign, right-handed ones only (24) — but a permutation only where it pairs axes of about the
+// same length (within 20%) for at least two of the three, since a part does not trade its
+// longest side for its shortest by turning. The unpermuted frame is always a candidate; a part
+// stretched past another axis's length is registered from the identity and its shift.
+std::vector<Eigen::Matrix3d> frame_rotations(const Eigen::Matrix3d& from, const Vec3& from_extents,
+                                             const Eigen::Matrix3d& to, const Vec3& to_extents) {
+  auto alike = [](double a, double b) { return std::abs(a - b) <= 0.2 * std::max(a, b); };
   std::vector<Eigen::Matrix3d> out;
   int perm[3] = {0, 1, 2};
   do {
+    const bool unpermuted = perm[0] == 0 && perm[1] == 1 && perm[2] == 2;
+    int matching = 0;
+    for (int k = 0; k < 3; ++k) matching += alike(from_extents[k], to_extents[perm[k]]);
+    if (!unpermuted && matching < 2) continue;
     for (int signs = 0; signs < 8; ++signs) {
       Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
       for (int k = 0; k < 3; ++k) s(perm[k], k) = (signs >> k & 1) ? -1 : 1;
-      if (s.determinant() < 0) continue;
-      Eigen::Matrix3d r = to * s * from.transpose();
-      if (r.determinant() < 0) continue;  // a left-handed PCA frame on either side
+      const Eigen::Matrix3d r = to * s * from.transpose();
+      if (r.determinant() < 0) continue;  // a reflection, not a turn
       out.push_back(r);
     }
   } while (std::next_permutation(perm, perm + 3));
@@ -260,15 +290,23 @@ double motion_size(const RigidMotion& m, const Vec3& centre, double radius) {
   return (m.apply(centre) - centre).norm() + angle * radius;
 }
 
+// The largest distance of any sample to the other surface, both ways (a sampled Hausdorff
+// distance). A point within the largest distance found so far cannot raise it, and the tree says
+// so without searching for its closest point.
 double largest_distance(const Side& from, const Side& to, const RigidMotion& motion) {
   const RigidMotion back = inverse(motion);
   double worst = 0;
-  for (const auto* list : {&from.samples, &from.vertices}) {
-    for (const Vec3& p : *list) worst = std::max(worst, to.tree.closest(motion.apply(p)).distance);
-  }
-  for (const auto* list : {&to.samples, &to.vertices}) {
-    for (const Vec3& p : *list) worst = std::max(worst, from.tree.closest(back.apply(p)).distance);
-  }
+  auto run = [&worst](const std::vector<Vec3>& points, const TriangleTree& tree,
+                      const RigidMotion& m) {
+    for (const Vec3& p : points) {
+      const Vec3 q = m.apply(p);
+      if (!tree.within(q, worst)) worst = std::max(worst, tree.closest(q).distance);
+    }
+  };
+  run(from.samples, to.tree, motion);
+  run(from.vertices, to.tree, motion);
+  run(to.samples, from.tree, back);
+  run(to.vertices, from.tree, back);
   return worst;
 }
 
@@ -512,9 +550,9 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
     }
   }
   const Side from = make_side(std::move(old_positions), before, map(old_part.centroid),
-                              model.rotation * old_part.axes);
+                              model.rotation * old_part.axes, model.scale * old_part.extents);
   const Side to = make_side(std::vector<Vec3>(after.positions.begin(), after.positions.end()), after,
-                            new_part.centroid, new_part.axes);
+                            new_part.centroid, new_part.axes, new_part.extents);
   out.centre = from.centroid;
 
   const double reach = std::max(2 * tolerance, 0.005 * diag);
@@ -524,7 +562,7 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
     RigidMotion shift;
     shift.translation = to.centroid - from.centroid;
     std::vector<RigidMotion> starts = {RigidMotion{}, shift};
-    for (const Eigen::Matrix3d& r : frame_rotations(from.axes, to.axes)) {
+    for (const Eigen::Matrix3d& r : frame_rotations(from.axes, from.extents, to.axes, to.extents)) {
       RigidMotion m;
       m.rotation = r;
       m.translation = to.centroid - r * from.centroid;
@@ -542,9 +580,9 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
     double chosen_overlap = -1;
     for (size_t k = 0; k < std::min<size_t>(2, ranked.size()); ++k) {
       const RigidMotion refined = icp(from, to, starts[ranked[k].second], reach, cap, radius, tolerance);
-      const double overlap = score(from, to, refined, reach, cap, kFitSamples).overlap;
-      if (overlap > chosen_overlap) {
-        chosen_overlap = overlap;
+      const double shared = overlap(from, to, refined, reach);
+      if (shared > chosen_overlap) {
+        chosen_overlap = shared;
         chosen_motion = refined;
       }
     }
@@ -559,20 +597,20 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
   // search is skipped (the common case of a part edited in place).
   constexpr double kTie = 0.03;
   std::vector<RigidMotion> candidates;
-  std::vector<Score> scores;
+  std::vector<double> overlaps;  // of each candidate, on every sample
   auto consider = [&](const RigidMotion& m) {
     candidates.push_back(m);
-    scores.push_back(score(from, to, m, reach, cap, kFitSamples));
-    return scores.back();
+    overlaps.push_back(overlap(from, to, m, reach));
+    return overlaps.back();
   };
-  bool settled = consider(RigidMotion{}).overlap >= 1 - kTie;
+  bool settled = consider(RigidMotion{}) >= 1 - kTie;
   size_t shift_index = 0;  // the unrefined centroid shift among the candidates (0: none)
   if (!settled) {
     RigidMotion shift;
     shift.translation = to.centroid - from.centroid;
     shift_index = candidates.size();
     // A part that only moved: nothing smaller than its shift can explain it as well.
-    settled = consider(shift).overlap >= 1 - kTie;
+    settled = consider(shift) >= 1 - kTie;
   }
   if (!settled && same_mesh) {
     // The same triangulation but not a rigid copy (the exact case returned above): the vertex
@@ -582,11 +620,20 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
     settled = true;
   }
   if (!settled) {
-    // ICP from the identity, and from the shift when it overlaps at least as well.
+    // ICP from the identity, and from the shift when it overlaps at least as well. When one of
+    // them lays nearly all surface within reach, no turn can beat it by the tie margin, and the
+    // frame candidates are not tried.
     std::vector<RigidMotion> starts = {RigidMotion{}};
-    if (scores[shift_index].overlap >= scores[0].overlap) starts.push_back(candidates[shift_index]);
+    if (overlaps[shift_index] >= overlaps[0]) starts.push_back(candidates[shift_index]);
+    for (const RigidMotion& start : starts)
+      settled = consider(icp(from, to, start, reach, cap, radius, tolerance)) >= 1 - kTie || settled;
+  }
+  if (!settled) {
+    std::vector<RigidMotion> starts;
     std::vector<std::pair<Score, RigidMotion>> ranked;
-    for (const Eigen::Matrix3d& r : frame_rotations(from.axes, to.axes)) {
+    for (const Eigen::Matrix3d& r : frame_rotations(from.axes, from.extents, to.axes, to.extents)) {
+      // A frame candidate that hardly turns is the shift, refined above already.
+      if (Eigen::AngleAxisd(r).angle() * radius <= reach) continue;
       RigidMotion m;
       m.rotation = r;
       m.translation = to.centroid - r * from.centroid;
@@ -597,7 +644,7 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
     // The best frame candidates by mean distance, not far behind the best of them, and — when
     // staying put already overlaps well — only those that overlap better than it (a turn has to
     // earn its place; a part reshaped in place needs no turned starts).
-    const double stay = scores[0].overlap;
+    const double stay = overlaps[0];
     for (size_t i = 0; i < std::min<size_t>(3, ranked.size()); ++i) {
       if (i > 0 && ranked[i].first.mean > 2 * ranked[0].first.mean + reach) break;
       if (stay >= 0.5 && ranked[i].first.overlap <= stay) continue;
@@ -608,12 +655,12 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
 
   // Choose (see the file comment).
   double best_overlap = 0;
-  for (const Score& sc : scores) best_overlap = std::max(best_overlap, sc.overlap);
+  for (double o : overlaps) best_overlap = std::max(best_overlap, o);
   size_t chosen = 0;
   if (best_overlap >= 0.5) {
     double chosen_size = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < candidates.size(); ++i) {
-      if (scores[i].overlap < best_overlap - kTie) continue;
+      if (overlaps[i] < best_overlap - kTie) continue;
       const double size = motion_size(candidates[i], from.centroid, radius);
       if (size < chosen_size) {
         chosen = i;
@@ -639,7 +686,8 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
       whole *= smaller[k];
     }
     const bool apart = whole > 0 && shared < 0.5 * whole;
-    if (apart && scores[shift_index].mean < 0.8 * scores[0].mean)
+    if (apart && score(from, to, candidates[shift_index], reach, cap, kFitSamples).mean <
+                     0.8 * score(from, to, candidates[0], reach, cap, kFitSamples).mean)
       chosen = shift_index;
   }
   RigidMotion motion = candidates[chosen];
@@ -652,18 +700,18 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
   if (best_overlap >= 0.5) {
     // A turn, or a move, that the fit does not need is drift, not an edit: without it the
     // surface overlaps as well (within the tie margin).
-    const double kept = scores[chosen].overlap;
+    const double kept = overlaps[chosen];
     const Vec3 centre_shift = motion.apply(from.centroid) - from.centroid;
     RigidMotion unturned;
     unturned.translation = centre_shift;
     if (!motion.rotation.isIdentity(0) &&
-        score(from, to, unturned, reach, cap, kFitSamples).overlap >= kept - kTie) {
+        overlap(from, to, unturned, reach) >= kept - kTie) {
       motion = unturned;
     }
     RigidMotion unmoved = motion;
     unmoved.translation = from.centroid - motion.rotation * from.centroid;
     if (centre_shift.norm() > 0 &&
-        score(from, to, unmoved, reach, cap, kFitSamples).overlap >= kept - kTie) {
+        overlap(from, to, unmoved, reach) >= kept - kTie) {
       motion = unmoved;
     }
   }

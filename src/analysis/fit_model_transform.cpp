@@ -139,6 +139,9 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
     const Component& b = after.components[c];
     double s = a.area > 0 && b.area > 0 ? std::sqrt(b.area / a.area) : 1.0;
     if (!std::isfinite(s) || std::abs(s - 1) <= 1e-6) s = 1;
+    // A pair that would not be an inlier of its own transform (its boxes differ beyond what the
+    // scale explains) cannot give the model's: no registration is spent on it.
+    if ((s * a.extents - b.extents).norm() > reach) continue;
     // The old part scaled about its centroid, then registered rigidly.
     Similarity pre;
     pre.scale = s;

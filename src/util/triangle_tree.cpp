@@ -5,6 +5,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace meshlog {
 
@@ -110,47 +111,69 @@ static double box_distance_squared(const Vec3& p, const Vec3& lo, const Vec3& hi
   return d.squaredNorm();
 }
 
+// Branch and bound, nearer child first: `leaf` is called for every leaf whose box lies within
+// `limit` (a squared distance it may lower) and stops the search by returning true.
+template <typename Leaf>
+void TriangleTree::search(const Vec3& query, const double& limit, Leaf&& leaf) const {
+  struct Entry {
+    uint32_t node;
+    double distance;  // squared, from the query to the node's box
+  };
+  Entry stack[128];  // depth is logarithmic; never full for < 2^60 triangles
+  int top = 0;
+  stack[top++] = {0, box_distance_squared(query, nodes_[0].lo, nodes_[0].hi)};
+  while (top > 0) {
+    const Entry entry = stack[--top];
+    if (entry.distance > limit) continue;
+    const Node& node = nodes_[entry.node];
+    if (node.leaf) {
+      if (leaf(node)) return;
+      continue;
+    }
+    if (top + 2 > 128) continue;
+    Entry a{node.a, box_distance_squared(query, nodes_[node.a].lo, nodes_[node.a].hi)};
+    Entry b{node.b, box_distance_squared(query, nodes_[node.b].lo, nodes_[node.b].hi)};
+    if (a.distance < b.distance) std::swap(a, b);
+    if (a.distance <= limit) stack[top++] = a;  // the farther one, searched last
+    if (b.distance <= limit) stack[top++] = b;
+  }
+}
+
 SurfaceHit TriangleTree::closest(const Vec3& query, double max_distance) const {
   SurfaceHit hit;
   if (nodes_.empty()) return hit;
   double best = max_distance * max_distance;
   if (!std::isfinite(best)) best = std::numeric_limits<double>::infinity();
-  uint32_t stack[128];
-  int top = 0;
-  stack[top++] = 0;
-  while (top > 0) {
-    const Node& node = nodes_[stack[--top]];
-    if (box_distance_squared(query, node.lo, node.hi) > best) continue;
-    if (node.leaf) {
-      for (uint32_t s = node.a; s < node.a + node.b; ++s) {
-        const auto& t = triangles_[order_[s]];
-        const Vec3 q = closest_point_on_triangle(query, t[0], t[1], t[2]);
-        const double d = (q - query).squaredNorm();
-        if (d <= best) {
-          best = d;
-          hit.triangle = order_[s];
-          hit.point = q;
-          hit.distance = d;
-        }
+  search(query, best, [&](const Node& node) {
+    for (uint32_t s = node.a; s < node.a + node.b; ++s) {
+      const auto& t = triangles_[order_[s]];
+      const Vec3 q = closest_point_on_triangle(query, t[0], t[1], t[2]);
+      const double d = (q - query).squaredNorm();
+      if (d <= best) {
+        best = d;
+        hit.triangle = order_[s];
+        hit.point = q;
+        hit.distance = d;
       }
-      continue;
     }
-    // Nearer child last on the stack, so it is searched first.
-    const uint32_t a = node.a;
-    const uint32_t b = node.b;
-    const double da = box_distance_squared(query, nodes_[a].lo, nodes_[a].hi);
-    const double db = box_distance_squared(query, nodes_[b].lo, nodes_[b].hi);
-    if (top + 2 > 128) continue;  // depth is logarithmic; never reached for < 2^60 triangles
-    if (da < db) {
-      stack[top++] = b;
-      stack[top++] = a;
-    } else {
-      stack[top++] = a;
-      stack[top++] = b;
-    }
-  }
+    return false;
+  });
   if (std::isfinite(hit.distance)) hit.distance = std::sqrt(hit.distance);
   return hit;
+}
+
+bool TriangleTree::within(const Vec3& query, double distance) const {
+  if (nodes_.empty() || !(distance >= 0)) return false;
+  const double limit = distance * distance;
+  bool found = false;
+  search(query, limit, [&](const Node& node) {
+    for (uint32_t s = node.a; s < node.a + node.b && !found; ++s) {
+      const auto& t = triangles_[order_[s]];
+      found = (closest_point_on_triangle(query, t[0], t[1], t[2]) - query).squaredNorm() <= limit;
+    }
+    return found;
+  });
+  return found;
 }
 
 Vec3 TriangleTree::normal(uint32_t triangle) const {

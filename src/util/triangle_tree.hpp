@@ -40,6 +40,10 @@ class TriangleTree {
   SurfaceHit closest(const Vec3& query,
                      double max_distance = std::numeric_limits<double>::infinity()) const;
 
+  // Whether some surface point lies within `distance` of `query` (inclusive): stops at the first
+  // triangle found, so it is far cheaper than closest() where the answer is mostly yes.
+  bool within(const Vec3& query, double distance) const;
+
   // The unit normal of a triangle (zero for a degenerate one).
   Vec3 normal(uint32_t triangle) const;
 
@@ -51,6 +55,8 @@ class TriangleTree {
     bool leaf = false;
   };
   uint32_t build(uint32_t begin, uint32_t end, std::vector<Vec3>& centres);
+  template <typename Leaf>
+  void search(const Vec3& query, const double& limit, Leaf&& leaf) const;
 
   std::vector<std::array<Vec3, 3>> triangles_;
   std::vector<uint32_t> order_;  // slot -> input triangle index

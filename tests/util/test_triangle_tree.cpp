@@ -1,0 +1,67 @@
+#include <array>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "util/triangle_tree.hpp"
+
+using namespace meshlog;
+
+namespace {
+
+// The brute-force answer: the closest point over every triangle.
+double brute_distance(const Vec3& q, const std::vector<Vec3>& positions,
+                      const std::vector<std::array<uint32_t, 3>>& triangles) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& t : triangles) {
+    const Vec3 p = closest_point_on_triangle(q, positions[t[0]], positions[t[1]], positions[t[2]]);
+    best = std::min(best, (p - q).norm());
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_CASE("closest_point_on_triangle: faces, edges, corners and a degenerate triangle",
+          "[util]") {
+  const Vec3 a(0, 0, 0), b(2, 0, 0), c(0, 2, 0);
+  CHECK((closest_point_on_triangle(Vec3(0.5, 0.5, 3), a, b, c) - Vec3(0.5, 0.5, 0)).norm() < 1e-12);
+  CHECK((closest_point_on_triangle(Vec3(-1, -1, 0), a, b, c) - a).norm() < 1e-12);
+  CHECK((closest_point_on_triangle(Vec3(1, -5, 1), a, b, c) - Vec3(1, 0, 0)).norm() < 1e-12);
+  CHECK((closest_point_on_triangle(Vec3(2, 2, 0), a, b, c) - Vec3(1, 1, 0)).norm() < 1e-12);
+  // Collinear corners: the nearest point of the segment they span.
+  CHECK((closest_point_on_triangle(Vec3(1, 1, 0), a, b, Vec3(1, 0, 0)) - Vec3(1, 0, 0)).norm() <
+        1e-12);
+}
+
+TEST_CASE("TriangleTree: closest and within agree with brute force on a random soup", "[util]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<Vec3> positions;
+  std::vector<std::array<uint32_t, 3>> triangles;
+  for (uint32_t f = 0; f < 300; ++f) {
+    const Vec3 centre(unit(rng), unit(rng), unit(rng));
+    for (int k = 0; k < 3; ++k) positions.push_back(centre + 0.1 * Vec3(unit(rng), unit(rng), unit(rng)));
+    triangles.push_back({3 * f, 3 * f + 1, 3 * f + 2});
+  }
+  const TriangleTree tree(positions, triangles);
+  for (int i = 0; i < 500; ++i) {
+    const Vec3 q(1.5 * unit(rng), 1.5 * unit(rng), 1.5 * unit(rng));
+    const double truth = brute_distance(q, positions, triangles);
+    const SurfaceHit hit = tree.closest(q);
+    REQUIRE(hit.distance == Approx(truth).margin(1e-12));
+    const auto& t = triangles[hit.triangle];
+    CHECK((closest_point_on_triangle(q, positions[t[0]], positions[t[1]], positions[t[2]]) -
+           hit.point)
+              .norm() < 1e-12);
+    // A bound below the answer finds nothing; one at or above it finds the surface.
+    CHECK(!std::isfinite(tree.closest(q, 0.99 * truth).distance));
+    CHECK(tree.within(q, truth * (1 + 1e-12)));
+    CHECK(tree.within(q, 2 * truth + 0.1));
+    CHECK(!tree.within(q, 0.99 * truth));
+  }
+  CHECK(!TriangleTree().within(Vec3::Zero(), 1e9));
+  CHECK(!std::isfinite(TriangleTree().closest(Vec3::Zero()).distance));
+}
