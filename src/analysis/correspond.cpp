@@ -21,6 +21,7 @@
 #include "analysis/frames_aligned.hpp"
 #include "analysis/self_similarity_groups.hpp"
 #include "util/kd_tree.hpp"
+#include "util/parallel.hpp"
 
 namespace meshlog {
 
@@ -810,9 +811,15 @@ Correspondence correspond(const std::vector<Keyframe>& frames, const AnalysisOpt
     result.pred[j].assign(frames[j].components.size(), Link{});
     continued[j].assign(frames[j].components.size(), 0);
   }
+  // Each frame's matching to the one before it depends on those two frames alone: all of them
+  // at once, on every core; the walk below joins them up in order.
+  std::vector<FrameMatch> matches(frames.size());
+  parallel_for(frames.size() > 0 ? frames.size() - 1 : 0, [&](size_t k) {
+    matches[k + 1] = match_frames(frames[k + 1], frames[k], options, alpha, epsilon);
+  });
   std::vector<OpenParts> open;  // newest frame first
   for (size_t i = frames.size(); i-- > 1;) {
-    FrameMatch matched = match_frames(frames[i], frames[i - 1], options, alpha, epsilon);
+    const FrameMatch& matched = matches[i];
     result.model[i] = matched.model;
     const std::vector<int32_t>& match = matched.prev_of;
     for (uint32_t c = 0; c < match.size(); ++c) {

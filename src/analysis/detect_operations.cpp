@@ -39,6 +39,7 @@
 #include "analysis/compare_parts.hpp"
 #include "analysis/fit_model_transform.hpp"
 #include "analysis/repeated_copies.hpp"
+#include "util/parallel.hpp"
 
 namespace meshlog {
 
@@ -200,11 +201,14 @@ void detect_model_transforms(Context& context, std::vector<Event>& events,
       if (at[i - 1].first + 1 == at[i].first) pairs[at[i].first].push_back({at[i - 1].second, at[i].second});
     }
   }
-  for (uint32_t j = 1; j < n; ++j) {
+  parallel_for(n > 0 ? n - 1 : 0, [&](size_t k) {
+    const size_t j = k + 1;
     context.model[j] = models.size() == n ? models[j]
                                           : fit_model_transform(context.frames[j - 1],
                                                                 context.frames[j], pairs[j],
                                                                 context.tolerance(j - 1, j));
+  });
+  for (uint32_t j = 1; j < n; ++j) {
     if (!context.model[j]) continue;
     Event event = make_event(j, Op::model_transformed, 0, Vec3::Zero());
     event.transform = *context.model[j];
@@ -488,9 +492,14 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
   std::vector<std::vector<size_t>> twins(context.presence.size());
   // Parts of the first frame are where the history starts, not additions.
   for (uint32_t j = 1; j < frames.size(); ++j) detect_births(context, j, templates, twins, events);
-  for (size_t k = 0; k < context.presence.size(); ++k) {
-    if (!context.presence[k].empty()) detect_changes(context, k, events);
-  }
+  // Every flow's pairs are compared on their own (the costly part: registration and surface
+  // distances), on every core, and their events appended in flow order.
+  std::vector<std::vector<Event>> changes(context.presence.size());
+  parallel_for(changes.size(), [&](size_t k) {
+    if (!context.presence[k].empty()) detect_changes(context, k, changes[k]);
+  });
+  for (const std::vector<Event>& flow_events : changes)
+    events.insert(events.end(), flow_events.begin(), flow_events.end());
   detect_instances(context, templates, twins, events);
 
   std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
