@@ -55,32 +55,46 @@ Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, cons
 
 TriangleTree::TriangleTree(std::span<const Vec3> positions,
                            std::span<const std::array<uint32_t, 3>> triangles) {
-  triangles_.reserve(triangles.size());
+  const size_t n = triangles.size();
+  triangles_.reserve(n);
+  boxes_.reserve(n);
   std::vector<Vec3> centres;
-  centres.reserve(triangles.size());
+  centres.reserve(n);
   for (const auto& t : triangles) {
-    triangles_.push_back({positions[t[0]], positions[t[1]], positions[t[2]]});
-    centres.push_back((positions[t[0]] + positions[t[1]] + positions[t[2]]) / 3);
+    const Vec3 &a = positions[t[0]], &b = positions[t[1]], &c = positions[t[2]];
+    triangles_.push_back({a, b, c});
+    boxes_.push_back({a.cwiseMin(b).cwiseMin(c), a.cwiseMax(b).cwiseMax(c)});
+    centres.push_back((a + b + c) / 3);
   }
-  order_.resize(triangles_.size());
+  order_.resize(n);
   for (uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
-  if (triangles_.empty()) return;
-  nodes_.reserve(2 * triangles_.size() / 4 + 2);
+  if (n == 0) return;
+  nodes_.reserve(2 * n / 4 + 2);
   nodes_.emplace_back();
-  build(0, static_cast<uint32_t>(order_.size()), centres);
+  build(0, static_cast<uint32_t>(n), centres);
+  // Triangles and their boxes in leaf order, so a leaf's are next to each other in memory.
+  std::vector<std::array<Vec3, 3>> triangles_by_slot(n);
+  std::vector<std::array<Vec3, 2>> boxes_by_slot(n);
+  slot_of_.resize(n);
+  for (uint32_t slot = 0; slot < n; ++slot) {
+    triangles_by_slot[slot] = triangles_[order_[slot]];
+    boxes_by_slot[slot] = boxes_[order_[slot]];
+    slot_of_[order_[slot]] = slot;
+  }
+  triangles_ = std::move(triangles_by_slot);
+  boxes_ = std::move(boxes_by_slot);
 }
 
-// Fills the node at the back of nodes_ with slots [begin, end) and returns its index.
+// Fills the node at the back of nodes_ with slots [begin, end) and returns its index. Runs
+// before the triangles are put in slot order: triangles_, boxes_ and centres by input index.
 uint32_t TriangleTree::build(uint32_t begin, uint32_t end, std::vector<Vec3>& centres) {
   constexpr uint32_t kLeaf = 4;
   const uint32_t self = static_cast<uint32_t>(nodes_.size() - 1);
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
   Vec3 clo = lo, chi = hi;
   for (uint32_t s = begin; s < end; ++s) {
-    for (const Vec3& v : triangles_[order_[s]]) {
-      lo = lo.cwiseMin(v);
-      hi = hi.cwiseMax(v);
-    }
+    lo = lo.cwiseMin(boxes_[order_[s]][0]);
+    hi = hi.cwiseMax(boxes_[order_[s]][1]);
     clo = clo.cwiseMin(centres[order_[s]]);
     chi = chi.cwiseMax(centres[order_[s]]);
   }
@@ -106,9 +120,15 @@ uint32_t TriangleTree::build(uint32_t begin, uint32_t end, std::vector<Vec3>& ce
   return self;
 }
 
-static double box_distance_squared(const Vec3& p, const Vec3& lo, const Vec3& hi) {
-  const Vec3 d = (lo - p).cwiseMax(p - hi).cwiseMax(0.0);
-  return d.squaredNorm();
+// The innermost test of every search (node and triangle boxes): always inlined.
+[[gnu::always_inline]] static inline double box_distance_squared(const Vec3& p, const Vec3& lo,
+                                                                 const Vec3& hi) {
+  double sum = 0;
+  for (int k = 0; k < 3; ++k) {
+    const double d = std::max({lo[k] - p[k], p[k] - hi[k], 0.0});
+    sum += d * d;
+  }
+  return sum;
 }
 
 // Branch and bound, nearer child first: `leaf` is called for every leaf whose box lies within
@@ -119,7 +139,7 @@ void TriangleTree::search(const Vec3& query, const double& limit, Leaf&& leaf) c
     uint32_t node;
     double distance;  // squared, from the query to the node's box
   };
-  Entry stack[128];  // depth is logarithmic; never full for < 2^60 triangles
+  Entry stack[128];  // holds at most depth + 1 entries: median splits keep it logarithmic
   int top = 0;
   stack[top++] = {0, box_distance_squared(query, nodes_[0].lo, nodes_[0].hi)};
   while (top > 0) {
@@ -130,7 +150,6 @@ void TriangleTree::search(const Vec3& query, const double& limit, Leaf&& leaf) c
       if (leaf(node)) return;
       continue;
     }
-    if (top + 2 > 128) continue;
     Entry a{node.a, box_distance_squared(query, nodes_[node.a].lo, nodes_[node.a].hi)};
     Entry b{node.b, box_distance_squared(query, nodes_[node.b].lo, nodes_[node.b].hi)};
     if (a.distance < b.distance) std::swap(a, b);
@@ -146,7 +165,8 @@ SurfaceHit TriangleTree::closest(const Vec3& query, double max_distance) const {
   if (!std::isfinite(best)) best = std::numeric_limits<double>::infinity();
   search(query, best, [&](const Node& node) {
     for (uint32_t s = node.a; s < node.a + node.b; ++s) {
-      const auto& t = triangles_[order_[s]];
+      if (box_distance_squared(query, boxes_[s][0], boxes_[s][1]) > best) continue;
+      const auto& t = triangles_[s];
       const Vec3 q = closest_point_on_triangle(query, t[0], t[1], t[2]);
       const double d = (q - query).squaredNorm();
       if (d <= best) {
@@ -168,7 +188,8 @@ bool TriangleTree::within(const Vec3& query, double distance) const {
   bool found = false;
   search(query, limit, [&](const Node& node) {
     for (uint32_t s = node.a; s < node.a + node.b && !found; ++s) {
-      const auto& t = triangles_[order_[s]];
+      if (box_distance_squared(query, boxes_[s][0], boxes_[s][1]) > limit) continue;
+      const auto& t = triangles_[s];
       found = (closest_point_on_triangle(query, t[0], t[1], t[2]) - query).squaredNorm() <= limit;
     }
     return found;
@@ -177,7 +198,7 @@ bool TriangleTree::within(const Vec3& query, double distance) const {
 }
 
 Vec3 TriangleTree::normal(uint32_t triangle) const {
-  const auto& t = triangles_[triangle];
+  const auto& t = triangles_[slot_of_[triangle]];
   const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
   const double len = n.norm();
   return len > 0 ? Vec3(n / len) : Vec3::Zero();

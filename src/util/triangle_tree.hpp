@@ -58,8 +58,10 @@ class TriangleTree {
   template <typename Leaf>
   void search(const Vec3& query, const double& limit, Leaf&& leaf) const;
 
-  std::vector<std::array<Vec3, 3>> triangles_;
-  std::vector<uint32_t> order_;  // slot -> input triangle index
+  std::vector<std::array<Vec3, 3>> triangles_;  // corners, by slot (leaf order)
+  std::vector<std::array<Vec3, 2>> boxes_;      // each triangle's own box, by slot
+  std::vector<uint32_t> order_;    // slot -> input triangle index
+  std::vector<uint32_t> slot_of_;  // input triangle index -> slot
   std::vector<Node> nodes_;
 };
 
