@@ -343,9 +343,15 @@ std::vector<Region> regions_of(const Side& side, const RigidMotion& motion, cons
   if (side.triangles.size() > kRegionFaceBudget) return out;
   std::vector<Vec3> moved(side.positions.size());
   std::vector<double> deviation(side.positions.size());
+  // Only deviations beyond the tolerance can change a face or a region's largest deviation:
+  // within it, a point counts as 0 and costs no closest-point search.
+  auto deviation_of = [&](const Vec3& p) {
+    const Vec3 q = query.apply(p);
+    return other.tree.within(q, tolerance) ? 0.0 : other.tree.closest(q).distance;
+  };
   for (size_t v = 0; v < moved.size(); ++v) {
     moved[v] = motion.apply(side.positions[v]);
-    deviation[v] = other.tree.closest(query.apply(moved[v])).distance;
+    deviation[v] = deviation_of(moved[v]);
   }
   std::vector<uint8_t> changed(side.triangles.size(), 0);
   std::vector<double> face_deviation(side.triangles.size(), 0);
@@ -353,7 +359,7 @@ std::vector<Region> regions_of(const Side& side, const RigidMotion& motion, cons
     const auto& t = side.triangles[f];
     const Vec3 centre = (moved[t[0]] + moved[t[1]] + moved[t[2]]) / 3;
     const double d = std::max({deviation[t[0]], deviation[t[1]], deviation[t[2]],
-                               other.tree.closest(query.apply(centre)).distance});
+                               deviation_of(centre)});
     face_deviation[f] = d;
     changed[f] = d > tolerance;
   }

@@ -60,7 +60,13 @@ using OdbHandle = std::unique_ptr<git_odb, Git2Free<git_odb_free>>;
 // may overlap). A Repository owns one, so no caller has to remember git_libgit2_init.
 class Libgit2Session {
  public:
-  Libgit2Session() { check(git_libgit2_init(), "initialising libgit2"); }
+  // Objects are read as git cat-file reads them, without hashing each again: every version of
+  // the model is read, and re-hashing them cost as much as parsing them (a corrupt blob still
+  // fails to parse, as a frame with its error).
+  Libgit2Session() {
+    check(git_libgit2_init(), "initialising libgit2");
+    git_libgit2_opts(GIT_OPT_ENABLE_STRICT_HASH_VERIFICATION, 0);
+  }
   ~Libgit2Session() { git_libgit2_shutdown(); }
   Libgit2Session(const Libgit2Session&) { git_libgit2_init(); }
   Libgit2Session& operator=(const Libgit2Session&) = default;
