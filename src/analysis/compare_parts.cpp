@@ -493,6 +493,23 @@ PartComparison compare_descriptors(const Component& a, const Component& b, doubl
   return out;
 }
 
+// The same triangles, in any order and from any corner: a re-export that writes the facets of an
+// unchanged part differently (common for STL) is the same surface, with nothing to register.
+bool same_triangles(const PartSurface& a, const PartSurface& b) {
+  if (a.triangles.size() != b.triangles.size()) return false;
+  if (std::equal(a.positions.begin(), a.positions.end(), b.positions.begin(), b.positions.end()) &&
+      std::equal(a.triangles.begin(), a.triangles.end(), b.triangles.begin()))
+    return true;
+  std::vector<std::array<double, 9>> x(a.triangles.size()), y(b.triangles.size());
+  for (size_t t = 0; t < x.size(); ++t) {
+    x[t] = canonical_triangle(a, t);
+    y[t] = canonical_triangle(b, t);
+  }
+  std::sort(x.begin(), x.end());
+  std::sort(y.begin(), y.end());
+  return x == y;
+}
+
 }  // namespace
 
 double shape_tolerance(double scale, double relative) {
@@ -517,10 +534,7 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
 
   PartComparison out;
   if (!model_moved && old_part.hash == new_part.hash && old_part.hash != 0 &&
-      std::equal(before.positions.begin(), before.positions.end(), after.positions.begin(),
-                 after.positions.end()) &&
-      std::equal(before.triangles.begin(), before.triangles.end(), after.triangles.begin(),
-                 after.triangles.end())) {
+      same_triangles(before, after)) {
     out.identical = true;
     out.centre = old_part.centroid;
     out.size_before = out.size_after = new_part.bounds_max - new_part.bounds_min;

@@ -19,7 +19,7 @@ struct RigidMotion {
 };
 
 struct PartComparison {
-  bool identical = false;    // bit-identical surfaces: nothing else was computed
+  bool identical = false;    // the same triangles (in any order): nothing else was computed
   RigidMotion motion;        // old -> new; identity when below tolerance
   Vec3 centre = Vec3::Zero();       // the old part's centroid: the turn is about it
   Vec3 translation = Vec3::Zero();  // how far the centre moved (zero below tolerance)

@@ -37,6 +37,10 @@ struct PartSurface {
   bool empty() const { return triangles.empty(); }
 };
 
+// Triangle t of a surface as its 9 coordinates from its lexicographically smallest corner on,
+// in its own winding order: the same for the same triangle whatever corner a file starts with.
+std::array<double, 9> canonical_triangle(const PartSurface& surface, size_t t);
+
 struct Keyframe {
   std::vector<Component> components;  // ordered by first triangle in the file
   std::vector<std::string> names;     // source part names (copied from the Mesh)

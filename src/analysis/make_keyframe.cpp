@@ -24,27 +24,34 @@ namespace {
 // order, over the exact bit patterns (-0.0 as 0.0).
 uint64_t surface_hash(const std::vector<Vec3>& points,
                       const std::vector<std::array<uint32_t, 3>>& triangles) {
-  auto less = [&](uint32_t a, uint32_t b) {
-    const Vec3& p = points[a];
-    const Vec3& q = points[b];
-    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
-  };
+  const PartSurface surface{points, triangles};
   uint64_t sum = 0;
-  for (const auto& t : triangles) {
-    int first = 0;
-    if (less(t[1], t[first])) first = 1;
-    if (less(t[2], t[first])) first = 2;
-    double corners[9];
-    for (int k = 0; k < 3; ++k) {
-      const Vec3& p = points[t[(first + k) % 3]];
-      for (int d = 0; d < 3; ++d) corners[3 * k + d] = p[d] + 0.0;
-    }
-    sum += hash_bytes(corners, sizeof corners);
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const std::array<double, 9> corners = canonical_triangle(surface, t);
+    sum += hash_bytes(corners.data(), sizeof corners);
   }
   return hash_bytes(&sum, sizeof sum, triangles.size());
 }
 
 }  // namespace
+
+std::array<double, 9> canonical_triangle(const PartSurface& surface, size_t t) {
+  const auto& corner = surface.triangles[t];
+  auto less = [&](uint32_t a, uint32_t b) {
+    const Vec3& p = surface.positions[a];
+    const Vec3& q = surface.positions[b];
+    return std::tie(p.x(), p.y(), p.z()) < std::tie(q.x(), q.y(), q.z());
+  };
+  int first = 0;
+  if (less(corner[1], corner[first])) first = 1;
+  if (less(corner[2], corner[first])) first = 2;
+  std::array<double, 9> out;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3& p = surface.positions[corner[(first + k) % 3]];
+    for (int d = 0; d < 3; ++d) out[3 * k + d] = p[d] + 0.0;  // -0 and +0 alike
+  }
+  return out;
+}
 
 Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options) {
   Keyframe frame;
