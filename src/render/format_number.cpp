@@ -17,6 +17,10 @@ std::string format_count(uint64_t n) {
   return out;
 }
 
+std::string format_count(uint64_t n, std::string_view singular, std::string_view plural) {
+  return fmt::format("{} {}", format_count(n), n == 1 ? singular : plural);
+}
+
 std::string format_length(double x, double scale) {
   if (!std::isfinite(x)) return fmt::format("{}", x);
   bool scaled = scale > 0 && std::isfinite(scale);

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "io/mesh.hpp"
 
@@ -10,6 +11,9 @@ namespace meshlog {
 
 // 1204 -> "1,204".
 std::string format_count(uint64_t n);
+
+// format_count with the noun after it, singular for exactly one: "1 part", "1,204 parts".
+std::string format_count(uint64_t n, std::string_view singular, std::string_view plural);
 
 // A length printed to a precision relative to the model size `scale` (a ten-thousandth of it), with
 // trailing zeros dropped, so that float noise does not show: 2.50000012 -> "2.5". "-0" prints "0".

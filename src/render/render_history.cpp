@@ -63,6 +63,31 @@ std::string count_operations(const std::vector<const Event*>& events) {
   return out;
 }
 
+// A version's short id (its name for files given with --no-index).
+static std::string version_name(const Report& report, uint32_t analysed) {
+  const FrameInfo& f = report.frames[report.analysed[analysed]];
+  return escape_text(f.short_id.empty() ? f.name : f.short_id);
+}
+
+// The parts missing from analysed frame k that come back later, and those back in k.
+static std::vector<std::string> gap_lines(const Report& report, const std::vector<Absence>& gaps,
+                                          size_t k, const Style& style) {
+  std::vector<std::string> lines;
+  for (const Absence& a : gaps) {
+    if (a.from == k) {
+      lines.push_back(fmt::format("◌ {} not in this version (back in {})",
+                                  part_label(report.timeline, a.flow, style),
+                                  version_name(report, a.back)));
+    } else if (a.back == k) {
+      const uint32_t missing = a.back - a.from;
+      lines.push_back(fmt::format("◌ {} back, after {} version{} without it (since {})",
+                                  part_label(report.timeline, a.flow, style), missing,
+                                  missing == 1 ? "" : "s", version_name(report, a.from)));
+    }
+  }
+  return lines;
+}
+
 static std::string header(const FrameInfo& f, const Style& style) {
   if (f.subject.empty()) return style.paint(escape_text(f.short_id), "33");
   return fmt::format("{} {}", style.paint(escape_text(f.short_id), "33"),
@@ -78,6 +103,7 @@ std::string render_history(const Report& report, const HistoryOptions& options,
   for (const Event& e : report.timeline.events) by_frame[e.frame][e.flow].push_back(&e);
 
   double scale = report.scale();
+  const std::vector<Absence> gaps_of = absences(report.timeline);
   std::string out;
   for (size_t step = 0; step < n; ++step) {
     size_t i = options.newest_first ? n - 1 - step : step;
@@ -114,6 +140,15 @@ std::string render_history(const Report& report, const HistoryOptions& options,
 
     if (options.view == HistoryView::oneline) {
       std::string what = has_step ? count_operations(events) : "";
+      if (has_step) {
+        size_t gone = 0, back = 0;
+        for (const Absence& a : gaps_of) {
+          gone += a.from == uint32_t(k);
+          back += a.back == uint32_t(k);
+        }
+        if (gone > 0) what += fmt::format("{}{} missing", what.empty() ? "" : ", ", gone);
+        if (back > 0) what += fmt::format("{}{} back", what.empty() ? "" : ", ", back);
+      }
       if (has_step && what.empty()) what = "no part changed";
       if (!note.empty()) what = what.empty() ? note : note + "; " + what;
       out += fmt::format("{} {}\n", header(f, style), style.dim("(" + what + ")"));
@@ -126,8 +161,8 @@ std::string render_history(const Report& report, const HistoryOptions& options,
     if (!note.empty()) out += "    " + note + "\n";
     if (options.view == HistoryView::stat) {
       if (f.status == "ok" && !f.deleted) {
-        std::string line = fmt::format("    {} parts, {} polygons", format_count(f.components),
-                                       format_count(f.polygons));
+        std::string line = fmt::format("    {}, {}", format_count(f.components, "part", "parts"),
+                                       format_count(f.polygons, "polygon", "polygons"));
         if (has_step) {
           const FrameInfo& prev = report.frames[report.analysed[k - 1]];
           line = fmt::format("    parts {} → {} ({:+}), polygons {} → {} ({:+})",
@@ -142,13 +177,15 @@ std::string render_history(const Report& report, const HistoryOptions& options,
       continue;
     }
     if (f.status == "ok" && !f.deleted) {
-      out += fmt::format("    {} parts, {} polygons\n", format_count(f.components),
-                         format_count(f.polygons));
+      out += fmt::format("    {}, {}\n", format_count(f.components, "part", "parts"),
+                         format_count(f.polygons, "polygon", "polygons"));
     }
     if (has_step) {
-      if (by_frame[k].empty()) out += "    no part changed\n";
+      const std::vector<std::string> gaps = gap_lines(report, gaps_of, size_t(k), style);
+      if (by_frame[k].empty() && gaps.empty()) out += "    no part changed\n";
       for (const std::string& line : describe_step(report.timeline, by_frame[k], scale, style))
         out += "    " + line + "\n";
+      for (const std::string& line : gaps) out += "    " + line + "\n";
     }
     out += "\n";
   }

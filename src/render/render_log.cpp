@@ -277,6 +277,17 @@ std::vector<std::string> describe_step(const Timeline& timeline,
   return lines;
 }
 
+std::vector<Absence> absences(const Timeline& timeline) {
+  std::vector<Absence> out;
+  for (const Flow& flow : timeline.flows) {
+    for (size_t i = 1; i < flow.components.size(); ++i) {
+      const uint32_t before = flow.components[i - 1].first, now = flow.components[i].first;
+      if (now > before + 1) out.push_back({flow.id, before + 1, now});
+    }
+  }
+  return out;
+}
+
 std::string render_log(const Report& report, const Style& style) {
   // Events of each analysed frame, grouped by flow (events are sorted by frame, flow, op).
   std::vector<std::map<uint32_t, std::vector<const Event*>>> by_frame(report.keyframes.size());
@@ -295,8 +306,9 @@ std::string render_log(const Report& report, const Style& style) {
                          escape_text(f.error));
       continue;
     }
-    out += fmt::format("{} {}: {} parts, {} polygons\n", head, escape_text(f.name),
-                       format_count(f.components), format_count(f.polygons));
+    out += fmt::format("{} {}: {}, {}\n", head, escape_text(f.name),
+                       format_count(f.components, "part", "parts"),
+                       format_count(f.polygons, "polygon", "polygons"));
     int32_t k = analysed_index[i];
     if (k <= 0) continue;  // the first analysed frame has no step before it
     if (size_t(k) < report.timeline.restores.size() && report.timeline.restores[size_t(k)] >= 0) {

@@ -29,6 +29,19 @@ std::vector<std::string> describe_step(const Timeline& timeline,
                                        const std::map<uint32_t, std::vector<const Event*>>& by_flow,
                                        double scale, const Style& style);
 
+// A part missing from some versions between two where it exists (hidden, or joined to another
+// part for a while): correspond keeps its flow across the gap (§5's frame skipping), so no
+// event says so, and the log names the gap itself. Analysed frame indices; absent in
+// [from, back).
+struct Absence {
+  uint32_t flow = 0;  // flow id
+  uint32_t from = 0;  // first frame without the part
+  uint32_t back = 0;  // the frame where it is back
+};
+
+// Every gap of every flow, by flow id then frame.
+std::vector<Absence> absences(const Timeline& timeline);
+
 // The log of every frame in report order, newline-terminated lines.
 std::string render_log(const Report& report, const Style& style);
 

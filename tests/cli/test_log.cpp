@@ -267,3 +267,34 @@ TEST_CASE("log: a glTF reads its .bin from the same commit, not from the work tr
   CHECK(contains(r.out, "\"right\" moved by (4, 0, 0)"));
   CHECK(!contains(r.out, "unreadable"));
 }
+
+TEST_CASE("log: a part missing from one version and back in the next is named both times",
+          "[cli]") {
+  GitRepo repo;
+  repo.write("model.obj", table_obj({.lamp = true}));
+  repo.commit("Table with a lamp");
+  repo.write("model.obj", table_obj());
+  repo.commit("Lamp taken off");
+  repo.write("model.obj", table_obj({.lamp = true}));
+  repo.commit("Lamp back");
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "model.obj"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  // The lamp keeps its flow across the gap (no deletion, no addition), and the log says where
+  // it was missing and where it came back.
+  const size_t back = r.out.find("Lamp back"), off = r.out.find("Lamp taken off");
+  REQUIRE(back != std::string::npos);
+  REQUIRE(off != std::string::npos);
+  const std::string back_step = r.out.substr(back, off - back);
+  const std::string off_step = r.out.substr(off, r.out.find("Table with a lamp") - off);
+  CHECK(contains(off_step, "\"lamp\" not in this version (back in "));
+  CHECK(contains(back_step, "\"lamp\" back, after 1 version without it (since "));
+  CHECK(!contains(r.out, "deleted"));
+  CHECK(!contains(r.out, "added"));
+  CHECK(!contains(off_step, "no part changed"));
+
+  ProcessResult oneline = git_meshlog(repo.dir(), {"--color=never", "--oneline", "model.obj"});
+  CHECK(contains(oneline.out, "Lamp taken off (1 missing)"));
+  CHECK(contains(oneline.out, "restores the version of"));
+  CHECK(contains(oneline.out, "; 1 back)"));
+}
