@@ -27,6 +27,7 @@
 #include <numeric>
 #include <optional>
 
+#include "analysis/box_overlap.hpp"
 #include "analysis/changed_regions.hpp"
 #include "util/triangle_tree.hpp"
 
@@ -697,15 +698,9 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-    const Vec3 inter = (hi.cwiseMin(new_part.bounds_max) - lo.cwiseMax(new_part.bounds_min)).cwiseMax(0.0);
-    const Vec3 smaller = (hi - lo).cwiseMin(new_part.bounds_max - new_part.bounds_min);
-    double shared = 1, whole = 1;
-    for (int k = 0; k < 3; ++k) {
-      if (!(smaller[k] > tolerance)) continue;
-      shared *= inter[k];
-      whole *= smaller[k];
-    }
-    const bool apart = whole > 0 && shared < 0.5 * whole;
+    const std::optional<double> overlap =
+        box_overlap(lo, hi, new_part.bounds_min, new_part.bounds_max, tolerance);
+    const bool apart = overlap && *overlap < 0.5;
     if (apart && score(from, to, candidates[shift_index], reach, cap, kFitSamples).mean <
                      0.8 * score(from, to, candidates[0], reach, cap, kFitSamples).mean)
       chosen = shift_index;

@@ -15,6 +15,7 @@
 #include <span>
 #include <tuple>
 
+#include "analysis/box_overlap.hpp"
 #include "analysis/compare_parts.hpp"
 #include "analysis/descriptor_errors.hpp"
 #include "analysis/fit_model_transform.hpp"
@@ -164,24 +165,9 @@ bool same_proportions(const Component& a, const Component& b) {
   return std::abs(std::log(a.area / (na * na)) - std::log(b.area / (nb * nb))) <= kSameFill;
 }
 
-// How much of the smaller of two parts' axis-aligned boxes lies inside the other, 0..1 (0 for
-// parts without bounds, i.e. built from descriptors).
-double box_overlap(const Component& a, const Component& b) {
-  const Vec3 lo = a.bounds_min.cwiseMax(b.bounds_min);
-  const Vec3 hi = a.bounds_max.cwiseMin(b.bounds_max);
-  if ((hi.array() < lo.array()).any()) return 0;
-  // Flat boxes: measure the sides that are not flat, so a plate that grew still overlaps itself.
-  const Vec3 sa = a.bounds_max - a.bounds_min, sb = b.bounds_max - b.bounds_min, si = hi - lo;
-  double inter = 1, smaller = 1;
-  bool any = false;
-  for (int k = 0; k < 3; ++k) {
-    const double side = std::min(sa[k], sb[k]);
-    if (!(side > 0)) continue;
-    inter *= si[k];
-    smaller *= side;
-    any = true;
-  }
-  return any && smaller > 0 ? inter / smaller : 0;
+// box_overlap of two parts' boxes (0 for parts without bounds, i.e. built from descriptors).
+double parts_overlap(const Component& a, const Component& b) {
+  return box_overlap(a.bounds_min, a.bounds_max, b.bounds_min, b.bounds_max, 0).value_or(0);
 }
 
 // A part that grew or was remodelled on one side shifts its centroid without moving: when most of
@@ -195,7 +181,7 @@ bool plausible_edit(const FramePair& pair, uint32_t c, uint32_t p) {
       pair.aligned ? (a.centroid - b.centroid).norm()
                    : std::abs(pair.cur_offset[c].norm() - pair.prev_offset[p].norm());
   return moved <= kStayedPut * pair.scale || same_proportions(a, b) ||
-         (pair.aligned && box_overlap(a, b) >= kSamePlace);
+         (pair.aligned && parts_overlap(a, b) >= kSamePlace);
 }
 
 void add_candidate(const FramePair& pair, uint32_t c, uint32_t p, std::vector<Candidate>& out) {
