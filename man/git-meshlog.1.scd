@@ -29,9 +29,14 @@ prints, commit by commit, what happened to which part: added, deleted, duplicate
 copied in a row, moved, turned, resized, reshaped, refined or coarsened, and when the whole
 model was turned, scaled or shifted. It is a *git log* for parts.
 
-Only commits where the file's content differs from the first parent are versions (as with
-*git log -- *_path_). Renames are followed. A commit that deletes the file ends a history
-segment; a later re-add starts a new one. A version that cannot be read (a truncated export, a
+The versions are the commits *git log -- *_path_ lists: git's history simplification, merged
+branches included (see *--first-parent* and *--full-history*). Each version's step is computed
+against its parent's version of the file (for a merge, its first parent), never against the
+version before it in the log, and a part is one flow on every branch that keeps it. Merges are
+marked (*Merge:* with the parents, *merge;* in *--oneline*). Renames are followed. A commit that
+deletes the file is a version of its own; a version added back later is compared with the last
+version before the deletion. A shallow clone's history ends at its shallow commits, and the
+oldest version says that the history is cut there. A version that cannot be read (a truncated export, a
 Git LFS pointer whose object is not in the local LFS store) is shown with the reason and the
 analysis goes on around it. Models in Git LFS are read from the local LFS store; see GIT LFS.
 
@@ -70,8 +75,15 @@ _revision-range_
 *--reverse*
 	Show the oldest version first.
 
+*--first-parent*
+	Follow only the first parent of each merge, as *git log --first-parent*: one straight
+	line of versions, a merge being the version that brought a branch's changes in.
+
 *--full-history*
-	Include the versions on merged side branches (default: first parents only).
+	Follow every parent of every merge, as *git log --full-history*: a merge is a version
+	when its file differs from any parent's. Without either option, history is simplified as
+	*git log* does it: a merge that took one side's file is not shown and only that side is
+	followed.
 
 *--no-follow*
 	Stop where the file was renamed.
@@ -95,7 +107,7 @@ _revision-range_
 
 *--format*=_text_|_json_
 	Output format. _json_ prints one document with the schema *git-meshlog/1*: frames (with
-	commit, blob, path, author, date and subject), flows (tracked parts) and events
+	commit, blob, path, author, date, subject, parents and the frame each step is from), flows (tracked parts) and events
 	(operations); the README documents the contract.
 
 *--compress*, *--no-compress*

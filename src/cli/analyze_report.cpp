@@ -1,53 +1,193 @@
 #include "cli/analyze_report.hpp"
 
+#include <algorithm>
+#include <cassert>
+#include <iterator>
+#include <map>
+
 #include "analysis/analyze.hpp"
+#include "analysis/correspond.hpp"
+#include "util/union_find.hpp"
 
 namespace meshlog {
 
-// Appends `part`, analysed over keyframes [first, first + n), to `whole`.
-static void join(Timeline& whole, Timeline part, uint32_t first) {
-  uint32_t id_offset = uint32_t(whole.flows.size());
-  for (Flow& flow : part.flows) {
-    flow.id += id_offset;
-    flow.group += id_offset;
-    for (auto& fc : flow.components) fc.first += first;
+namespace {
+
+// Keyframe indices, oldest first, each one's step taken from the one before it. The first may
+// be a fork point that an earlier chain analyses too.
+using Chain = std::vector<uint32_t>;
+
+// A part of a merge (keyframe, component) and the part of another parent that it continues.
+struct MergeLink {
+  std::pair<uint32_t, uint32_t> merge, parent;
+};
+
+// The timelines of the chains as one: a part in a frame that two chains share (a fork point) is
+// one flow in both, flows ordered as build_flows orders them (§5), events by frame, flow, op.
+// A merge's part that is new against the first parent but continues a part of another parent
+// (`links`) joins that part's flow, when the two flows have no frame in common.
+Timeline join_chains(const std::vector<Keyframe>& keyframes, const std::vector<Chain>& chains,
+                     const std::vector<Timeline>& parts, const std::vector<MergeLink>& links) {
+  std::vector<uint32_t> offset(chains.size() + 1, 0);  // first node of each chain's flows
+  for (size_t c = 0; c < chains.size(); ++c)
+    offset[c + 1] = offset[c] + uint32_t(parts[c].flows.size());
+  UnionFind flows(offset.back());
+  std::vector<std::vector<int64_t>> node_at(keyframes.size());
+  for (size_t k = 0; k < keyframes.size(); ++k)
+    node_at[k].assign(keyframes[k].components.size(), -1);
+  for (size_t c = 0; c < chains.size(); ++c) {
+    for (size_t f = 0; f < parts[c].flows.size(); ++f) {
+      for (auto [frame, component] : parts[c].flows[f].components) {
+        int64_t& node = node_at[chains[c][frame]][component];
+        if (node < 0) node = offset[c] + f;
+        else flows.join(uint32_t(node), uint32_t(offset[c] + f));
+      }
+    }
+  }
+  if (!links.empty()) {
+    std::map<uint32_t, std::vector<uint32_t>> frames_of;  // root -> its frames, ascending
+    for (size_t k = 0; k < keyframes.size(); ++k)
+      for (int64_t node : node_at[k])
+        if (node >= 0) {
+          std::vector<uint32_t>& frames = frames_of[flows.find(uint32_t(node))];
+          if (frames.empty() || frames.back() != k) frames.push_back(uint32_t(k));
+        }
+    for (const MergeLink& link : links) {
+      int64_t a = node_at[link.merge.first][link.merge.second];
+      int64_t b = node_at[link.parent.first][link.parent.second];
+      if (a < 0 || b < 0) continue;
+      uint32_t ra = flows.find(uint32_t(a)), rb = flows.find(uint32_t(b));
+      std::vector<uint32_t>& fa = frames_of[ra];
+      std::vector<uint32_t>& fb = frames_of[rb];
+      if (ra == rb || fa.front() != link.merge.first) continue;  // not new at the merge
+      std::vector<uint32_t> both;
+      std::set_intersection(fa.begin(), fa.end(), fb.begin(), fb.end(), std::back_inserter(both));
+      if (!both.empty()) continue;
+      std::vector<uint32_t> joined;
+      std::merge(fa.begin(), fa.end(), fb.begin(), fb.end(), std::back_inserter(joined));
+      flows.join(ra, rb);
+      frames_of[flows.find(ra)] = std::move(joined);
+    }
+  }
+  std::map<uint32_t, Flow> by_root;
+  for (size_t k = 0; k < keyframes.size(); ++k)
+    for (size_t component = 0; component < node_at[k].size(); ++component)
+      if (node_at[k][component] >= 0)
+        by_root[flows.find(uint32_t(node_at[k][component]))].components.push_back(
+            {uint32_t(k), uint32_t(component)});
+  std::vector<std::pair<uint32_t, Flow>> sorted(by_root.begin(), by_root.end());
+  std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) {
+    const auto& [fa, ca] = a.second.components.front();
+    const auto& [fb, cb] = b.second.components.front();
+    if (fa != fb) return fa < fb;
+    if (a.second.components.size() != b.second.components.size())
+      return a.second.components.size() > b.second.components.size();
+    return ca < cb;
+  });
+  std::vector<uint32_t> id_of_root(offset.back(), 0);
+  Timeline whole;
+  whole.flow_of.resize(keyframes.size());
+  for (size_t k = 0; k < keyframes.size(); ++k) whole.flow_of[k].assign(node_at[k].size(), 0);
+  for (auto& [root, flow] : sorted) {
+    flow.id = flow.group = uint32_t(whole.flows.size() + 1);
+    id_of_root[root] = flow.id;
+    const auto& [last_frame, last_component] = flow.components.back();
+    const Keyframe& newest = keyframes[last_frame];
+    const int32_t name = newest.components[last_component].name;
+    if (name >= 0 && size_t(name) < newest.names.size()) flow.name = newest.names[size_t(name)];
+    for (auto [k, component] : flow.components) whole.flow_of[k][component] = flow.id;
     whole.flows.push_back(std::move(flow));
   }
-  for (auto& ids : part.flow_of) {
-    for (uint32_t& id : ids) id += id_offset;
-    whole.flow_of.push_back(std::move(ids));
+  auto global_id = [&](size_t c, uint32_t local_id) {
+    return id_of_root[flows.find(offset[c] + local_id - 1)];
+  };
+  whole.restores.assign(keyframes.size(), -1);
+  for (size_t c = 0; c < chains.size(); ++c) {
+    for (const Flow& flow : parts[c].flows) {
+      Flow& joined = whole.flows[global_id(c, flow.id) - 1];
+      if (flow.group != flow.id && joined.group == joined.id) joined.group = global_id(c, flow.group);
+    }
+    for (Event e : parts[c].events) {
+      e.frame = chains[c][e.frame];
+      e.flow = global_id(c, e.flow);
+      if (e.template_flow >= 0) e.template_flow = int32_t(global_id(c, uint32_t(e.template_flow)));
+      whole.events.push_back(std::move(e));
+    }
+    for (size_t f = 1; f < parts[c].restores.size(); ++f)
+      if (parts[c].restores[f] >= 0)
+        whole.restores[chains[c][f]] = int32_t(chains[c][size_t(parts[c].restores[f])]);
   }
-  for (Event& e : part.events) {
-    e.frame += first;
-    e.flow += id_offset;
-    if (e.template_flow >= 0) e.template_flow += int32_t(id_offset);
-    whole.events.push_back(e);
-  }
+  std::stable_sort(whole.events.begin(), whole.events.end(), [](const Event& a, const Event& b) {
+    if (a.frame != b.frame) return a.frame < b.frame;
+    if (a.flow != b.flow) return a.flow < b.flow;
+    return a.op < b.op;
+  });
+  return whole;
 }
+
+}  // namespace
 
 void analyze_report(Report& report, const AnalysisOptions& options) {
   report.timeline = Timeline{};
-  size_t k = 0;  // next analysed keyframe
-  size_t n = report.keyframes.size();
-  while (k < n) {
-    // The segment runs until the first analysed frame that comes after a deletion.
-    size_t end = k + 1;
-    for (; end < n; ++end) {
-      bool deleted_between = false;
-      for (uint32_t f = report.analysed[end - 1] + 1; f < report.analysed[end]; ++f)
-        deleted_between = deleted_between || report.frames[f].deleted;
-      if (deleted_between) break;
+  const size_t n = report.keyframes.size();
+  std::vector<int32_t> key_of(report.frames.size(), -1);
+  for (size_t k = 0; k < n; ++k) key_of[report.analysed[k]] = int32_t(k);
+
+  // Each step is from the nearest analysed version along the bases; a chain goes on while each
+  // frame steps from the chain's last one, and a frame that steps from the middle of a chain
+  // (the first commit of a branch) starts a new chain at that fork point.
+  std::vector<Chain> chains;
+  std::vector<int32_t> chain_ending_at(n, -1);
+  for (size_t k = 0; k < n; ++k) {
+    FrameInfo& frame = report.frames[report.analysed[k]];
+    int32_t from = frame.base;
+    while (from >= 0 && key_of[size_t(from)] < 0) {
+      assert(report.frames[size_t(from)].base < from);
+      frame.readded = frame.readded || report.frames[size_t(from)].deleted;
+      from = report.frames[size_t(from)].base;
     }
-    if (k == 0 && end == n) {
-      report.timeline = analyze(report.keyframes, options);  // one segment: no copy
-      break;
+    frame.step_from = from;
+    int32_t chain;
+    if (from < 0) {
+      chain = int32_t(chains.size());
+      chains.push_back({uint32_t(k)});
+    } else if (int32_t at = key_of[size_t(from)]; chain_ending_at[size_t(at)] >= 0) {
+      chain = chain_ending_at[size_t(at)];
+      chain_ending_at[size_t(at)] = -1;
+      chains[size_t(chain)].push_back(uint32_t(k));
+    } else {
+      chain = int32_t(chains.size());
+      chains.push_back({uint32_t(at), uint32_t(k)});
     }
-    std::vector<Keyframe> segment(report.keyframes.begin() + long(k),
-                                  report.keyframes.begin() + long(end));
-    join(report.timeline, analyze(segment, options), uint32_t(k));
-    if (k > 0) report.frames[report.analysed[k]].segment_start = true;
-    k = end;
+    chain_ending_at[k] = chain;
   }
+  if (chains.size() == 1) {  // a straight history: no copy, no join
+    report.timeline = analyze(report.keyframes, options);
+    return;
+  }
+  std::vector<Timeline> parts;
+  for (const Chain& chain : chains) {
+    std::vector<Keyframe> frames;
+    for (uint32_t k : chain) frames.push_back(report.keyframes[k]);
+    parts.push_back(analyze(frames, options));
+  }
+  // A merge's step is from its first parent; its other parents only say which of its parts
+  // continue theirs (the correspondence alone: no events come from these pairs).
+  std::vector<MergeLink> links;
+  for (size_t k = 0; k < n; ++k) {
+    const FrameInfo& merge = report.frames[report.analysed[k]];
+    for (size_t p = 1; p < merge.parents.size(); ++p) {
+      int32_t from = int32_t(merge.parents[p]);
+      while (from >= 0 && key_of[size_t(from)] < 0) from = report.frames[size_t(from)].base;
+      if (from < 0) continue;
+      const uint32_t at = uint32_t(key_of[size_t(from)]);
+      Correspondence pair = correspond({report.keyframes[at], report.keyframes[k]}, options);
+      for (size_t c = 0; c < pair.pred[1].size(); ++c)
+        if (pair.pred[1][c].ok())
+          links.push_back({{uint32_t(k), uint32_t(c)}, {at, uint32_t(pair.pred[1][c].component)}});
+    }
+  }
+  report.timeline = join_chains(report.keyframes, chains, parts, links);
 }
 
 }  // namespace meshlog

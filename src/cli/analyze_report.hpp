@@ -1,4 +1,4 @@
-// analyze_report: runs the engine over a Report's keyframes, one history segment at a time.
+// analyze_report: runs the engine over a Report's keyframes along the history graph.
 #pragma once
 
 #include "analysis/options.hpp"
@@ -6,10 +6,14 @@
 
 namespace meshlog {
 
-// A frame marked `deleted` (the commit removed the file) ends a segment; the next readable frame
-// starts a new one. Each segment is analysed on its own and the timelines are joined: flow ids of
-// a later segment follow those of the earlier ones, so no flow crosses a deletion.
-// Precondition: report.frames, report.analysed and report.keyframes are filled (load_frames).
+// Each analysed frame's step is computed against the analysed frame its base leads to
+// (FrameInfo::base, passing over deleted and unreadable versions, so a file added back is
+// compared with its version before the deletion); that frame becomes FrameInfo::step_from. The
+// graph is cut into chains of such steps (a straight history is one chain, a branch is one more
+// chain starting at its fork point); each chain is analysed on its own and the timelines are
+// joined, so a part is the same flow on every branch that keeps it.
+// Precondition: report.frames (with base), report.analysed and report.keyframes are filled
+// (load_frames), and every base points to an earlier frame.
 void analyze_report(Report& report, const AnalysisOptions& options);
 
 }  // namespace meshlog

@@ -25,7 +25,8 @@ const char* const kUsage =
     "    --since=<date>, --until=<date>\n"
     "                          only versions committed in that time (also --after, --before)\n"
     "    --reverse             oldest version first\n"
-    "    --full-history        follow merged side branches too (default: first parents)\n"
+    "    --first-parent        follow only the first parent of merges\n"
+    "    --full-history        every parent of every merge, as git log --full-history\n"
     "    --no-follow           stop where the file was renamed\n"
     "    --oneline             one line per version with a count of each operation\n"
     "    --stat                parts and polygons before and after per version\n"
@@ -172,8 +173,12 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.reverse = false;
     } else if (a == "--full-history") {
       cmd.full_history = true;
-    } else if (a == "--first-parent" || a == "--no-full-history") {
+    } else if (a == "--no-full-history") {
       cmd.full_history = false;
+    } else if (a == "--first-parent") {
+      cmd.first_parent = true;
+    } else if (a == "--no-first-parent") {
+      cmd.first_parent = false;
     } else if (a == "--follow") {
       cmd.follow = true;
     } else if (a == "--no-follow") {

@@ -33,7 +33,8 @@ struct Command {
   std::string start_dir;               // -C <dir>
   std::vector<std::string> revisions;  // empty: HEAD
   std::string path;
-  bool full_history = false;
+  bool first_parent = false;  // --first-parent: wins over --full-history, as in git
+  bool full_history = false;  // --full-history; neither: git log's history simplification
   bool follow = true;
   std::optional<size_t> max_count;
   size_t skip = 0;

@@ -96,6 +96,10 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       frames[i] = std::move(copy);
     }
     frames[i].name = sources[i].name;
+    if (i > 0) {  // a straight history unless the caller knows the graph (read_history)
+      frames[i].base = int32_t(i - 1);
+      frames[i].parents = {uint32_t(i - 1)};
+    }
   }
   report.frames = std::move(frames);
   for (size_t i = 0; i < n; ++i) {

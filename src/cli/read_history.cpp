@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <ctime>
+#include <unordered_map>
 
 #include "cli/analyze_report.hpp"
 #include "cli/load_frames.hpp"
@@ -136,6 +137,8 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
 
   Report report;
   load_frames(sources, options, report, progress, limits);
+  std::unordered_map<std::string, uint32_t> frame_of;  // commit id -> frame
+  for (size_t i = 0; i < versions.size(); ++i) frame_of.emplace(versions[i].commit_id, uint32_t(i));
   for (size_t i = 0; i < versions.size(); ++i) {
     const Version& v = versions[i];
     FrameInfo& f = report.frames[i];
@@ -149,6 +152,14 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
     f.date = iso_date(v.author_time, v.author_offset);
     f.subject = v.subject;
     f.deleted = v.kind == VersionKind::deleted;
+    f.merge = v.merge;
+    f.shallow = v.shallow;
+    // Parents outside the versions read (-n, a range) are not frames: they are left out.
+    f.parents.clear();
+    for (const std::string& parent : v.parents)
+      if (auto it = frame_of.find(parent); it != frame_of.end()) f.parents.push_back(it->second);
+    auto base = frame_of.find(v.base);
+    f.base = base != frame_of.end() ? int32_t(base->second) : -1;
   }
   analyze_report(report, options);
   return report;

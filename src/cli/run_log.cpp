@@ -117,7 +117,9 @@ int run_log(Command cmd) {
   walk.revisions = cmd.revisions;
   walk.path = repository_path(repo, start_dir, cmd.path);
   if (walk.path.empty()) throw fatal(fmt::format("'{}' is a directory", cmd.path));
-  walk.first_parent = !cmd.full_history;
+  walk.history = cmd.first_parent   ? HistoryMode::first_parent
+                 : cmd.full_history ? HistoryMode::full
+                                    : HistoryMode::simplified;
   walk.follow = cmd.follow;
   // One version more than -n asks for, so that the oldest one shown has the step into it.
   walk.max_count = cmd.max_count ? std::optional<size_t>(*cmd.max_count + 1) : std::nullopt;

@@ -6,7 +6,11 @@
 #include <time.h>
 
 #include <algorithm>
+#include <fstream>
+#include <queue>
+#include <tuple>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "git/parse_date.hpp"
 #include "git/read_tree_file.hpp"
@@ -74,20 +78,25 @@ git_oid resolve_single(const Repository& repo, const std::string& name,
   throw fatal("your current branch '" + branch + "' does not have any commits yet");
 }
 
-// Pushes and hides the commits the revisions name, with the meaning git log gives them.
-void add_revisions(const Repository& repo, git_revwalk* walk,
-                   const std::vector<std::string>& revisions) {
+// The commits the revisions name: those to walk from, and those whose history is left out.
+struct Tips {
+  std::vector<git_oid> pushed;
+  std::vector<git_oid> hidden;
+};
+
+// The commits the revisions name, with the meaning git log gives them.
+Tips resolve_revisions(const Repository& repo, const std::vector<std::string>& revisions) {
+  Tips tips;
   if (revisions.empty()) {
     if (git_repository_head_unborn(repo.get()) == 1) {
       throw_unborn(repo);
     }
-    check(git_revwalk_push_head(walk), "walking from HEAD");
-    return;
+    tips.pushed.push_back(resolve_single(repo, "HEAD", "HEAD"));
+    return tips;
   }
   for (const std::string& revision : revisions) {
     if (revision.size() > 1 && revision[0] == '^') {
-      git_oid hidden = resolve_single(repo, revision.substr(1), revision);
-      check(git_revwalk_hide(walk, &hidden), "excluding a revision");
+      tips.hidden.push_back(resolve_single(repo, revision.substr(1), revision));
       continue;
     }
     if (revision == "HEAD" && git_repository_head_unborn(repo.get()) == 1) {
@@ -100,35 +109,44 @@ void add_revisions(const Repository& repo, git_revwalk* walk,
     ObjectHandle from(spec.from);
     ObjectHandle to(spec.to);
     if (spec.flags & GIT_REVSPEC_SINGLE) {
-      git_oid id = commit_of(from.get(), revision);
-      check(git_revwalk_push(walk, &id), "adding a revision");
+      tips.pushed.push_back(commit_of(from.get(), revision));
     } else if (spec.flags & GIT_REVSPEC_MERGE_BASE) {
       // A...B: reachable from either side but not from both, i.e. hide every merge base.
       git_oid a = commit_of(from.get(), revision);
       git_oid b = commit_of(to.get(), revision);
-      check(git_revwalk_push(walk, &a), "adding a revision");
-      check(git_revwalk_push(walk, &b), "adding a revision");
+      tips.pushed.push_back(a);
+      tips.pushed.push_back(b);
       git_oidarray bases = {};
       int rc = git_merge_bases(&bases, repo.get(), &a, &b);
       if (rc != GIT_ENOTFOUND) {  // unrelated histories have no base: nothing to hide
         check(rc, "finding merge bases");
-        for (std::size_t i = 0; i < bases.count; ++i) {
-          int hidden = git_revwalk_hide(walk, &bases.ids[i]);
-          if (hidden < 0) {
-            git_oidarray_dispose(&bases);
-            check(hidden, "excluding a merge base");
-          }
-        }
+        tips.hidden.insert(tips.hidden.end(), bases.ids, bases.ids + bases.count);
         git_oidarray_dispose(&bases);
       }
     } else {
       // A..B: B without A.
-      git_oid a = commit_of(from.get(), revision);
-      git_oid b = commit_of(to.get(), revision);
-      check(git_revwalk_hide(walk, &a), "excluding a revision");
-      check(git_revwalk_push(walk, &b), "adding a revision");
+      tips.hidden.push_back(commit_of(from.get(), revision));
+      tips.pushed.push_back(commit_of(to.get(), revision));
     }
   }
+  return tips;
+}
+
+// The shallow commits of a shallow clone (the commondir's `shallow` file, one id a line): their
+// parents are not in the repository, so the walk treats them as roots, as git does.
+std::unordered_set<std::string> shallow_commits(const Repository& repo) {
+  std::unordered_set<std::string> out;
+  if (git_repository_is_shallow(repo.get()) != 1) {
+    return out;
+  }
+  std::ifstream file(std::string(git_repository_commondir(repo.get())) + "shallow");
+  git_oid id;
+  for (std::string line; std::getline(file, line);) {
+    if (line.size() >= GIT_OID_HEXSZ && git_oid_fromstrn(&id, line.data(), GIT_OID_HEXSZ) == 0) {
+      out.insert(oid_key(&id));
+    }
+  }
+  return out;
 }
 
 // What a tree holds at one path: a file (blob, symlink), a directory, or nothing.
@@ -288,6 +306,30 @@ const char* to_string(VersionKind kind) {
   return "changed";
 }
 
+namespace {
+
+// One commit of the range as the walk sees it.
+struct Node {
+  CommitHandle commit;
+  int64_t time = 0;
+  bool shallow = false;  // listed in .git/shallow: walked as a root
+  // The parents the walk looks at (all, or the first with --first-parent; none when shallow),
+  // and for each the index of its Node, or -1 when it is outside the range (hidden).
+  std::vector<git_oid> parents;
+  std::vector<int64_t> node_of;
+  unsigned pending_children = 0;  // children in the range not visited yet
+  bool reached = false;           // a tip, or a parent that a reached child follows
+  bool visited = false;
+  std::optional<std::string> path;  // the path to look for, set by the first child that follows
+  // Set when visited:
+  bool shown = false;          // a version (before date limits)
+  std::vector<size_t> followed;  // indices into parents
+  int64_t same_parent = -1;    // the first parent (index) whose file equals this commit's
+  int64_t version = -1;        // index in newest_first when listed
+};
+
+}  // namespace
+
 std::vector<Version> walk_history(const Repository& repo, const WalkOptions& options) {
   std::optional<std::string> start_path = normalize_tree_path(options.path);
   if (!start_path || start_path->empty()) {
@@ -299,83 +341,172 @@ std::vector<Version> walk_history(const Repository& repo, const WalkOptions& opt
   if (options.max_count) {
     wanted = options.skip + *options.max_count;
   }
+  const bool first_parent = options.history == HistoryMode::first_parent;
+  Tips tips = resolve_revisions(repo, options.revisions);
+  // libgit2's revwalk cannot stop at a shallow boundary (it loads the missing parents), and
+  // git's simplification follows only some parents of a merge: the walk is done here.
+  std::unordered_set<std::string> shallow = shallow_commits(repo);
 
-  git_revwalk* raw_walk = nullptr;
-  check(git_revwalk_new(&raw_walk, repo.get()), "starting the history walk");
-  RevwalkHandle walk(raw_walk);
-  // Children before parents, so a commit's path is known (from its child's renames) before it
-  // is visited; ties by time give git log's familiar order.
-  check(git_revwalk_sorting(walk.get(), GIT_SORT_TOPOLOGICAL | GIT_SORT_TIME),
-        "sorting the history walk");
-  if (options.first_parent) {
-    check(git_revwalk_simplify_first_parent(walk.get()), "restricting to first parents");
+  // Everything reachable from a hidden commit is out of the range (A..B, ^A, A...B).
+  std::unordered_set<std::string> hidden, bottoms;
+  for (const git_oid& id : tips.hidden) {
+    bottoms.insert(oid_key(&id));
   }
-  add_revisions(repo, walk.get(), options.revisions);
+  for (std::vector<git_oid> todo = tips.hidden; !todo.empty();) {
+    git_oid id = todo.back();
+    todo.pop_back();
+    if (!hidden.insert(oid_key(&id)).second || shallow.count(oid_key(&id))) {
+      continue;
+    }
+    CommitHandle commit = lookup_commit(repo, &id);
+    for (unsigned i = 0; i < git_commit_parentcount(commit.get()); ++i) {
+      todo.push_back(*git_commit_parent_id(commit.get(), i));
+    }
+  }
 
-  // The path to look for in commits not visited yet, set by their children: it differs from the
-  // start path once a rename was followed.
-  std::unordered_map<std::string, std::string> path_for;
+  // The commits of the range, each with the parents the walk looks at.
+  std::vector<Node> nodes;
+  std::unordered_map<std::string, std::size_t> node_index;
+  auto add_node = [&](const git_oid& id) -> int64_t {
+    std::string key = oid_key(&id);
+    if (hidden.count(key)) {
+      return -1;
+    }
+    auto [it, fresh] = node_index.try_emplace(key, nodes.size());
+    if (fresh) {
+      Node node;
+      node.commit = lookup_commit(repo, &id);
+      node.time = git_commit_time(node.commit.get());
+      node.shallow = shallow.count(key) > 0;
+      nodes.push_back(std::move(node));
+    }
+    return int64_t(it->second);
+  };
+  for (const git_oid& id : tips.pushed) {
+    if (int64_t tip = add_node(id); tip >= 0) {
+      nodes[std::size_t(tip)].reached = true;
+    }
+  }
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (nodes[n].shallow) {
+      continue;
+    }
+    unsigned count = git_commit_parentcount(nodes[n].commit.get());
+    for (unsigned i = 0; i < (first_parent ? std::min(count, 1u) : count); ++i) {
+      git_oid parent_id = *git_commit_parent_id(nodes[n].commit.get(), i);
+      int64_t parent = add_node(parent_id);
+      nodes[n].parents.push_back(parent_id);
+      nodes[n].node_of.push_back(parent);
+      if (parent >= 0) {
+        ++nodes[std::size_t(parent)].pending_children;
+      }
+    }
+  }
+
+  // Children before parents, newest committer date first among the ready ones (git log
+  // --date-order), so a commit's path is known from its children's renames before it is
+  // visited; ties in the order the commits were found.
+  using Ready = std::tuple<int64_t, int64_t, std::size_t>;  // time, -arrival, node
+  std::priority_queue<Ready> ready;
+  int64_t arrivals = 0;
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (nodes[n].pending_children == 0) {
+      ready.emplace(nodes[n].time, -arrivals++, n);
+    }
+  }
+  std::vector<std::size_t> visit_order;
   std::vector<Version> newest_first;
   bool walked_any = false;
   bool seen_file = false;
   bool seen_directory = false;
   bool seen_submodule = false;
-  git_oid id;
-  while (!wanted || newest_first.size() < *wanted) {
-    int rc = git_revwalk_next(&id, walk.get());
-    if (rc == GIT_ITEROVER) {
-      break;
+  while (!ready.empty() && (!wanted || newest_first.size() < *wanted)) {
+    std::size_t n = std::get<2>(ready.top());
+    ready.pop();
+    Node& node = nodes[n];
+    node.visited = true;
+    visit_order.push_back(n);
+    for (int64_t parent : node.node_of) {
+      if (parent >= 0 && --nodes[std::size_t(parent)].pending_children == 0) {
+        ready.emplace(nodes[std::size_t(parent)].time, -arrivals++, std::size_t(parent));
+      }
     }
-    check(rc, "walking the history");
+    if (!node.reached) {
+      continue;  // only reachable through parents that simplification dropped
+    }
     walked_any = true;
-    CommitHandle commit = lookup_commit(repo, &id);
-    std::string path = *start_path;
-    if (auto found = path_for.find(oid_key(&id)); found != path_for.end()) {
-      path = std::move(found->second);
-      path_for.erase(found);
-    }
-    TreeHandle tree = tree_of(commit.get());
+    std::string path = node.path.value_or(*start_path);
+    TreeHandle tree = tree_of(node.commit.get());
     Entry here = entry_at(tree.get(), path);
     seen_file |= here.file;
     seen_directory |= here.directory;
     seen_submodule |= here.submodule;
 
-    unsigned parents = git_commit_parentcount(commit.get());
-    unsigned walked_parents = options.first_parent ? std::min(parents, 1u) : parents;
-    bool same_as_a_parent = false;
+    std::vector<std::string> parent_paths(node.parents.size(), path);
     std::string first_parent_source;  // renamed_from against the first parent
-    Entry first_parent_entry;
-    for (unsigned i = 0; i < walked_parents; ++i) {
-      const git_oid* parent_id = git_commit_parent_id(commit.get(), i);
-      CommitHandle parent = lookup_commit(repo, parent_id);
+    bool any_relevant = false, relevant_change = false, irrelevant_change = false;
+    int64_t relevant_same = -1;
+    for (std::size_t i = 0; i < node.parents.size(); ++i) {
+      CommitHandle parent = lookup_commit(repo, &node.parents[i]);
       TreeHandle parent_tree = tree_of(parent.get());
-      std::string parent_path = path;
       Entry there = entry_at(parent_tree.get(), path);
       std::string source;
       if (here.file && !there.file && options.follow) {
         if (auto old_path = renamed_from(repo, parent_tree.get(), tree.get(), path)) {
           source = *old_path;
-          parent_path = *old_path;
-          there = entry_at(parent_tree.get(), parent_path);
+          parent_paths[i] = *old_path;
+          there = entry_at(parent_tree.get(), parent_paths[i]);
         }
       }
       seen_file |= there.file;
-      same_as_a_parent |= source.empty() && same_file(here, there);
+      bool same = source.empty() && same_file(here, there);
+      // git's relevant parents: those in the range and the bottoms of the range (A in A..B);
+      // when there are any, only they decide whether the commit changed the file.
+      bool relevant = node.node_of[i] >= 0 || bottoms.count(oid_key(&node.parents[i]));
+      any_relevant |= relevant;
+      (relevant ? relevant_change : irrelevant_change) |= !same;
+      if (same && node.same_parent < 0) {
+        node.same_parent = int64_t(i);
+      }
+      if (same && relevant && relevant_same < 0) {
+        relevant_same = int64_t(i);
+      }
       if (i == 0) {
         first_parent_source = source;
-        first_parent_entry = there;
       }
-      path_for.try_emplace(oid_key(parent_id), parent_path);
     }
-    bool is_version = walked_parents == 0 ? here.file : !same_as_a_parent;
-    if (!is_version) {
+    if (node.parents.empty()) {
+      node.shown = here.file;
+    } else if (options.history == HistoryMode::simplified && node.parents.size() > 1 &&
+               relevant_same >= 0) {
+      // The merge took this parent's file: the other sides' changes did not reach it.
+      node.followed = {std::size_t(relevant_same)};
+      node.same_parent = relevant_same;
+    } else {
+      for (std::size_t i = 0; i < node.parents.size(); ++i) {
+        node.followed.push_back(i);
+      }
+      node.shown = any_relevant ? relevant_change : irrelevant_change;
+    }
+    for (std::size_t i : node.followed) {
+      if (int64_t parent = node.node_of[i]; parent >= 0) {
+        Node& followed = nodes[std::size_t(parent)];
+        followed.reached = true;
+        if (!followed.path) {
+          followed.path = parent_paths[i];
+        }
+      }
+    }
+    if (!node.shown) {
       continue;
     }
-    Version version = describe(commit.get());
+    Version version = describe(node.commit.get());
     if ((since && version.commit_time < *since) || (until && version.commit_time > *until)) {
       continue;
     }
     version.path = path;
+    version.merge = git_commit_parentcount(node.commit.get()) > 1;
+    version.shallow = node.shallow;
     if (here.file) {
       version.blob_id = oid_hex(&here.id);
       version.symlink = here.mode == GIT_FILEMODE_LINK;
@@ -384,7 +515,56 @@ std::vector<Version> walk_history(const Repository& repo, const WalkOptions& opt
     } else {
       version.kind = VersionKind::deleted;
     }
+    node.version = int64_t(newest_first.size());
     newest_first.push_back(std::move(version));
+  }
+
+  // Parent rewriting, parents first: a commit that is not a version stands for the versions it
+  // leads to (its followed parents'), and holds the file of the parent it is TREESAME to.
+  std::vector<std::vector<std::size_t>> shown_at(nodes.size());
+  std::vector<int64_t> base_of(nodes.size(), -1);
+  auto rewritten = [&](const Node& node, std::size_t i) -> const std::vector<std::size_t>* {
+    int64_t parent = node.node_of[i];
+    return parent >= 0 && nodes[std::size_t(parent)].visited ? &shown_at[std::size_t(parent)]
+                                                             : nullptr;
+  };
+  for (auto it = visit_order.rbegin(); it != visit_order.rend(); ++it) {
+    const Node& node = nodes[*it];
+    if (!node.reached) {
+      continue;
+    }
+    std::vector<std::size_t> parents;
+    for (std::size_t i : node.followed) {
+      if (const std::vector<std::size_t>* shown_parents = rewritten(node, i)) {
+        for (std::size_t p : *shown_parents) {
+          if (std::find(parents.begin(), parents.end(), p) == parents.end()) {
+            parents.push_back(p);
+          }
+        }
+      }
+    }
+    int64_t base = -1;  // the version the first parent holds (for a version), or the same parent's
+    std::size_t from = node.shown ? 0 : std::size_t(std::max<int64_t>(node.same_parent, 0));
+    if (!node.parents.empty() && (node.shown || node.same_parent >= 0) &&
+        node.node_of[from] >= 0 && nodes[std::size_t(node.node_of[from])].visited) {
+      base = base_of[std::size_t(node.node_of[from])];
+    }
+    if (!node.shown) {
+      shown_at[*it] = std::move(parents);
+      base_of[*it] = base;
+      continue;
+    }
+    shown_at[*it] = {*it};
+    base_of[*it] = int64_t(*it);
+    if (node.version >= 0) {
+      Version& version = newest_first[std::size_t(node.version)];
+      for (std::size_t p : parents) {
+        version.parents.push_back(oid_hex(git_commit_id(nodes[p].commit.get())));
+      }
+      if (base >= 0) {
+        version.base = oid_hex(git_commit_id(nodes[std::size_t(base)].commit.get()));
+      }
+    }
   }
 
   if (newest_first.empty() && walked_any && !seen_file) {

@@ -1,6 +1,8 @@
 // walk_history: the versions of one file along a revision range, like
-// `git log --follow [--first-parent] -- <path>`, as the keyframe sequence the analysis consumes.
-// Reads the repository only; never writes to it (no HEAD, index or ref is touched).
+// `git log --follow [--first-parent | --full-history] -- <path>`, with each version's parents in
+// the history graph, as the keyframes the analysis consumes. Reads the repository only; never
+// writes to it (no HEAD, index or ref is touched). A shallow clone's history ends at its shallow
+// commits (.git/shallow), as in git.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +35,27 @@ struct Version {
   bool symlink = false;      // the blob is a symbolic link's target, not the file's bytes
   std::string renamed_from;  // the path in the first parent when kind == renamed, else empty
   VersionKind kind = VersionKind::changed;
+  // The versions this one follows in the history graph, first parent first: git's rewritten
+  // parents (`git log --parents -- <path>`), each the commit_id of a version of the walk. A
+  // parent outside the selection (-n, a range, a date limit) may be named all the same.
+  std::vector<std::string> parents;
+  // The commit_id of the version whose file this commit's first parent holds — what its step is
+  // computed against, for a merge too; empty when there is none (the first version, a cut
+  // history, a parent outside the range).
+  std::string base;
+  bool merge = false;    // the commit has more than one parent
+  bool shallow = false;  // a shallow commit: its parents are not in this clone, history is cut
+};
+
+// Which commits of the range are walked, as git log's history simplification does for a path.
+enum class HistoryMode {
+  // git log's default: a merge that is TREESAME to a parent (took that side's file) is not a
+  // version and only that parent is followed; other merges are versions.
+  simplified,
+  first_parent,  // --first-parent: one straight chain of first parents
+  // --full-history: every parent is followed; a merge is a version when its file differs from
+  // any parent's.
+  full,
 };
 
 struct WalkOptions {
@@ -42,13 +65,9 @@ struct WalkOptions {
   std::vector<std::string> revisions;
   // The file, relative to the top of the tree (repository_path's result). Precondition: non-empty.
   std::string path;
-  // true: follow first parents only (git log --first-parent), one straight chain of versions.
-  // false: every parent (git log --full-history). A merge is then a version only when its blob
-  // differs from every parent, i.e. the merge itself made new content (a conflict resolution);
-  // a merge that took one side's file is skipped because that side's own commit is already a
-  // version. Each parent line is followed with its own path, so a rename on one branch does not
-  // redirect the others.
-  bool first_parent = true;
+  // Which parents are followed and which merges are versions (see HistoryMode). Each parent line
+  // is followed with its own path, so a rename on one branch does not redirect the others.
+  HistoryMode history = HistoryMode::simplified;
   bool follow = true;  // follow renames (git log --follow); false stops where the path was added
   // Selection happens on the newest-first sequence, as in git: skip the `skip` newest versions,
   // then keep at most max_count (nullopt: all). So max_count = 3 keeps the three newest.
@@ -58,15 +77,15 @@ struct WalkOptions {
   // both ends inclusive, as git log --since / --until.
   std::string since;
   std::string until;
-  // The result is oldest first — the keyframe order. reverse = true gives newest first instead
-  // (what `git log` prints without --reverse).
+  // The result is oldest first — the keyframe order, parents before children. reverse = true
+  // gives newest first instead (what `git log --date-order` prints without --reverse).
   bool reverse = false;
 };
 
 // The versions of options.path in the range, oldest first (see WalkOptions::reverse): every
-// commit where the file's blob or mode differs from the parent (TREESAME commits are skipped),
-// where the file is deleted (kind deleted; a later re-add starts a new segment), or where it was
-// renamed (kind renamed, found by rename detection against the parent when the path is missing
+// commit where the file's blob or mode differs from the parent (TREESAME commits are skipped,
+// merges as HistoryMode says), where the file is deleted (kind deleted; a later re-add has the
+// deletion as its base), or where it was renamed (kind renamed, found by rename detection against the parent when the path is missing
 // there; older commits are then searched under the old path).
 // Throws FatalError (exit 128) for: a bad revision ("fatal: bad revision 'X'"), an unborn HEAD,
 // a bad date, a path that is a directory, and a path that exists in no commit of a non-empty

@@ -110,23 +110,27 @@ std::string render_history(const Report& report, const HistoryOptions& options,
     const FrameInfo& f = report.frames[i];
     if (f.context) continue;
     int32_t k = analysed_index[i];
-    // The step into this version: none for the first version of a segment.
-    bool has_step = k > 0 && !f.segment_start;
+    // The step into this version, from its parent's version: none for the first version.
+    bool has_step = k >= 0 && f.step_from >= 0;
     std::vector<const Event*> events;
     if (k >= 0)
       for (const auto& [flow, list] : by_frame[k]) events.insert(events.end(), list.begin(),
                                                                  list.end());
     std::string note;
     if (f.deleted) {
-      note = style.paint("file deleted: its parts' history ends here", "31");
+      note = style.paint("file deleted", "31");
     } else if (f.status != "ok") {
       note = fmt::format("{}: {}", style.paint(f.status, "31"), escape_text(f.error));
-    } else if (f.segment_start) {
-      note = "file added again: a new history starts";
+    } else if (f.readded && has_step) {
+      note = fmt::format("file added again: compared with its version in {}",
+                         escape_text(report.frames[size_t(f.step_from)].short_id));
+    } else if (f.shallow) {
+      note = "shallow clone: the history is cut here";
     } else if (!has_step) {
       note = options.range_limited ? "oldest version in the range: no step into it was read"
                                    : "first version";
     }
+    if (f.merge && options.view == HistoryView::oneline) note = note.empty() ? "merge" : "merge; " + note;
     if (!f.renamed_from.empty()) {
       note +=
           (note.empty() ? "" : "; ") + fmt::format("renamed from {}", escape_text(f.renamed_from));
@@ -156,6 +160,11 @@ std::string render_history(const Report& report, const HistoryOptions& options,
     }
 
     out += header(f, style) + "\n";
+    if (f.merge) {  // as git log prints it: the parents shown, first parent first
+      std::string merge = "    Merge:";
+      for (uint32_t p : f.parents) merge += " " + escape_text(report.frames[p].short_id);
+      out += style.dim(merge) + "\n";
+    }
     if (!f.author.empty())  // files given with --no-index have none
       out += style.dim(fmt::format("    {}, {}", escape_text(f.author), f.date)) + "\n";
     if (!note.empty()) out += "    " + note + "\n";
@@ -164,7 +173,7 @@ std::string render_history(const Report& report, const HistoryOptions& options,
         std::string line = fmt::format("    {}, {}", format_count(f.components, "part", "parts"),
                                        format_count(f.polygons, "polygon", "polygons"));
         if (has_step) {
-          const FrameInfo& prev = report.frames[report.analysed[k - 1]];
+          const FrameInfo& prev = report.frames[size_t(f.step_from)];
           line = fmt::format("    parts {} → {} ({:+}), polygons {} → {} ({:+})",
                              format_count(prev.components), format_count(f.components),
                              int64_t(f.components) - int64_t(prev.components),

@@ -41,9 +41,17 @@ static void write_frames(JsonWriter& w, const Report& report) {
       w.key("date").value(f.date);
       w.key("subject").value(f.subject);
       if (f.deleted) w.key("deleted").value(true);
-      if (f.segment_start) w.key("segment_start").value(true);
+      if (f.merge) w.key("merge").value(true);
+      if (f.shallow) w.key("shallow").value(true);
       if (f.context) w.key("context").value(true);
     }
+    w.key("parents").begin_array();
+    for (uint32_t p : f.parents) w.value(uint64_t(p));
+    w.end_array();
+    // The frame the step into this one is computed against; null for none.
+    w.key("step_from");
+    if (f.step_from < 0) w.null(); else w.value(uint64_t(f.step_from));
+    if (f.readded) w.key("readded").value(true);
     if (restores[i] >= 0) w.key("restores").value(uint64_t(restores[i]));
     w.end_object();
   }

@@ -13,7 +13,7 @@ namespace meshlog {
 
 struct FrameInfo {
   std::string name;            // file name, or `<short commit> <path>` in a repository
-  std::string status = "ok";   // "ok", "unreadable", "lfs-pointer"
+  std::string status = "ok";   // "ok", "unreadable", "lfs-pointer", "symlink", "deleted"
   std::string error;           // why it is not "ok"
   std::string format;          // the loader's format when ok
   uint32_t components = 0;
@@ -28,8 +28,19 @@ struct FrameInfo {
   std::string author;        // "Name <email>"
   std::string date;          // ISO 8601 with the author's offset
   std::string subject;
-  bool deleted = false;      // the commit removed the file: this ends a segment
-  bool segment_start = false;  // the first version after a deletion: a new segment starts
+  bool deleted = false;      // the commit removed the file
+  bool merge = false;        // the commit is a merge
+  bool shallow = false;      // a shallow clone's history is cut at this commit
+  // The history graph: the frames this version follows (git's rewritten parents), first parent
+  // first; and the frame holding its first parent's version of the file, -1 for none. Without a
+  // repository (--no-index) each frame follows the one before it.
+  std::vector<uint32_t> parents;
+  int32_t base = -1;
+  // Set by analyze_report: the analysed frame this version's step is computed against — its
+  // base, or the base's own base when that version was deleted or unreadable; -1 when there is
+  // no step into it (the first version).
+  int32_t step_from = -1;
+  bool readded = false;  // the step crosses a deletion: the file was added back
   bool context = false;  // read only so the oldest version shown has its step (-n): not shown
 };
 

@@ -98,7 +98,12 @@ TEST_CASE("log: a rename, a revert, a deletion and a re-add", "[cli]") {
   ProcessResult again = git_meshlog(repo.dir(), {"--color=never", "furniture/table.obj"});
   INFO(again.out);
   CHECK(contains(again.out, "file deleted"));
-  CHECK(contains(again.out, "file added again: a new history starts"));
+  // The table added back is compared with the one before the deletion: only the leg is gone.
+  CHECK(contains(again.out, "file added again: compared with its version in"));
+  ProcessResult again_oneline =
+      git_meshlog(repo.dir(), {"--color=never", "--oneline", "furniture/table.obj"});
+  CHECK(contains(again_oneline.out, "A new table (file added again: compared with its version in"));
+  CHECK(contains(again_oneline.out, "; -1)"));
 }
 
 TEST_CASE("log: a corrupt version is marked and the history goes on", "[cli]") {
@@ -196,7 +201,7 @@ TEST_CASE("log: the real histories read every version git lists", "[cli]") {
   }
 }
 
-TEST_CASE("log: merges, first-parent by default, side branches with --full-history", "[cli]") {
+TEST_CASE("log: merges as git log shows them, --first-parent and --full-history", "[cli]") {
   GitRepo repo;
   repo.write("m.obj", table_obj());
   repo.commit("Table");
@@ -208,23 +213,36 @@ TEST_CASE("log: merges, first-parent by default, side branches with --full-histo
   repo.commit("Notes");
   repo.git("merge -q --no-ff -m 'Merge side' side");
   auto before = hash_tree(repo.dir());
+  // By default, as git log: the merge took the side's file, so the side's own commit is the
+  // version and the merge is not shown.
+  ProcessResult simplified = git_meshlog(repo.dir(), {"--color=never", "--oneline", "m.obj"});
+  INFO(simplified.out << simplified.err);
+  REQUIRE(simplified.exit_code == 0);
+  CHECK(split_lines(simplified.out).size() == 2);
+  CHECK(contains(simplified.out, "Lamp on the side branch (+1 part)"));
+  CHECK(!contains(simplified.out, "Merge side"));
   // First parents: the merge brought the lamp, so the merge commit is the version.
-  ProcessResult first = git_meshlog(repo.dir(), {"--color=never", "--oneline", "m.obj"});
-  INFO(first.out << first.err);
-  REQUIRE(first.exit_code == 0);
+  ProcessResult first =
+      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--first-parent", "m.obj"});
   CHECK(split_lines(first.out).size() == 2);
-  CHECK(contains(first.out, "Merge side (+1 part)"));
-  // Full history: the side branch's own commit is the version, as git log shows it.
+  CHECK(contains(first.out, "Merge side (merge; +1 part)"));
+  // --full-history: the merge differs from its first parent, so it is shown too, its step from
+  // that parent's version.
   ProcessResult full =
       git_meshlog(repo.dir(), {"--color=never", "--oneline", "--full-history", "m.obj"});
+  CHECK(split_lines(full.out).size() == 3);
   CHECK(contains(full.out, "Lamp on the side branch (+1 part)"));
-  CHECK(!contains(full.out, "Merge side"));
-  // Revision ranges as git takes them.
+  CHECK(contains(full.out, "Merge side (merge; +1 part)"));
+  // Revision ranges as git takes them: side..main holds the merge and Notes; the merge took
+  // the side's file, so git log lists nothing, and with first parents only the merge.
   ProcessResult range = git_meshlog(repo.dir(), {"--color=never", "--oneline", "side..main", "--",
                                                  "m.obj"});
   CHECK(range.exit_code == 0);
-  CHECK(split_lines(range.out).size() == 1);
-  CHECK(contains(range.out, "Merge side (oldest version in the range"));
+  CHECK(split_lines(range.out).empty());
+  ProcessResult first_range = git_meshlog(
+      repo.dir(), {"--color=never", "--oneline", "--first-parent", "side..main", "--", "m.obj"});
+  CHECK(split_lines(first_range.out).size() == 1);
+  CHECK(contains(first_range.out, "Merge side (merge; oldest version in the range"));
   CHECK(hash_tree(repo.dir()) == before);
 }
 

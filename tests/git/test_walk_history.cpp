@@ -201,18 +201,31 @@ TEST_CASE("walk_history: merge of a side-branch change, first parent vs full his
   repo.commit("after");  // empty commit, so the merge is not the tip
 
   // First parent: the merge is where main's file changed.
-  std::vector<Version> first = walk(repo, on("m.obj"));
+  WalkOptions first_parent = on("m.obj");
+  first_parent.history = HistoryMode::first_parent;
+  std::vector<Version> first = walk(repo, first_parent);
   CHECK(subjects(first) == std::vector<std::string>{"base", "merge"});
   CHECK(first.size() == git_log_count(repo, "m.obj", "--first-parent"));
+  CHECK(first[1].merge);
+  CHECK(first[1].base == first[0].commit_id);
 
-  // Full history: the side commit made the change; the merge took the side's blob unchanged
-  // (TREESAME to that parent) and is skipped, as in git log's default simplification.
-  WalkOptions full = on("m.obj");
-  full.first_parent = false;
-  std::vector<Version> all = walk(repo, full);
+  // git log's default: the side commit made the change; the merge took the side's blob
+  // unchanged (TREESAME to that parent), so it is skipped and only that parent is followed.
+  std::vector<Version> all = walk(repo, on("m.obj"));
   CHECK(subjects(all) == std::vector<std::string>{"base", "side edit"});
   CHECK(all.size() == git_log_count(repo, "m.obj", ""));
   CHECK(all[1].blob_id == first[1].blob_id);
+  CHECK(all[1].parents == std::vector<std::string>{all[0].commit_id});
+
+  // --full-history: the merge differs from its first parent's file, so it is a version too,
+  // with both lines of history as parents.
+  WalkOptions full = on("m.obj");
+  full.history = HistoryMode::full;
+  std::vector<Version> every = walk(repo, full);
+  CHECK(subjects(every) == std::vector<std::string>{"base", "side edit", "merge"});
+  CHECK(every.size() == git_log_count(repo, "m.obj", "--full-history"));
+  CHECK(every[2].parents == std::vector<std::string>{every[0].commit_id, every[1].commit_id});
+  CHECK(every[2].base == every[0].commit_id);  // main work kept base's file
 }
 
 TEST_CASE("walk_history: full history keeps a merge that made new content", "[git]") {
@@ -229,14 +242,19 @@ TEST_CASE("walk_history: full history keeps a merge that made new content", "[gi
   repo.git("merge -q --no-ff side >/dev/null 2>&1 || true");
   repo.write("m.obj", "a\nresolved\nc\n");
   repo.commit("resolve");
-  WalkOptions full = on("m.obj");
-  full.first_parent = false;
-  std::vector<Version> all = walk(repo, full);
-  REQUIRE(all.size() == 4);
-  CHECK(all.front().subject == "base");
-  CHECK(all.back().subject == "resolve");
-  CHECK(all.size() == git_log_count(repo, "m.obj", ""));
-  std::vector<Version> first = walk(repo, on("m.obj"));
+  for (HistoryMode mode : {HistoryMode::simplified, HistoryMode::full}) {
+    WalkOptions options = on("m.obj");
+    options.history = mode;
+    std::vector<Version> all = walk(repo, options);
+    REQUIRE(all.size() == 4);
+    CHECK(all.front().subject == "base");
+    CHECK(all.back().subject == "resolve");
+    CHECK(all.size() == git_log_count(repo, "m.obj", ""));
+    CHECK(all.size() == git_log_count(repo, "m.obj", "--full-history"));
+  }
+  WalkOptions first_parent = on("m.obj");
+  first_parent.history = HistoryMode::first_parent;
+  std::vector<Version> first = walk(repo, first_parent);
   CHECK(subjects(first) == std::vector<std::string>{"base", "main edit", "resolve"});
 }
 
@@ -385,8 +403,9 @@ TEST_CASE("walk_history: the repository is byte-identical after walking and read
   {
     Repository opened = open_repository(repo.dir(), GitEnvironment{});
     WalkOptions options = on("b/m.obj");
-    for (bool first_parent : {true, false}) {
-      options.first_parent = first_parent;
+    for (HistoryMode mode :
+         {HistoryMode::simplified, HistoryMode::first_parent, HistoryMode::full}) {
+      options.history = mode;
       for (const Version& v : walk_history(opened, options)) {
         read_blob(opened, v.blob_id);
       }

@@ -68,13 +68,14 @@ static std::string make_temp_dir() {
 static const char* kIsolatedGit =
     "GIT_CONFIG_NOSYSTEM=1 GIT_CONFIG_GLOBAL=/dev/null GIT_TERMINAL_PROMPT=0 ";
 
-GitRepo::GitRepo(const std::string& clone_from) : dir_(make_temp_dir()) {
+GitRepo::GitRepo(const std::string& clone_from, const std::string& clone_options)
+    : dir_(make_temp_dir()) {
   std::string cmd = std::string(kIsolatedGit) + "git init -q -b main " + shell_quote(dir_);
   if (!clone_from.empty()) {
     // git clone wants to create the directory itself; mkdtemp only reserved the name.
     fs::remove(dir_);
-    cmd = std::string(kIsolatedGit) + "git clone -q " + shell_quote(clone_from) + " " +
-          shell_quote(dir_);
+    cmd = std::string(kIsolatedGit) + "git clone -q " + clone_options + " " +
+          shell_quote(clone_from) + " " + shell_quote(dir_);
   }
   if (run_command(cmd + " 2>&1").status != 0) {
     throw std::runtime_error("git init/clone failed: " + cmd);

@@ -27,8 +27,9 @@ std::vector<std::string> split_lines(const std::string& text);
 class GitRepo {
  public:
   // Creates an empty repository with branch `main` (or, with clone_from, a clone of that
-  // repository or bundle).
-  explicit GitRepo(const std::string& clone_from = "");
+  // repository, URL or bundle, made with `git clone -q <clone_options>`: "--depth 3",
+  // "--filter=blob:none").
+  explicit GitRepo(const std::string& clone_from = "", const std::string& clone_options = "");
   ~GitRepo();
   GitRepo(const GitRepo&) = delete;
   GitRepo& operator=(const GitRepo&) = delete;

@@ -1,0 +1,226 @@
+// End-to-end: `git meshlog <path>` over history as git records it — branches and merges,
+// shallow clones, a file deleted and added back — checked against the real git.
+#include <catch2/catch.hpp>
+#include <filesystem>
+
+#include "support/git_repo.hpp"
+#include "support/meshlog_runner.hpp"
+#include "support/run_process.hpp"
+#include "support/table_model.hpp"
+
+using namespace meshlog::test;
+
+namespace {
+
+// The short ids git-meshlog --oneline prints, in its order.
+std::vector<std::string> shown_ids(const std::string& oneline) {
+  std::vector<std::string> ids;
+  for (const std::string& line : split_lines(oneline)) ids.push_back(line.substr(0, line.find(' ')));
+  return ids;
+}
+
+// What `git log <flags> -- <path>` lists, as short ids, newest first.
+std::vector<std::string> git_log_ids(GitRepo& repo, const std::string& flags,
+                                     const std::string& path) {
+  return split_lines(repo.git("log --format=%h " + flags + " -- " + shell_quote(path)));
+}
+
+// The oneline entry of the commit with this subject.
+std::string line_of(const std::string& oneline, const std::string& subject) {
+  for (const std::string& line : split_lines(oneline))
+    if (contains(line, " " + subject + " (")) return line;
+  return "";
+}
+
+// A table on main and one edit on each of two branches that touch different parts in different
+// lines of the OBJ text (the top's vertices; the lamp appended at the end), so git merges them
+// without a conflict: the merge holds both edits and differs from both parents.
+void branches_and_merge(GitRepo& repo) {
+  repo.write("m.obj", table_obj());
+  repo.commit("Table");
+  repo.git("checkout -q -b side");
+  repo.write("m.obj", table_obj({.lamp = true}));
+  repo.commit("Lamp on the side");
+  repo.git("checkout -q main");
+  repo.write("m.obj", table_obj({.top_lift = 0.25}));
+  repo.commit("Lift the top");
+  repo.git("merge -q --no-ff -m 'Merge side' side");
+}
+
+}  // namespace
+
+TEST_CASE("log: two branches edit different parts, each step is against its own parent",
+          "[cli][history]") {
+  GitRepo repo;
+  branches_and_merge(repo);
+  REQUIRE(repo.git("show -s --format=%p HEAD").find(' ') != std::string::npos);  // a merge
+  auto before = hash_tree(repo.dir());
+
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "--oneline", "m.obj"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  // Exactly the commits git log lists, in its order.
+  CHECK(shown_ids(r.out) == git_log_ids(repo, "", "m.obj"));
+  // The side commit is compared with the table it branched from, not with "Lift the top" that
+  // comes before it in the log: it only added the lamp.
+  CHECK(line_of(r.out, "Lamp on the side").ends_with("(+1 part)"));
+  CHECK(line_of(r.out, "Lift the top").ends_with("(1 moved)"));
+  // The merge's step is from its first parent (the lifted top): the lamp came in.
+  CHECK(line_of(r.out, "Merge side").ends_with("(merge; +1 part)"));
+
+  ProcessResult first =
+      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--first-parent", "m.obj"});
+  CHECK(shown_ids(first.out) == git_log_ids(repo, "--first-parent", "m.obj"));
+  CHECK(!contains(first.out, "Lamp on the side"));
+  ProcessResult full =
+      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--full-history", "m.obj"});
+  CHECK(shown_ids(full.out) == git_log_ids(repo, "--full-history", "m.obj"));
+
+  // The full log names the merge's parents as git log does.
+  std::string lifted = repo.git("log -1 --format=%h main^1");
+  std::string lamp = repo.git("log -1 --format=%h side");
+  ProcessResult text = git_meshlog(repo.dir(), {"--color=never", "m.obj"});
+  CHECK(contains(text.out, "    Merge: " + lifted.substr(0, lifted.size() - 1) + " " +
+                               lamp.substr(0, lamp.size() - 1) + "\n"));
+
+  // JSON: oldest first (Table 0, then 1 and 2 on the two lines, the merge 3) with the parents'
+  // indices; the lamp is one flow on the side branch and after the merge.
+  ProcessResult json = git_meshlog(repo.dir(), {"--format=json", "m.obj"});
+  INFO(json.out);
+  CHECK(count(json.out, "\"parents\": [0]") == 2);
+  // The first parent (the lifted top, frame 2: committed after the lamp) comes first.
+  CHECK(contains(json.out, "\"merge\": true, \"parents\": [2, 1]"));
+  CHECK(count(json.out, "\"name\": \"lamp\"") == 1);
+  CHECK(count(json.out, "\"name\": \"top\"") == 1);
+  CHECK(hash_tree(repo.dir()) == before);
+}
+
+TEST_CASE("log: an octopus merge lists and steps like git log", "[cli][history]") {
+  GitRepo repo;
+  repo.write("m.obj", table_obj());
+  repo.commit("Table");
+  repo.git("checkout -q -b lamp");
+  repo.write("m.obj", table_obj({.lamp = true}));
+  repo.commit("Lamp");
+  repo.git("checkout -q -b lift main");
+  repo.write("m.obj", table_obj({.top_lift = 0.25}));
+  repo.commit("Lift");
+  repo.git("checkout -q -b notes main");
+  repo.write("notes.txt", "notes\n");
+  repo.commit("Notes");
+  repo.git("checkout -q main");
+  repo.git("merge -q --no-ff -m Octopus lamp lift notes");
+  REQUIRE(split_lines(repo.git("show -s --format='%p%n' HEAD")).front().size() > 20);
+
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "--oneline", "m.obj"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(shown_ids(r.out) == git_log_ids(repo, "", "m.obj"));
+  CHECK(line_of(r.out, "Lamp").ends_with("(+1 part)"));
+  CHECK(line_of(r.out, "Lift").ends_with("(1 moved)"));
+  // Against the first parent (the table): the lamp came in and the top went up.
+  CHECK(line_of(r.out, "Octopus").ends_with("(merge; +1 part, 1 moved)"));
+  ProcessResult first =
+      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--first-parent", "m.obj"});
+  CHECK(shown_ids(first.out) == git_log_ids(repo, "--first-parent", "m.obj"));
+  // The notes branch never touched the file: it is not a parent in the graph.
+  ProcessResult json = git_meshlog(repo.dir(), {"--format=json", "m.obj"});
+  CHECK(count(json.out, "\"merge\": true, \"parents\": [") == 1);
+  CHECK(contains(json.out, "\"merge\": true, \"parents\": [0, 1, 2]"));
+}
+
+TEST_CASE("log: a merge that takes one side is not shown, as in git log", "[cli][history]") {
+  GitRepo repo;
+  repo.write("m.obj", table_obj());
+  repo.commit("Table");
+  repo.git("checkout -q -b side");
+  repo.write("m.obj", table_obj({.lamp = true}));
+  repo.commit("Lamp on the side");
+  repo.git("checkout -q main");
+  repo.write("m.obj", table_obj({.drop_leg = true}));
+  repo.commit("Drop a leg");
+  // The merge keeps main's file: it is TREESAME to its first parent, and git log follows only
+  // that parent, so the side's commit is hidden too.
+  repo.git("merge -q --no-ff -s ours -m 'Merge side, keep ours' side");
+
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "--oneline", "m.obj"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(shown_ids(r.out) == git_log_ids(repo, "", "m.obj"));
+  CHECK(split_lines(r.out).size() == 2);
+  CHECK(!contains(r.out, "Merge side"));
+  CHECK(line_of(r.out, "Drop a leg").ends_with("(-1)"));
+  // --full-history follows the side too; the merge differs from the side's file, so it shows,
+  // its step from the first parent: nothing changed.
+  ProcessResult full =
+      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--full-history", "m.obj"});
+  CHECK(shown_ids(full.out) == git_log_ids(repo, "--full-history", "m.obj"));
+  CHECK(line_of(full.out, "Lamp on the side").ends_with("(+1 part)"));
+  CHECK(line_of(full.out, "Merge side, keep ours").ends_with("(merge; no part changed)"));
+}
+
+TEST_CASE("log: a shallow clone shows the versions it has and says where history is cut",
+          "[cli][history]") {
+  GitRepo origin;
+  origin.write("m.obj", table_obj());
+  origin.commit("Table");
+  origin.write("m.obj", table_obj({.lamp = true}));
+  origin.commit("Lamp");
+  origin.write("notes.txt", "notes\n");
+  origin.commit("Notes");
+  origin.write("m.obj", table_obj({.lamp = true, .top_lift = 0.25}));
+  origin.commit("Lift");
+  origin.write("m.obj", table_obj({.top_lift = 0.25}));
+  origin.commit("No lamp");
+  for (int depth : {1, 3}) {
+    // file:// so that git really makes a shallow clone of the local repository.
+    GitRepo clone("file://" + origin.dir(), "--depth " + std::to_string(depth));
+    REQUIRE(std::filesystem::exists(clone.dir() + "/.git/shallow"));
+    ProcessResult r = git_meshlog(clone.dir(), {"--color=never", "--oneline", "m.obj"});
+    INFO("--depth " << depth << "\n" << r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(shown_ids(r.out) == git_log_ids(clone, "", "m.obj"));
+    std::vector<std::string> lines = split_lines(r.out);
+    REQUIRE(!lines.empty());
+    CHECK(contains(lines.back(), "(shallow clone: the history is cut here)"));
+    CHECK(count(r.out, "shallow clone") == 1);
+    ProcessResult json = git_meshlog(clone.dir(), {"--format=json", "m.obj"});
+    CHECK(count(json.out, "\"shallow\": true") == 1);
+    if (depth == 3) {
+      // The commits there: Notes (the cut, holding the lamp version), Lift, No lamp.
+      CHECK(lines.size() == 3);
+      CHECK(line_of(r.out, "Lift").ends_with("(1 moved)"));
+      CHECK(line_of(r.out, "No lamp").ends_with("(-1)"));
+    }
+  }
+}
+
+TEST_CASE("log: a file deleted and added back is compared with its version before",
+          "[cli][history]") {
+  GitRepo repo;
+  repo.write("m.obj", table_obj());
+  repo.commit("Table");
+  repo.write("m.obj", table_obj({.lamp = true}));
+  repo.commit("Lamp");
+  repo.remove("m.obj");
+  repo.commit("Remove the table");
+  repo.write("m.obj", table_obj({.lamp = true}));
+  repo.commit("Bring the table back");
+
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "m.obj"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  std::string lamp = repo.git("log -1 --format=%h HEAD~2");
+  lamp.pop_back();
+  CHECK(contains(r.out, "file added again: compared with its version in " + lamp));
+  // Every part came back unchanged: none is "added" after the deletion; only the lamp's own
+  // commit added one.
+  CHECK(count(r.out, " added at ") == 1);
+  ProcessResult one = git_meshlog(repo.dir(), {"--color=never", "--oneline", "m.obj"});
+  CHECK(line_of(one.out, "Bring the table back").ends_with("; no part changed)"));
+  CHECK(line_of(one.out, "Remove the table").ends_with("(file deleted)"));
+  // JSON keeps the deleted frame; the re-added one steps from frame 1 across it.
+  ProcessResult json = git_meshlog(repo.dir(), {"--format=json", "m.obj"});
+  CHECK(contains(json.out, "\"status\": \"deleted\""));
+  CHECK(contains(json.out, "\"parents\": [2], \"step_from\": 1, \"readded\": true"));
+}
