@@ -36,7 +36,10 @@ version before it in the log, and a part is one flow on every branch that keeps 
 marked (*Merge:* with the parents, *merge;* in *--oneline*). Renames are followed. A commit that
 deletes the file is a version of its own; a version added back later is compared with the last
 version before the deletion. A shallow clone's history ends at its shallow commits, and the
-oldest version says that the history is cut there. A version that cannot be read (a truncated export, a
+oldest version says that the history is cut there. In a partial clone (a blob-less *git
+clone*) the blobs of the versions are fetched from the promisor remote in one
+batch, with git's own lazy-fetch command; a blob that still cannot be had is a frame with status
+*missing*, and the exit status stays 0. A version that cannot be read (a truncated export, a
 Git LFS pointer whose object is not in the local LFS store) is shown with the reason and the
 analysis goes on around it. Models in Git LFS are read from the local LFS store; see GIT LFS.
 

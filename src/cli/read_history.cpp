@@ -4,10 +4,13 @@
 
 #include <cstdio>
 #include <ctime>
+#include <algorithm>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "cli/analyze_report.hpp"
 #include "cli/load_frames.hpp"
+#include "git/fetch_missing.hpp"
 #include "git/read_blob.hpp"
 #include "git/read_tree_file.hpp"
 
@@ -82,16 +85,50 @@ SiblingReader tree_siblings(const Repository& repo, std::mutex& git_lock, std::s
   };
 }
 
+// The blobs of the versions that the object database lacks, after asking a partial clone's
+// promisor remotes for them in one batch (telling the user on stderr; git shows its progress).
+static std::unordered_set<std::string> fetch_missing_blobs(const Repository& repo,
+                                                           const std::vector<Version>& versions) {
+  std::vector<std::string> blobs;
+  for (const Version& v : versions)
+    if (v.kind != VersionKind::deleted) blobs.push_back(v.blob_id);
+  std::sort(blobs.begin(), blobs.end());
+  blobs.erase(std::unique(blobs.begin(), blobs.end()), blobs.end());
+  std::vector<std::string> missing = missing_objects(repo, blobs);
+  std::vector<std::string> remotes = promisor_remotes(repo);
+  if (!missing.empty() && !remotes.empty()) {
+    std::fprintf(stderr, "Fetching %zu missing version%s of the file from the promisor remote '%s'\n",
+                 missing.size(), missing.size() == 1 ? "" : "s", remotes.front().c_str());
+    missing = fetch_missing_objects(repo, missing);
+    if (!missing.empty())
+      std::fprintf(stderr, "warning: %zu version%s could not be fetched; they are marked missing\n",
+                   missing.size(), missing.size() == 1 ? "" : "s");
+  }
+  return {missing.begin(), missing.end()};
+}
+
+// One line on a version whose blob is not in the repository.
+static std::string missing_hint(const Repository& repo, const std::string& blob) {
+  std::vector<std::string> remotes = promisor_remotes(repo);
+  if (remotes.empty())
+    return fmt::format("blob {} is not in the repository (`git fsck` lists what is missing)",
+                       blob.substr(0, 12));
+  return fmt::format("blob {} is not in this partial clone and '{}' did not send it; run again "
+                     "when '{}' can be reached",
+                     blob.substr(0, 12), remotes.front(), remotes.front());
+}
+
 Report read_history(const Repository& repo, const WalkOptions& walk, const AnalysisOptions& options,
                     bool lfs_fetch, Progress* progress, const ReadLimits& limits) {
   std::vector<Version> versions = walk_history(repo, walk);
+  std::unordered_set<std::string> missing = fetch_missing_blobs(repo, versions);
   LfsStore store = lfs_store(repo);
   if (lfs_fetch) {
     // Once, up front, for exactly the versions walked: a pointer is read only when the blob is
     // pointer-sized, so models not in LFS cost one object header each.
     std::vector<LfsCandidate> candidates;
     for (const Version& v : versions)
-      if (v.kind != VersionKind::deleted)
+      if (v.kind != VersionKind::deleted && !missing.count(v.blob_id))
         candidates.push_back({{v.commit_id, v.path}, blob_lfs_pointer(repo, v.blob_id)});
     fetch_lfs_objects(repo, store, candidates);
   }
@@ -106,6 +143,9 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
     if (v.kind == VersionKind::deleted) {
       src.status = "deleted";
       src.error = "the commit removed the file";
+    } else if (missing.count(v.blob_id)) {
+      src.status = "missing";
+      src.error = missing_hint(repo, v.blob_id);
     } else if (v.symlink) {
       // The blob holds the link's target; reading it as a model said "no triangles".
       std::string target;

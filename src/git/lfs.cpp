@@ -1,13 +1,6 @@
 #include "git/lfs.hpp"
 
-#include <errno.h>
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <time.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <charconv>
@@ -16,9 +9,8 @@
 #include <fstream>
 #include <map>
 
+#include "util/run_child.hpp"
 #include "util/sha256.hpp"
-
-extern char** environ;
 
 namespace meshlog {
 
@@ -29,55 +21,6 @@ namespace fs = std::filesystem;
 constexpr std::string_view kPointerVersion = "version https://git-lfs.github.com/spec/v1";
 constexpr size_t kMaxPointerBytes = 1024;
 constexpr size_t kCommitsPerFetch = 100;
-
-int64_t now_ms() {
-  timespec ts;
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return int64_t(ts.tv_sec) * 1000 + ts.tv_nsec / 1000000;
-}
-
-// Runs argv (looked up in PATH, no shell) with stdin from /dev/null, its stdout sent to our
-// stderr (our stdout is the command's output) and its stderr left as ours, and
-// GIT_TERMINAL_PROMPT=0 so that it cannot wait for a user. Returns its exit status; -1 when it
-// could not be started, was killed at the deadline or died of a signal.
-int run_child(const std::vector<std::string>& argv, int timeout_ms) {
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, 2, 1);
-
-  std::vector<std::string> env_strings;
-  for (char** e = environ; e != nullptr && *e != nullptr; ++e)
-    if (std::strncmp(*e, "GIT_TERMINAL_PROMPT=", 20) != 0) env_strings.emplace_back(*e);
-  env_strings.emplace_back("GIT_TERMINAL_PROMPT=0");
-  std::vector<char*> envp;
-  for (std::string& s : env_strings) envp.push_back(s.data());
-  envp.push_back(nullptr);
-  std::vector<std::string> args = argv;
-  std::vector<char*> argp;
-  for (std::string& s : args) argp.push_back(s.data());
-  argp.push_back(nullptr);
-
-  pid_t pid = -1;
-  int spawned = posix_spawnp(&pid, argp[0], &actions, nullptr, argp.data(), envp.data());
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) return -1;
-
-  const int64_t deadline = now_ms() + timeout_ms;
-  int status = 0;
-  for (;;) {
-    pid_t done = waitpid(pid, &status, WNOHANG);
-    if (done == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    if (done < 0 && errno != EINTR) return -1;
-    if (now_ms() >= deadline) break;
-    timespec pause = {0, 20 * 1000 * 1000};
-    nanosleep(&pause, nullptr);
-  }
-  kill(pid, SIGKILL);
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return -1;
-}
 
 std::optional<std::string> config_value(const Repository& repo, const std::string& key) {
   git_config* raw = nullptr;

@@ -193,7 +193,14 @@ std::optional<std::string> renamed_from(const Repository& repo, git_tree* parent
   DiffHandle diff(raw);
   git_diff_find_options find = GIT_DIFF_FIND_OPTIONS_INIT;
   find.flags = GIT_DIFF_FIND_RENAMES;
-  check(git_diff_find_similar(diff.get(), &find), "detecting renames");
+  int rc = git_diff_find_similar(diff.get(), &find);
+  if (rc == GIT_ENOTFOUND) {
+    // A partial clone lacks the blobs that similarity needs: renames with the same blob are
+    // still found, from the ids alone.
+    find.flags |= GIT_DIFF_FIND_EXACT_MATCH_ONLY;
+    rc = git_diff_find_similar(diff.get(), &find);
+  }
+  check(rc, "detecting renames");
   std::size_t count = git_diff_num_deltas(diff.get());
   for (std::size_t i = 0; i < count; ++i) {
     const git_diff_delta* delta = git_diff_get_delta(diff.get(), i);

@@ -13,7 +13,8 @@ namespace meshlog {
 
 struct FrameInfo {
   std::string name;            // file name, or `<short commit> <path>` in a repository
-  std::string status = "ok";   // "ok", "unreadable", "lfs-pointer", "symlink", "deleted"
+  std::string status = "ok";   // "ok", "unreadable", "lfs-pointer", "missing", "symlink",
+                               // "deleted"
   std::string error;           // why it is not "ok"
   std::string format;          // the loader's format when ok
   uint32_t components = 0;

@@ -1,11 +1,12 @@
 // End-to-end: `git meshlog <path>` over history as git records it — branches and merges,
-// shallow clones, a file deleted and added back — checked against the real git.
+// shallow and partial clones, a file deleted and added back — checked against the real git.
 #include <catch2/catch.hpp>
 #include <filesystem>
 
 #include "support/git_repo.hpp"
 #include "support/meshlog_runner.hpp"
 #include "support/run_process.hpp"
+#include "support/shared_histories.hpp"
 #include "support/table_model.hpp"
 
 using namespace meshlog::test;
@@ -223,4 +224,84 @@ TEST_CASE("log: a file deleted and added back is compared with its version befor
   ProcessResult json = git_meshlog(repo.dir(), {"--format=json", "m.obj"});
   CHECK(contains(json.out, "\"status\": \"deleted\""));
   CHECK(contains(json.out, "\"parents\": [2], \"step_from\": 1, \"readded\": true"));
+}
+
+TEST_CASE("log: a blob-less partial clone fetches its versions once, or marks them missing",
+          "[cli][history]") {
+  std::filesystem::path bundle = shared_histories() / "snappy-heated-bed.bundle";
+  if (!std::filesystem::exists(bundle)) {
+    WARN("no shared history " << bundle << ": skipped");
+    return;
+  }
+  GitRepo origin(bundle.string());
+  origin.git("config uploadpack.allowFilter true");
+  const std::string path = "heated_bed_support_parts.stl";
+  const size_t versions = git_log_ids(origin, "", path).size();
+  REQUIRE(versions > 10);
+  const std::string url = "file://" + origin.dir();
+  {
+    GitRepo partial(url, "--filter=blob:none --no-checkout");
+    REQUIRE(partial.git("config remote.origin.promisor") == "true\n");
+    // The one write a read-only command may make: git's own fetch into the object store.
+    ProcessResult r = run_process({"git", "meshlog", "--format=json", path}, partial.dir(),
+                                  git_env(partial.dir()));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(contains(r.err, "missing versions of the file from the promisor remote 'origin'"));
+    CHECK(count(r.out, "\"status\": \"ok\"") == versions);
+    // Everything is here now: a second run fetches nothing and writes nothing.
+    ProcessResult again = git_meshlog(partial.dir(), {"--oneline", path});
+    CHECK(again.exit_code == 0);
+    CHECK(!contains(again.err, "Fetching"));
+    CHECK(split_lines(again.out).size() == versions);
+  }
+  GitRepo partial(url, "--filter=blob:none --no-checkout");
+  // The two newest versions are fetched while the origin is there; then it goes away.
+  std::string newest;
+  for (const std::string& commit :
+       split_lines(partial.git("log -2 --format=%H -- " + shell_quote(path))))
+    newest += partial.git("rev-parse " + commit + ":" + shell_quote(path));
+  partial.git("-c fetch.negotiationAlgorithm=noop fetch -q origin --no-tags --no-write-fetch-head "
+              "--filter=blob:none --stdin <<'EOF'\n" + newest + "EOF\n");
+  std::filesystem::rename(origin.dir(), origin.dir() + ".gone");
+  ProcessResult r = run_process({"git", "meshlog", "--format=json", path}, partial.dir(),
+                                git_env(partial.dir()));
+  std::filesystem::rename(origin.dir() + ".gone", origin.dir());
+  INFO(r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(contains(r.err, "could not be fetched; they are marked missing"));
+  // Versions that share a blob with the two fetched ones (a revert) are here too.
+  const size_t ok = count(r.out, "\"status\": \"ok\""),
+               missing = count(r.out, "\"status\": \"missing\"");
+  CHECK(ok >= 2);
+  CHECK(missing > versions / 2);
+  CHECK(ok + missing == versions);
+  CHECK(contains(r.out, "is not in this partial clone"));
+  // The two versions that are here are analysed: the newest step has its events.
+  CHECK(contains(r.out, "\"step_from\": " + std::to_string(versions - 2)));
+}
+
+TEST_CASE("log: a version whose blob is gone from a copied repository is a missing frame",
+          "[cli][history]") {
+  GitRepo repo;
+  repo.write("m.obj", table_obj());
+  repo.commit("Table");
+  repo.write("m.obj", table_obj({.lamp = true}));
+  repo.commit("Lamp");
+  repo.write("m.obj", table_obj({.lamp = true, .top_lift = 0.25}));
+  repo.commit("Lift");
+  // A broken snapshot: the middle version's loose blob is deleted (no promisor to ask).
+  std::string blob = repo.git("rev-parse HEAD~1:m.obj");
+  blob.pop_back();
+  std::filesystem::remove(repo.dir() + "/.git/objects/" + blob.substr(0, 2) + "/" + blob.substr(2));
+
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "--oneline", "m.obj"});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 0);
+  CHECK(contains(line_of(r.out, "Lamp"), "(missing: blob " + blob.substr(0, 12) +
+                                             " is not in the repository (`git fsck`"));
+  // The others are analysed, the newest step across the missing one: the lamp and the lift.
+  CHECK(line_of(r.out, "Lift").ends_with("(+1 part, 1 moved)"));
+  ProcessResult json = git_meshlog(repo.dir(), {"--format=json", "m.obj"});
+  CHECK(count(json.out, "\"status\": \"missing\"") == 1);
 }
