@@ -13,6 +13,7 @@ __git_meshlog_subcommands="diff summary blame check setup"
 __git_meshlog_log_opts="
 	--max-count= --skip= --since= --until= --after= --before=
 	--reverse --no-reverse --full-history --no-full-history --first-parent --no-first-parent
+	--graph --no-graph
 	--follow --no-follow --oneline --stat --timeline --part= --no-index
 	--format= --compress --no-compress --color --color= --no-color
 	--no-pager --paginate --quiet --no-quiet --lfs-fetch --no-lfs-fetch

@@ -88,6 +88,10 @@ _revision-range_
 	*git log* does it: a merge that took one side's file is not shown and only that side is
 	followed.
 
+*--graph*
+	Draw git's history graph beside the log, as *git log --graph* draws it for the same
+	commits (git is asked for it). Not with *--reverse*, *--timeline* or *--format=json*.
+
 *--no-follow*
 	Stop where the file was renamed.
 

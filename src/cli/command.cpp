@@ -27,6 +27,7 @@ const char* const kUsage =
     "    --reverse             oldest version first\n"
     "    --first-parent        follow only the first parent of merges\n"
     "    --full-history        every parent of every merge, as git log --full-history\n"
+    "    --graph               git's history graph beside the log\n"
     "    --no-follow           stop where the file was renamed\n"
     "    --oneline             one line per version with a count of each operation\n"
     "    --stat                parts and polygons before and after per version\n"
@@ -179,6 +180,10 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.first_parent = true;
     } else if (a == "--no-first-parent") {
       cmd.first_parent = false;
+    } else if (a == "--graph") {
+      cmd.graph = true;
+    } else if (a == "--no-graph") {
+      cmd.graph = false;
     } else if (a == "--follow") {
       cmd.follow = true;
     } else if (a == "--no-follow") {

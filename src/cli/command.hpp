@@ -35,6 +35,7 @@ struct Command {
   std::string path;
   bool first_parent = false;  // --first-parent: wins over --full-history, as in git
   bool full_history = false;  // --full-history; neither: git log's history simplification
+  bool graph = false;         // --graph: git's graph beside the log
   bool follow = true;
   std::optional<size_t> max_count;
   size_t skip = 0;

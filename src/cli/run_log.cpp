@@ -14,6 +14,7 @@
 #include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
 #include "git/command_line_config.hpp"
+#include "git/history_graph.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
 #include "render/render_history.hpp"
@@ -109,6 +110,10 @@ int run_log(Command cmd) {
                                  e.what(), cmd.path),
                      e.exit_code);
   }
+  // As in git: the graph is drawn newest first only.
+  if (cmd.graph && cmd.reverse) throw usage_error("options '--reverse' and '--graph' cannot be used together");
+  if (cmd.graph && (cmd.view == LogView::timeline || cmd.format == OutputFormat::json))
+    throw usage_error("--graph draws beside the log; it takes no --timeline or --format=json");
   Repository& repo = *opened;
   Config config = read_config(repo);
   apply_config(cmd, config);
@@ -192,6 +197,15 @@ int run_log(Command cmd) {
     // -n alone never cuts a step off: the version before the window was read as context.
     h.range_limited =
         cmd.skip > 0 || !cmd.since.empty() || !cmd.until.empty() || !cmd.revisions.empty();
+    std::optional<std::vector<GraphLine>> graph;
+    if (cmd.graph) {
+      bool renamed = false;
+      for (const FrameInfo& f : report.frames) renamed |= !f.renamed_from.empty();
+      graph = history_graph(repo, walk, cmd.max_count, h.view == HistoryView::oneline ? 1 : 3,
+                            renamed);
+      if (!graph) std::fprintf(stderr, "warning: `git log --graph` failed; no graph drawn\n");
+      h.graph = graph ? &*graph : nullptr;
+    }
     out = render_history(report, h, style);
   }
   // pager.meshlog: a boolean turns paging off or on; any other value is the pager to run.

@@ -4,6 +4,7 @@
 
 #include <map>
 #include <set>
+#include <unordered_map>
 
 #include "render/format_number.hpp"
 #include "render/render_log.hpp"
@@ -79,7 +80,7 @@ static std::vector<std::string> gap_lines(const Report& report, const std::vecto
                                   part_label(report.timeline, a.flow, style),
                                   version_name(report, a.back)));
     } else if (a.back == k) {
-      const uint32_t missing = a.back - a.from;
+      const uint32_t missing = a.versions;
       lines.push_back(fmt::format("◌ {} back, after {} version{} without it (since {})",
                                   part_label(report.timeline, a.flow, style), missing,
                                   missing == 1 ? "" : "s", version_name(report, a.from)));
@@ -94,6 +95,47 @@ static std::string header(const FrameInfo& f, const Style& style) {
                      style.bold(escape_text(f.subject)));
 }
 
+// Each version's lines beside its commit's lines of git's graph: its first line on the commit's
+// row, the next on the row after it, the rest with the padding git gives a commit's later lines.
+static std::string beside_graph(const Report& report, const std::vector<std::string>& entries,
+                                const std::vector<GraphLine>& graph) {
+  std::unordered_map<std::string, size_t> frame_of;
+  for (size_t i = 0; i < report.frames.size(); ++i)
+    if (!report.frames[i].context) frame_of.emplace(report.frames[i].commit, i);
+  std::string out;
+  std::vector<std::string> pending;  // the current version's lines not printed yet
+  std::string padding;
+  auto row = [&](const std::string& graph, const std::string& line) {
+    std::string text = graph + line;
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    out += text + "\n";
+  };
+  auto flush = [&] {
+    for (const std::string& line : pending) row(padding, line);
+    pending.clear();
+  };
+  for (const GraphLine& g : graph) {
+    if (g.line == 0 || g.line == 1) flush();
+    if (g.line == 0) {
+      out += g.graph + "\n";
+      continue;
+    }
+    if (g.line == 1) {
+      auto it = frame_of.find(g.commit);
+      std::string text = it != frame_of.end() ? entries[it->second] : g.commit.substr(0, 7) + "\n";
+      size_t at = 0;
+      for (size_t end; (end = text.find('\n', at)) != std::string::npos; at = end + 1)
+        pending.push_back(text.substr(at, end - at));
+    }
+    padding = g.graph;
+    std::string line = pending.empty() ? "" : pending.front();
+    if (!pending.empty()) pending.erase(pending.begin());
+    row(g.graph, line);
+  }
+  flush();
+  return out;
+}
+
 std::string render_history(const Report& report, const HistoryOptions& options,
                            const Style& style) {
   size_t n = report.frames.size();
@@ -103,12 +145,20 @@ std::string render_history(const Report& report, const HistoryOptions& options,
   for (const Event& e : report.timeline.events) by_frame[e.frame][e.flow].push_back(&e);
 
   double scale = report.scale();
-  const std::vector<Absence> gaps_of = absences(report.timeline);
-  std::string out;
+  std::vector<int32_t> step_from(report.keyframes.size(), -1);  // in analysed frames
+  for (size_t k = 0; k < report.analysed.size(); ++k) {
+    int32_t from = report.frames[report.analysed[k]].step_from;
+    if (from >= 0) step_from[k] = analysed_index[size_t(from)];
+  }
+  const std::vector<Absence> gaps_of = absences(report.timeline, step_from);
+  std::vector<std::string> entries(n);  // each version's text
+  std::vector<size_t> order;
   for (size_t step = 0; step < n; ++step) {
     size_t i = options.newest_first ? n - 1 - step : step;
     const FrameInfo& f = report.frames[i];
     if (f.context) continue;
+    order.push_back(i);
+    std::string& out = entries[i];
     int32_t k = analysed_index[i];
     // The step into this version, from its parent's version: none for the first version.
     bool has_step = k >= 0 && f.step_from >= 0;
@@ -198,7 +248,12 @@ std::string render_history(const Report& report, const HistoryOptions& options,
     }
     out += "\n";
   }
-  return out;
+  if (options.graph == nullptr) {
+    std::string all;
+    for (size_t i : order) all += entries[i];
+    return all;
+  }
+  return beside_graph(report, entries, *options.graph);
 }
 
 }  // namespace meshlog

@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "git/history_graph.hpp"
 #include "render/report.hpp"
 #include "render/style.hpp"
 
@@ -15,6 +16,9 @@ struct HistoryOptions {
   HistoryView view = HistoryView::full;
   bool newest_first = true;  // git log's order; --reverse gives oldest first
   bool range_limited = false;  // -n, --skip, --since or a range cut older versions off
+  // --graph: git's graph lines for these commits (newest first); each version's lines are
+  // printed beside its commit's, and the lines between commits as they are.
+  const std::vector<GraphLine>* graph = nullptr;
 };
 
 std::string render_history(const Report& report, const HistoryOptions& options,

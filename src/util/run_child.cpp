@@ -6,8 +6,10 @@
 #include <spawn.h>
 #include <sys/wait.h>
 #include <time.h>
+#include <poll.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 
 extern char** environ;
@@ -37,11 +39,33 @@ void write_all(int fd, const std::string& text) {
   sigaction(SIGPIPE, &old, nullptr);
 }
 
-}  // namespace
+// Reads fd to its end into `output`, until the deadline at the latest.
+void read_all(int fd, std::string& output, int64_t deadline) {
+  char buffer[65536];
+  for (;;) {
+    pollfd ready = {fd, POLLIN, 0};
+    int64_t left = deadline - now_ms();
+    if (left <= 0) return;
+    int polled = poll(&ready, 1, int(std::min<int64_t>(left, 1000)));
+    if (polled < 0 && errno != EINTR) return;
+    if (polled <= 0) continue;
+    ssize_t n = read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return;
+    output.append(buffer, size_t(n));
+  }
+}
 
-int run_child(const std::vector<std::string>& argv, int timeout_ms, const std::string& input) {
+// run_child, and with `output` the child's stdout is read into it instead of going to stderr.
+int spawn_and_wait(const std::vector<std::string>& argv, int timeout_ms, const std::string& input,
+                   std::string* output) {
   int pipe_fds[2] = {-1, -1};
+  int out_fds[2] = {-1, -1};
   if (!input.empty() && pipe2(pipe_fds, O_CLOEXEC) != 0) return -1;
+  if (output != nullptr && pipe2(out_fds, O_CLOEXEC) != 0) {
+    if (!input.empty()) close(pipe_fds[0]), close(pipe_fds[1]);
+    return -1;
+  }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   if (input.empty()) {
@@ -49,7 +73,7 @@ int run_child(const std::vector<std::string>& argv, int timeout_ms, const std::s
   } else {
     posix_spawn_file_actions_adddup2(&actions, pipe_fds[0], 0);  // dup2 clears O_CLOEXEC
   }
-  posix_spawn_file_actions_adddup2(&actions, 2, 1);
+  posix_spawn_file_actions_adddup2(&actions, output != nullptr ? out_fds[1] : 2, 1);
 
   std::vector<std::string> env_strings;
   for (char** e = environ; e != nullptr && *e != nullptr; ++e)
@@ -71,9 +95,14 @@ int run_child(const std::vector<std::string>& argv, int timeout_ms, const std::s
     if (spawned == 0) write_all(pipe_fds[1], input);
     close(pipe_fds[1]);
   }
+  const int64_t deadline = now_ms() + timeout_ms;
+  if (output != nullptr) {
+    close(out_fds[1]);
+    if (spawned == 0) read_all(out_fds[0], *output, deadline);
+    close(out_fds[0]);
+  }
   if (spawned != 0) return -1;
 
-  const int64_t deadline = now_ms() + timeout_ms;
   int status = 0;
   for (;;) {
     pid_t done = waitpid(pid, &status, WNOHANG);
@@ -87,6 +116,18 @@ int run_child(const std::vector<std::string>& argv, int timeout_ms, const std::s
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
   return -1;
+}
+
+}  // namespace
+
+int run_child(const std::vector<std::string>& argv, int timeout_ms, const std::string& input) {
+  return spawn_and_wait(argv, timeout_ms, input, nullptr);
+}
+
+std::optional<std::string> run_child_output(const std::vector<std::string>& argv, int timeout_ms) {
+  std::string output;
+  if (spawn_and_wait(argv, timeout_ms, {}, &output) != 0) return std::nullopt;
+  return output;
 }
 
 }  // namespace meshlog

@@ -2,6 +2,7 @@
 // git fetch of a partial clone's missing objects).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,5 +14,9 @@ namespace meshlog {
 // input early does not kill us with SIGPIPE. Returns its exit status; -1 when it could not be
 // started, was killed at the deadline (timeout_ms) or died of a signal.
 int run_child(const std::vector<std::string>& argv, int timeout_ms, const std::string& input = {});
+
+// Runs argv like run_child, stdin from /dev/null, and returns what it wrote to stdout; nullopt
+// when it could not be started, exited with a non-zero status, died or passed the deadline.
+std::optional<std::string> run_child_output(const std::vector<std::string>& argv, int timeout_ms);
 
 }  // namespace meshlog

@@ -84,6 +84,28 @@ TEST_CASE("log: two branches edit different parts, each step is against its own 
   CHECK(contains(text.out, "    Merge: " + lifted.substr(0, lifted.size() - 1) + " " +
                                lamp.substr(0, lamp.size() - 1) + "\n"));
 
+  // --graph draws git's own graph: every line begins as `git log --graph --oneline` prints it
+  // (git's subject, then our counts), the lines between commits ("|\\", "|/") as they are.
+  ProcessResult graph =
+      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--graph", "m.obj"});
+  std::vector<std::string> ours = split_lines(graph.out);
+  std::vector<std::string> gits =
+      split_lines(repo.git("log --graph --oneline --color=never -- m.obj"));
+  REQUIRE(ours.size() == gits.size());
+  CHECK(ours.size() == 6);
+  for (size_t i = 0; i < ours.size(); ++i) {
+    std::string git_line = gits[i];
+    while (!git_line.empty() && git_line.back() == ' ') git_line.pop_back();
+    CHECK(ours[i].starts_with(git_line));
+  }
+  CHECK(ours[0].ends_with("Merge side (merge; +1 part)"));
+  ProcessResult full_graph = git_meshlog(repo.dir(), {"--color=never", "--graph", "m.obj"});
+  CHECK(contains(full_graph.out, "|\\      Merge: "));
+  ProcessResult reversed =
+      git_meshlog(repo.dir(), {"--color=never", "--graph", "--reverse", "m.obj"});
+  CHECK(reversed.exit_code == 129);
+  CHECK(contains(reversed.err, "options '--reverse' and '--graph' cannot be used together"));
+
   // JSON: oldest first (Table 0, then 1 and 2 on the two lines, the merge 3) with the parents'
   // indices; the lamp is one flow on the side branch and after the merge.
   ProcessResult json = git_meshlog(repo.dir(), {"--format=json", "m.obj"});
