@@ -200,6 +200,7 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
       if (auto it = frame_of.find(parent); it != frame_of.end()) f.parents.push_back(it->second);
     auto base = frame_of.find(v.base);
     f.base = base != frame_of.end() ? int32_t(base->second) : -1;
+    f.base_unread = !v.base.empty() && base == frame_of.end();
   }
   analyze_report(report, options);
   return report;

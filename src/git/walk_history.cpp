@@ -553,8 +553,10 @@ std::vector<Version> walk_history(const Repository& repo, const WalkOptions& opt
     int64_t base = -1;  // the version the first parent holds (for a version), or the same parent's
     std::size_t from = node.shown ? 0 : std::size_t(std::max<int64_t>(node.same_parent, 0));
     if (!node.parents.empty() && (node.shown || node.same_parent >= 0) &&
-        node.node_of[from] >= 0 && nodes[std::size_t(node.node_of[from])].visited) {
-      base = base_of[std::size_t(node.node_of[from])];
+        node.node_of[from] >= 0) {
+      // A parent the walk stopped before (max_count) stands for the versions behind it.
+      std::size_t parent = std::size_t(node.node_of[from]);
+      base = nodes[parent].visited ? base_of[parent] : int64_t(parent);
     }
     if (!node.shown) {
       shown_at[*it] = std::move(parents);

@@ -41,7 +41,8 @@ struct Version {
   std::vector<std::string> parents;
   // The commit_id of the version whose file this commit's first parent holds — what its step is
   // computed against, for a merge too; empty when there is none (the first version, a cut
-  // history, a parent outside the range).
+  // history, a parent outside the range). When max_count stopped the walk before it, the id of
+  // the first parent commit instead: the history goes on there.
   std::string base;
   bool merge = false;    // the commit has more than one parent
   bool shallow = false;  // a shallow commit: its parents are not in this clone, history is cut

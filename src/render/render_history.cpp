@@ -177,8 +177,9 @@ std::string render_history(const Report& report, const HistoryOptions& options,
     } else if (f.shallow) {
       note = "shallow clone: the history is cut here";
     } else if (!has_step) {
-      note = options.range_limited ? "oldest version in the range: no step into it was read"
-                                   : "first version";
+      note = options.range_limited || f.base_unread
+                 ? "oldest version in the range: no step into it was read"
+                 : "first version";
     }
     if (f.merge && options.view == HistoryView::oneline) note = note.empty() ? "merge" : "merge; " + note;
     if (!f.renamed_from.empty()) {

@@ -37,6 +37,7 @@ struct FrameInfo {
   // repository (--no-index) each frame follows the one before it.
   std::vector<uint32_t> parents;
   int32_t base = -1;
+  bool base_unread = false;  // the file's history goes on before this one, but was not read (-n)
   // Set by analyze_report: the analysed frame this version's step is computed against — its
   // base, or the base's own base when that version was deleted or unreadable; -1 when there is
   // no step into it (the first version).

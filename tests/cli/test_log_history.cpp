@@ -84,6 +84,13 @@ TEST_CASE("log: two branches edit different parts, each step is against its own 
   CHECK(contains(text.out, "    Merge: " + lifted.substr(0, lifted.size() - 1) + " " +
                                lamp.substr(0, lamp.size() - 1) + "\n"));
 
+  // -n 2: the version read before the window is the side's, not Lift's parent; Lift's step is
+  // then not read, and it says so instead of calling itself the first version.
+  ProcessResult two = git_meshlog(repo.dir(), {"--color=never", "--oneline", "-n", "2", "m.obj"});
+  CHECK(split_lines(two.out).size() == 2);
+  CHECK(line_of(two.out, "Merge side").ends_with("(merge; +1 part)"));
+  CHECK(line_of(two.out, "Lift the top").ends_with("(oldest version in the range: no step into it was read)"));
+
   // --graph draws git's own graph: every line begins as `git log --graph --oneline` prints it
   // (git's subject, then our counts), the lines between commits ("|\\", "|/") as they are.
   ProcessResult graph =
