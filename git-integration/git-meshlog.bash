@@ -16,8 +16,8 @@ __git_meshlog_log_opts="
 	--graph --no-graph
 	--follow --no-follow --oneline --stat --timeline --part= --no-index
 	--format= --compress --no-compress --color --color= --no-color
-	--no-pager --paginate --quiet --no-quiet --lfs-fetch --no-lfs-fetch
-	--alpha= --sigma= --tolerance= --version
+	--no-pager --paginate --quiet --no-quiet --verbose --no-verbose
+	--lfs-fetch --no-lfs-fetch --alpha= --sigma= --tolerance= --version
 "
 __git_meshlog_diff_opts="--format= --color --color= --no-color --exit-code --no-exit-code
 	--lfs-fetch --no-lfs-fetch"

@@ -129,6 +129,11 @@ _revision-range_
 	Do not pipe the output into a pager. Otherwise, when standard output is a terminal, the
 	pager is *GIT_PAGER*, *core.pager*, *PAGER* or *less* (with *LESS=FRX*), as for git.
 
+*-v*, *--verbose*
+	What a reader tolerated in a version (a binary STL's padding, a facet count of 0 read from
+	the length), one *warning:* line per version on standard error. The JSON output has it in
+	the frame's *warning* field whether or not *-v* is given.
+
 *-q*, *--quiet*
 	No progress on standard error. Progress is otherwise shown when standard error is a
 	terminal and reading the versions takes over a second.
@@ -334,7 +339,9 @@ length-checked format; a crash, an abort or an exhausted limit is that version's
 plain words (*the COLLADA importer crashed on this file*, *...needed more than 2 GiB on this
 file*), and the rest of the history is analysed. A binary STL longer than its facet count
 needs (padding, a trailing newline) is read with a warning, as is one whose count is 0 before
-whole facets. Every byte from a file (part names, quoted bytes in errors, paths) is printed
+whole facets (see *-v*). A model far outside ordinary sizes (1e-160 or 1e308 across) is
+analysed in a power-of-two unit of its own size, so it keeps its parts at any scale; its
+numbers are printed in the file's units. Every byte from a file (part names, quoted bytes in errors, paths) is printed
 with control characters escaped (*\\x1b*, *\\n*) in every text output; JSON keeps its own
 escapes.
 

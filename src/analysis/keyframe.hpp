@@ -49,6 +49,9 @@ struct Keyframe {
   Vec3 bbox_min = Vec3::Zero();
   Vec3 bbox_max = Vec3::Zero();
   double scale = 0;                   // bbox diagonal; every tolerance is relative to it
+  // Every length above and below is the file's length × 2^-unit_exponent (areas × 2^-2e, volumes
+  // × 2^-3e), so that the analysis runs on numbers near 1 at any scale (unit_exponent.hpp).
+  int unit_exponent = 0;
 
   // The surfaces of the parts, for comparing matched pairs (compare_parts): part c owns
   // positions [vertex_begin[c], vertex_begin[c + 1]) and triangles [triangle_begin[c],

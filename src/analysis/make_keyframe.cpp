@@ -11,6 +11,7 @@
 #include "analysis/part_hierarchy.hpp"
 #include "analysis/pca_box.hpp"
 #include "analysis/self_similarity_groups.hpp"
+#include "analysis/unit_exponent.hpp"
 #include "analysis/weld_positions.hpp"
 #include "util/hash.hpp"
 
@@ -58,7 +59,19 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options) {
   frame.names = mesh.names;
   if (mesh.triangles.empty() || mesh.positions.empty()) return frame;
 
-  const Weld weld = weld_positions(mesh.positions);
+  // A model far from ordinary sizes is analysed in a power-of-two unit of its own scale, so it
+  // keeps its parts at 1e-160 and at 1e308 (unit_exponent.hpp); the exact scaling welds the same.
+  frame.unit_exponent = unit_exponent(mesh.positions);
+  std::vector<Vec3> rescaled;
+  if (frame.unit_exponent != 0) {
+    rescaled.reserve(mesh.positions.size());
+    for (const Vec3& p : mesh.positions)
+      rescaled.emplace_back(std::ldexp(p.x(), -frame.unit_exponent),
+                            std::ldexp(p.y(), -frame.unit_exponent),
+                            std::ldexp(p.z(), -frame.unit_exponent));
+  }
+  const Weld weld =
+      weld_positions(frame.unit_exponent != 0 ? std::span<const Vec3>(rescaled) : mesh.positions);
   std::vector<std::array<uint32_t, 3>> triangles(mesh.triangles.size());
   constexpr uint32_t kOutOfRange = std::numeric_limits<uint32_t>::max();
   for (size_t f = 0; f < triangles.size(); ++f)

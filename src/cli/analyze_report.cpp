@@ -7,6 +7,7 @@
 
 #include "analysis/analyze.hpp"
 #include "analysis/correspond.hpp"
+#include "analysis/unit_exponent.hpp"
 #include "util/union_find.hpp"
 
 namespace meshlog {
@@ -129,6 +130,8 @@ Timeline join_chains(const std::vector<Keyframe>& keyframes, const std::vector<C
 
 void analyze_report(Report& report, const AnalysisOptions& options) {
   report.timeline = Timeline{};
+  // Versions compared in different units would read as scaled by a power of two.
+  express_in_common_unit(report.keyframes);
   const size_t n = report.keyframes.size();
   std::vector<int32_t> key_of(report.frames.size(), -1);
   for (size_t k = 0; k < n; ++k) key_of[report.analysed[k]] = int32_t(k);

@@ -39,6 +39,7 @@ const char* const kUsage =
     "    --color[=<when>]      colour: always, never or auto (default); --no-color\n"
     "    --no-pager            do not pipe the output into a pager\n"
     "    -q, --quiet           no progress on stderr\n"
+    "    -v, --verbose         what a reader tolerated (an STL's padding) on stderr\n"
     "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
     "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
     "    --alpha=<a>           weight of shape against location in matching, 0..1 (0.3)\n"
@@ -204,6 +205,10 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.quiet = true;
     } else if (a == "--no-quiet") {
       cmd.quiet = false;
+    } else if (a == "-v" || a == "--verbose") {
+      cmd.verbose = true;
+    } else if (a == "--no-verbose") {
+      cmd.verbose = false;
     } else if (auto v = value_of("--alpha")) {
       cmd.analysis.alpha = number_option("--alpha", *v, 0, 1);
       cmd.alpha_set = true;

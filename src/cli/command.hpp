@@ -45,6 +45,7 @@ struct Command {
   std::string part;                    // --part selector, empty for all parts
   std::optional<bool> pager;           // --no-pager / --paginate; unset: when a terminal
   bool quiet = false;
+  bool verbose = false;           // -v: the readers' warnings (an STL's padding) on stderr
   std::optional<bool> lfs_fetch;  // --lfs-fetch / --no-lfs-fetch; unset: meshlog.lfsFetch
 };
 

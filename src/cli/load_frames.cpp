@@ -1,6 +1,7 @@
 #include "cli/load_frames.hpp"
 
 #include <atomic>
+#include <cstdio>
 #include <exception>
 #include <optional>
 #include <unordered_map>
@@ -8,6 +9,7 @@
 #include "analysis/make_keyframe.hpp"
 #include "io/load_mesh.hpp"
 #include "util/errors.hpp"
+#include "util/escape_text.hpp"
 #include "util/parallel.hpp"
 
 namespace meshlog {
@@ -70,6 +72,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
         return;
       }
       f.format = loaded.mesh.format;
+      f.warning = loaded.warning;
       Keyframe k = make_keyframe(loaded.mesh, options);
       f.components = uint32_t(k.components.size());
       f.polygons = k.polygons;
@@ -108,6 +111,13 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
     report.analysed.push_back(uint32_t(i));
     report.keyframes.push_back(*k);
   }
+}
+
+void print_frame_warnings(const Report& report) {
+  for (const FrameInfo& f : report.frames)
+    if (!f.warning.empty() && !f.context)
+      std::fprintf(stderr, "warning: %s: %s\n", escape_text(f.name).c_str(),
+                   escape_text(f.warning).c_str());
 }
 
 }  // namespace meshlog

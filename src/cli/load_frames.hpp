@@ -32,6 +32,10 @@ struct FrameStatus {
   std::string status;
   std::string error;
 };
+// `-v`: one `warning: <frame>: <what was tolerated>` line on stderr for each version whose reader
+// tolerated something (Report's FrameInfo::warning), bytes from files escaped.
+void print_frame_warnings(const Report& report);
+
 // progress, when given, is told after each version (from the worker threads). `limits` bounds
 // what each version may cost (meshlog.maxSize).
 void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions& options,

@@ -157,7 +157,7 @@ static std::string name_of(const Keyframe& k, const Component& c) {
   return c.name >= 0 && size_t(c.name) < k.names.size() ? k.names[size_t(c.name)] : "";
 }
 
-static std::string component_label(const Keyframe& k, uint32_t c, double scale,
+static std::string component_label(const Keyframe& k, uint32_t c, const Scale& scale,
                                    std::optional<uint32_t> flow_id) {
   std::string label = "part";
   if (flow_id) label += fmt::format(" {}", *flow_id);
@@ -170,16 +170,11 @@ static std::vector<Selected> select_components(const Repository& repo, const std
                                                const CheckOptions& o, const Keyframe& good,
                                                const std::string& good_blob, bool lfs_fetch) {
   std::vector<Selected> out;
-  double scale = good.scale;
+  const Scale scale(good.scale, good.unit_exponent);
   if (o.selector.starts_with("@")) {
     std::optional<Vec3> p = parse_point(std::string_view(o.selector).substr(1));
     if (!p) throw check_usage(fmt::format("--part '{}': expected @x,y,z", o.selector));
-    double best = std::numeric_limits<double>::infinity();
-    int64_t pick = -1;
-    for (size_t c = 0; c < good.components.size(); ++c) {
-      double d = (good.components[c].centroid - *p).squaredNorm();
-      if (d < best) best = d, pick = int64_t(c);
-    }
+    const int64_t pick = nearest_part(good, *p);
     if (pick < 0) throw fatal(fmt::format("--part: '{}' at {} has no parts", path, o.against));
     out.push_back({uint32_t(pick), component_label(good, uint32_t(pick), scale, std::nullopt)});
     return out;
@@ -232,7 +227,7 @@ static std::vector<Selected> select_components(const Repository& repo, const std
 // (compare_parts: the registered move and turn, the surface distance, the boxes a user sees),
 // with --tolerance as its tolerance and --polygons as the allowed polycount change.
 static std::string describe_change(const Keyframe& kg, uint32_t a_index, const Keyframe& kt,
-                                   uint32_t b_index, double scale, const CheckOptions& o) {
+                                   uint32_t b_index, const Scale& scale, const CheckOptions& o) {
   const Component& a = kg.components[a_index];
   const Component& b = kt.components[b_index];
   std::vector<std::string> how;
@@ -241,7 +236,7 @@ static std::string describe_change(const Keyframe& kg, uint32_t a_index, const K
     how.push_back(
         fmt::format("polycount {} → {}", format_count(a.polygons), format_count(b.polygons)));
   CompareOptions options;
-  options.tolerance = shape_tolerance(scale, o.tolerance);
+  options.tolerance = shape_tolerance(scale.size, o.tolerance);
   options.regions = false;
   const PartComparison cmp = compare_parts(kg.surface(a_index), a, kt.surface(b_index), b, options);
   if (cmp.identical) return dp > o.polygons ? how.front() : std::string();
@@ -324,7 +319,7 @@ int run_check(const std::vector<std::string>& args) {
   analyze_report(report, analysis);
   const Timeline& t = report.timeline;
   const Keyframe& kt = report.keyframes[1];
-  double scale = kg.scale;
+  const Scale scale(kg.scale, kg.unit_exponent);
   int verdict = kCheckGood;
   std::string lines;
   for (const Selected& s : selected) {

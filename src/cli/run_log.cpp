@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "cli/configured_read_limits.hpp"
+#include "cli/load_frames.hpp"
 #include "cli/pager.hpp"
 #include "cli/progress.hpp"
 #include "cli/read_history.hpp"
@@ -178,6 +179,7 @@ int run_log(Command cmd) {
   for (size_t i = 0; has_context && i + *cmd.max_count < report.frames.size(); ++i)
     report.frames[i].context = true;
   if (!cmd.part.empty()) keep_only_parts(report, select_parts(report, cmd.part));
+  if (cmd.verbose) print_frame_warnings(report);
 
   Style style{use_color(cmd.color)};
   std::string out;

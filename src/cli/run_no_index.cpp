@@ -49,6 +49,7 @@ int run_no_index(const Command& cmd) {
   if (has_context) report.frames[0].context = true;
   for (FrameInfo& f : report.frames) f.short_id = f.name;  // the log's header names the file
   if (!cmd.part.empty()) keep_only_parts(report, select_parts(report, cmd.part));
+  if (cmd.verbose) print_frame_warnings(report);
 
   Style style{use_color(cmd.color)};
   std::string out;

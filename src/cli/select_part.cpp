@@ -43,6 +43,18 @@ std::string list_names(const std::set<std::string>& names) {
   return known;
 }
 
+int64_t nearest_part(const Keyframe& frame, const Vec3& point) {
+  const int e = frame.unit_exponent;
+  const Vec3 p(std::ldexp(point.x(), -e), std::ldexp(point.y(), -e), std::ldexp(point.z(), -e));
+  double best = std::numeric_limits<double>::infinity();
+  int64_t pick = -1;
+  for (size_t c = 0; c < frame.components.size(); ++c) {
+    const double d = (frame.components[c].centroid - p).squaredNorm();
+    if (d < best) best = d, pick = int64_t(c);
+  }
+  return pick;
+}
+
 std::vector<uint32_t> select_parts(const Report& report, const std::string& selector) {
   const Timeline& t = report.timeline;
   if (selector.starts_with("@")) {
@@ -51,12 +63,7 @@ std::vector<uint32_t> select_parts(const Report& report, const std::string& sele
     if (report.keyframes.empty()) throw fatal("--part: no readable version to pick a part from");
     size_t k = report.keyframes.size() - 1;
     const Keyframe& newest = report.keyframes[k];
-    double best = std::numeric_limits<double>::infinity();
-    int32_t pick = -1;
-    for (size_t c = 0; c < newest.components.size(); ++c) {
-      double d = (newest.components[c].centroid - *p).squaredNorm();
-      if (d < best) best = d, pick = int32_t(c);
-    }
+    const int64_t pick = nearest_part(newest, *p);
     if (pick < 0) throw fatal("--part: the newest version has no parts");
     return {t.flow_of[k][size_t(pick)]};
   }

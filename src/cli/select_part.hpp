@@ -20,6 +20,10 @@ std::vector<uint32_t> select_parts(const Report& report, const std::string& sele
 // "x,y,z" (spaces allowed after the commas) -> the point; nothing when malformed or not finite.
 std::optional<Vec3> parse_point(std::string_view text);
 
+// The part of `frame` whose centroid is nearest `point` (in the file's units; the centroids are
+// in the keyframe's, Keyframe::unit_exponent); -1 when the frame has no parts.
+int64_t nearest_part(const Keyframe& frame, const Vec3& point);
+
 // "a, b, c" for an error message that lists the names a selector could have used; cut with "…"
 // past about 200 characters.
 std::string list_names(const std::set<std::string>& names);

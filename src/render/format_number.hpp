@@ -9,6 +9,20 @@
 
 namespace meshlog {
 
+// The model's size as the renderers round to it, with the unit its numbers are stored in: a stored
+// length x is x · 2^exponent in the file's units (Keyframe::unit_exponent; areas 2^(2·exponent)).
+// A plain double converts to a size in the file's units.
+struct Scale {
+  double size = 0;
+  int exponent = 0;
+  Scale(double size = 0, int exponent = 0) : size(size), exponent(exponent) {}  // NOLINT
+};
+
+// x · 2^exponent to `digits` significant digits in the %g style ("1.5e+20", "3.25e-160"), also
+// where that value is past the range of a double (an area of a model 1e300 across is 1e600);
+// the digits are correctly rounded from the exact value.
+std::string format_significant(double x, int exponent, int digits);
+
 // 1204 -> "1,204".
 std::string format_count(uint64_t n);
 
@@ -19,9 +33,14 @@ std::string format_count(uint64_t n, std::string_view singular, std::string_view
 // trailing zeros dropped, so that float noise does not show: 2.50000012 -> "2.5". "-0" prints "0".
 // At magnitudes fixed decimals cannot carry (|x| >= 1e15, or a model under 1e-8 across), the same
 // precision in significant digits with an exponent: 1.5e+20, 3.25e-160.
-std::string format_length(double x, double scale);
+// `x` and `scale` in the stored unit (Scale::exponent), printed in the file's units.
+std::string format_length(double x, const Scale& scale);
+
+// An area in the stored unit (Scale::exponent, squared), printed in the file's units: whole units
+// from 100 to 1e15 (with thousands separators), else three significant digits ("0.25", "3e+40").
+std::string format_area(double x, const Scale& scale);
 
 // "(x, y, z)" with format_length.
-std::string format_vec(const Vec3& v, double scale);
+std::string format_vec(const Vec3& v, const Scale& scale);
 
 }  // namespace meshlog

@@ -3,6 +3,9 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <limits>
+
+#include "render/format_number.hpp"
 
 namespace meshlog {
 
@@ -97,6 +100,17 @@ void JsonWriter::value(double d) {
   }
   // Shortest representation that reads back to the same double.
   out_ += fmt::format("{}", d);
+}
+
+void JsonWriter::value(double d, int exponent) {
+  const double scaled = std::ldexp(d, exponent);
+  if (exponent == 0 || !std::isfinite(d) || d == 0 ||
+      (std::isfinite(scaled) && std::abs(scaled) >= std::numeric_limits<double>::min())) {
+    value(scaled);
+    return;
+  }
+  separate();
+  out_ += format_significant(d, exponent, 17);
 }
 
 void JsonWriter::value(int64_t i) {

@@ -19,6 +19,9 @@ class JsonWriter {
   void value(std::string_view s);
   void value(const char* s) { value(std::string_view(s)); }
   void value(double d);  // non-finite numbers are written as null
+  // d · 2^exponent, also past the range of a double (17 significant digits, correctly rounded,
+  // there: JSON numbers have no range). Non-finite d is written as null.
+  void value(double d, int exponent);
   void value(int64_t i);
   void value(uint64_t u);
   void value(int i) { value(int64_t(i)); }

@@ -144,7 +144,7 @@ std::string render_history(const Report& report, const HistoryOptions& options,
   std::vector<std::map<uint32_t, std::vector<const Event*>>> by_frame(report.keyframes.size());
   for (const Event& e : report.timeline.events) by_frame[e.frame][e.flow].push_back(&e);
 
-  double scale = report.scale();
+  const Scale scale = report.scale();
   std::vector<int32_t> step_from(report.keyframes.size(), -1);  // in analysed frames
   for (size_t k = 0; k < report.analysed.size(); ++k) {
     int32_t from = report.frames[report.analysed[k]].step_from;

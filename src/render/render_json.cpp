@@ -4,9 +4,11 @@
 
 namespace meshlog {
 
-static void write_vec(JsonWriter& w, const Vec3& v) {
+// Numbers in the file's units: a stored length is v · 2^exponent (Keyframe::unit_exponent), an
+// area carries 2·exponent and a volume 3·exponent. Directions and rotations carry 0.
+static void write_vec(JsonWriter& w, const Vec3& v, int exponent = 0) {
   w.begin_array();
-  for (int i = 0; i < 3; ++i) w.value(v[i]);
+  for (int i = 0; i < 3; ++i) w.value(v[i], exponent);
   w.end_array();
 }
 
@@ -26,6 +28,7 @@ static void write_frames(JsonWriter& w, const Report& report) {
     w.key("status").value(f.status);
     if (f.status == "ok") {
       w.key("format").value(f.format);
+      if (!f.warning.empty()) w.key("warning").value(f.warning);
     } else {
       w.key("error").value(f.error);
     }
@@ -90,32 +93,33 @@ static void write_flows(JsonWriter& w, const Report& report) {
   w.end_array();
 }
 
-static void write_regions(JsonWriter& w, const std::vector<Region>& regions) {
+static void write_regions(JsonWriter& w, const std::vector<Region>& regions, int e) {
   w.key("regions").begin_array();
   for (const Region& r : regions) {
     w.begin_object();
     w.key("box").begin_array();
-    write_vec(w, r.box_min);
-    write_vec(w, r.box_max);
+    write_vec(w, r.box_min, e);
+    write_vec(w, r.box_max, e);
     w.end_array();
     w.key("centroid");
-    write_vec(w, r.centroid);
-    w.key("area_added").value(r.area_added);
-    w.key("area_removed").value(r.area_removed);
-    w.key("max_deviation").value(r.max_deviation);
+    write_vec(w, r.centroid, e);
+    w.key("area_added").value(r.area_added, 2 * e);
+    w.key("area_removed").value(r.area_removed, 2 * e);
+    w.key("max_deviation").value(r.max_deviation, e);
     w.end_object();
   }
   w.end_array();
 }
 
-static void write_size(JsonWriter& w, const Event& e) {
+static void write_size(JsonWriter& w, const Event& e, int exponent) {
   w.key("size").begin_array();
-  write_vec(w, e.size[0]);
-  write_vec(w, e.size[1]);
+  write_vec(w, e.size[0], exponent);
+  write_vec(w, e.size[1], exponent);
   w.end_array();
 }
 
 static void write_event(JsonWriter& w, const Report& report, const Event& e) {
+  const int x = report.scale().exponent;
   w.begin_object();
   w.key("frame").value(report.analysed[e.frame]);
   w.key("op").value(op_name(e.op));
@@ -126,7 +130,7 @@ static void write_event(JsonWriter& w, const Report& report, const Event& e) {
     w.value(e.flow);
   }
   w.key("centroid");
-  write_vec(w, e.centroid);
+  write_vec(w, e.centroid, x);
   switch (e.op) {
     case Op::rotated:
       w.key("rotation").begin_object();
@@ -136,8 +140,8 @@ static void write_event(JsonWriter& w, const Report& report, const Event& e) {
       w.end_object();
       break;
     case Op::reshaped:
-      write_size(w, e);
-      write_regions(w, e.regions);
+      write_size(w, e, x);
+      write_regions(w, e.regions, x);
       break;
     case Op::model_transformed:
       w.key("transform").begin_object();
@@ -146,12 +150,12 @@ static void write_event(JsonWriter& w, const Report& report, const Event& e) {
       w.end_array();
       w.key("scale").value(e.transform.scale);
       w.key("translation");
-      write_vec(w, e.transform.translation);
+      write_vec(w, e.transform.translation, x);
       w.end_object();
       break;
     case Op::translated:
       w.key("translation");
-      write_vec(w, e.translation);
+      write_vec(w, e.translation, x);
       break;
     case Op::polycount_increased:
     case Op::polycount_decreased:
@@ -164,15 +168,15 @@ static void write_event(JsonWriter& w, const Report& report, const Event& e) {
     case Op::size_increased:
     case Op::size_decreased:
       w.key("volume").begin_array();
-      w.value(e.volume[0]);
-      w.value(e.volume[1]);
+      w.value(e.volume[0], 3 * x);
+      w.value(e.volume[1], 3 * x);
       w.end_array();
-      write_size(w, e);
-      write_regions(w, e.regions);
+      write_size(w, e, x);
+      write_regions(w, e.regions, x);
       break;
     case Op::repeated_copy:
       w.key("step");
-      write_vec(w, e.step);
+      write_vec(w, e.step, x);
       w.key("multiple").value(e.multiple);
       break;
     default:

@@ -51,13 +51,13 @@ std::string degrees_text(double degrees) {
   return s + "°";
 }
 
-std::string box_text(const Vec3& size, double scale) {
+std::string box_text(const Vec3& size, const Scale& scale) {
   return fmt::format("{} × {} × {}", format_length(size.x(), scale),
                      format_length(size.y(), scale), format_length(size.z(), scale));
 }
 
 // "+1 in x, −0.5 in z": the sides that changed by more than the printed precision.
-std::string size_delta_text(const Vec3& before, const Vec3& after, double scale) {
+std::string size_delta_text(const Vec3& before, const Vec3& after, const Scale& scale) {
   static constexpr const char* kNames[3] = {"x", "y", "z"};
   std::string out;
   for (int k = 0; k < 3; ++k) {
@@ -70,16 +70,10 @@ std::string size_delta_text(const Vec3& before, const Vec3& after, double scale)
   return out;
 }
 
-// Areas: whole units from 100 up (with thousands separators), else three significant digits.
-std::string area_text(double x) {
-  if (x >= 100) return format_count(uint64_t(std::llround(x)));
-  return fmt::format("{:.3g}", x);
-}
-
 // The largest regions, one line each. For a resize (part_size given), a single region as large
 // as the part itself (a uniform resize) says nothing the size line does not, and is left out.
 std::vector<std::string> region_lines(const std::vector<Region>& regions,
-                                      std::optional<Vec3> part_size, double scale) {
+                                      std::optional<Vec3> part_size, const Scale& scale) {
   constexpr size_t kShown = 3;
   std::vector<std::string> out;
   if (part_size && regions.size() == 1 &&
@@ -88,8 +82,9 @@ std::vector<std::string> region_lines(const std::vector<Region>& regions,
   for (size_t i = 0; i < regions.size() && i < kShown; ++i) {
     const Region& r = regions[i];
     std::string area;
-    if (r.area_added > 0) area += "+" + area_text(r.area_added);
-    if (r.area_removed > 0) area += std::string(area.empty() ? "" : " ") + "−" + area_text(r.area_removed);
+    if (r.area_added > 0) area += "+" + format_area(r.area_added, scale);
+    if (r.area_removed > 0)
+      area += std::string(area.empty() ? "" : " ") + "−" + format_area(r.area_removed, scale);
     out.push_back(fmt::format("changed near {}: {}, surface {}, by up to {}",
                               format_vec(r.centroid, scale), box_text(r.box_max - r.box_min, scale),
                               area.empty() ? "0" : area, format_length(r.max_deviation, scale)));
@@ -101,7 +96,7 @@ std::vector<std::string> region_lines(const std::vector<Region>& regions,
   return out;
 }
 
-Described describe(const Timeline& timeline, const Event& e, bool duplicate, double scale,
+Described describe(const Timeline& timeline, const Event& e, bool duplicate, const Scale& scale,
                    const Style& style) {
   Described d{e.op, style.op(op_glyph(e.op), e.op), {}, {}};
   auto template_label = [&] { return part_label(timeline, uint32_t(e.template_flow), style); };
@@ -181,7 +176,7 @@ Described describe(const Timeline& timeline, const Event& e, bool duplicate, dou
 }
 
 std::vector<Described> describe_events(const Timeline& timeline,
-                                       const std::vector<const Event*>& events, double scale,
+                                       const std::vector<const Event*>& events, const Scale& scale,
                                        const Style& style) {
   bool duplicate = false, repeated = false;
   Vec3 offset = Vec3::Zero();
@@ -209,7 +204,7 @@ std::string subject_of(const Timeline& timeline, uint32_t flow, const Style& sty
 
 std::vector<std::string> describe_part_events(const Timeline& timeline,
                                               const std::vector<const Event*>& events,
-                                              double scale, const Style& style) {
+                                              const Scale& scale, const Style& style) {
   std::vector<std::string> lines;
   const uint32_t flow = events.empty() ? 0 : events.front()->flow;
   for (const Described& d : describe_events(timeline, events, scale, style)) {
@@ -221,7 +216,7 @@ std::vector<std::string> describe_part_events(const Timeline& timeline,
 
 std::vector<std::string> describe_step(const Timeline& timeline,
                                        const std::map<uint32_t, std::vector<const Event*>>& by_flow,
-                                       double scale, const Style& style) {
+                                       const Scale& scale, const Style& style) {
   // Parts whose whole description in this step is the same (and has no details, which name
   // places) and that share a name are folded into one line: "16 × "link" (parts 3, 4, …)".
   struct Entry {
@@ -308,7 +303,7 @@ std::string render_log(const Report& report, const Style& style) {
   std::vector<int32_t> analysed_index(report.frames.size(), -1);
   for (size_t k = 0; k < report.analysed.size(); ++k) analysed_index[report.analysed[k]] = int(k);
 
-  double scale = report.scale();
+  const Scale scale = report.scale();
   std::string out;
   for (size_t i = 0; i < report.frames.size(); ++i) {
     const FrameInfo& f = report.frames[i];
@@ -344,7 +339,7 @@ namespace meshlog {
 std::string render_compressed_log(const Report& report, const Style& style) {
   uint32_t n = uint32_t(report.keyframes.size());
   CompressedTimeline ct = compress_timeline(report.timeline, n);
-  double scale = report.scale();
+  const Scale scale = report.scale();
   // Events of each column, grouped by row (its flow, or the template an instance folds into).
   std::vector<std::map<uint32_t, std::vector<const Event*>>> by_column(ct.columns.size());
   for (const PlacedEvent& pe : ct.events)

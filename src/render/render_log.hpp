@@ -21,13 +21,13 @@ std::string part_label(const Timeline& timeline, uint32_t flow_id, const Style& 
 // template), and a repeated copy's `duplicated` into its `repeated copy` line.
 std::vector<std::string> describe_part_events(const Timeline& timeline,
                                               const std::vector<const Event*>& events,
-                                              double scale, const Style& style);
+                                              const Scale& scale, const Style& style);
 
 // The lines of one step: describe_part_events of every part (flow 0: the model itself), parts
 // with the same name and the same description folded into one line.
 std::vector<std::string> describe_step(const Timeline& timeline,
                                        const std::map<uint32_t, std::vector<const Event*>>& by_flow,
-                                       double scale, const Style& style);
+                                       const Scale& scale, const Style& style);
 
 // A part missing from some versions between two where it exists (hidden, or joined to another
 // part for a while): correspond keeps its flow across the gap (§5's frame skipping), so no

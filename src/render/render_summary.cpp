@@ -11,7 +11,7 @@
 namespace meshlog {
 
 std::string render_summary(const Keyframe& keyframe, const std::string& format) {
-  double scale = keyframe.scale;
+  const Scale scale(keyframe.scale, keyframe.unit_exponent);
   std::string out;
   out += fmt::format("format {}\n", format);
   out += fmt::format("parts {}\n", format_count(keyframe.components.size()));

@@ -4,9 +4,10 @@
 
 namespace meshlog {
 
-double Report::scale() const {
-  double s = 0;
-  for (const Keyframe& k : keyframes) s = std::max(s, k.scale);
+Scale Report::scale() const {
+  Scale s;
+  for (const Keyframe& k : keyframes)
+    if (k.scale > s.size) s = Scale(k.scale, k.unit_exponent);
   return s;
 }
 

@@ -8,6 +8,7 @@
 
 #include "analysis/keyframe.hpp"
 #include "analysis/timeline.hpp"
+#include "render/format_number.hpp"
 
 namespace meshlog {
 
@@ -17,6 +18,7 @@ struct FrameInfo {
                                // "deleted"
   std::string error;           // why it is not "ok"
   std::string format;          // the loader's format when ok
+  std::string warning;         // when ok, what the reader tolerated (an STL's padding), or empty
   uint32_t components = 0;
   uint64_t polygons = 0;
 
@@ -52,8 +54,9 @@ struct Report {
   std::vector<uint32_t> analysed;
   std::vector<Keyframe> keyframes;
   Timeline timeline;
-  // The model's size, for rounding printed coordinates: the largest keyframe scale.
-  double scale() const;
+  // The model's size, for rounding printed coordinates: the largest keyframe scale, with the
+  // keyframes' common unit (analyze_report brings them to one).
+  Scale scale() const;
 };
 
 }  // namespace meshlog

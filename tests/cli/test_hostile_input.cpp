@@ -149,6 +149,47 @@ TEST_CASE("hostile: a padded binary STL is read, with a warning from summary", "
   CHECK(r.err == "warning: stl: 1 byte after the last of the 12 facets ignored\n");
 }
 
+TEST_CASE("hostile: a padded STL's warning is a frame field in JSON and a line with -v", "[cli]") {
+  // Issue 11 item 6: the warning appeared only from summary; the log and its JSON said nothing.
+  // A count of 0 before whole facets (a streaming exporter) is read from the length, also warned.
+  GitRepo repo;
+  const auto facets = cube_facets(box_cube());
+  repo.write("pad.stl", binary_stl(facets) + std::string(50, '\0'));
+  repo.commit("padded");
+  repo.write("pad.stl", binary_stl(facets, "streamed", 0));
+  repo.commit("count 0");
+  repo.write("pad.stl", binary_stl(facets));
+  repo.commit("clean");
+  ProcessResult json = run_git_meshlog(repo.dir(), {"--format=json", "pad.stl"});
+  INFO(json.out << json.err);
+  REQUIRE(json.exit_code == 0);
+  CHECK(count(json.out, "\"status\": \"ok\"") == 3);
+  CHECK(
+      contains(json.out, "\"warning\": \"stl: 50 bytes after the last of the 12 facets ignored\""));
+  CHECK(contains(json.out,
+                 "\"warning\": \"stl: the facet count is 0; read 12 facets from the length\""));
+  CHECK(count(json.out, "\"warning\"") == 2);  // the clean version has none
+  CHECK(json.err.empty());
+
+  ProcessResult quiet = run_git_meshlog(repo.dir(), {"--color=never", "pad.stl"});
+  CHECK(quiet.err.empty());
+  ProcessResult verbose = run_git_meshlog(repo.dir(), {"--color=never", "-v", "pad.stl"});
+  INFO(verbose.err);
+  CHECK(verbose.exit_code == 0);
+  CHECK(verbose.out == quiet.out);
+  CHECK(count(verbose.err, "warning: ") == 2);
+  CHECK(contains(verbose.err, "pad.stl: stl: 50 bytes after the last of the 12 facets ignored\n"));
+  CHECK(
+      contains(verbose.err, "pad.stl: stl: the facet count is 0; read 12 facets from the length"));
+
+  TempDir dir;
+  std::string stl = write_file(dir, "pad.stl", binary_stl(facets) + "\n");
+  ProcessResult no_index = run_git_meshlog(dir.dir(), {"--no-index", "-v", "--format=json", stl});
+  CHECK(contains(no_index.out,
+                 "\"warning\": \"stl: 1 byte after the last of the 12 facets ignored\""));
+  CHECK(contains(no_index.err, "warning: " + stl + ": stl: 1 byte after"));
+}
+
 TEST_CASE("hostile: git -c settings are honoured and validated like config files", "[cli]") {
   // Issue 11: `git -c color.ui=never` still coloured, `git -c meshlog.alpha=5` was accepted.
   GitRepo repo;

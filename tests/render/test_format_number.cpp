@@ -1,4 +1,7 @@
+#include <fmt/format.h>
+
 #include <catch2/catch.hpp>
+#include <cmath>
 
 #include "render/format_number.hpp"
 
@@ -28,4 +31,25 @@ TEST_CASE("format_length: compact at any magnitude", "[render]") {
   CHECK(format_length(3.25e-160, 1e-159) == "3.25e-160");
   CHECK(format_length(1e-170, 1e-159) == "0");
   CHECK(format_length(1.2345678e20, 1e20) == "1.2346e+20");
+}
+
+TEST_CASE("format_length: numbers stored in a unit of 2^exponent print in the file's units",
+          "[render]") {
+  // Keyframe::unit_exponent: a model 2^-530 across is stored near 1; 1.5 stored is 1.5 · 2^-530.
+  CHECK(format_length(1.5, Scale(2, -530)) == fmt::format("{:.4g}", std::ldexp(1.5, -530)));
+  CHECK(format_length(0.00001, Scale(2, -530)) == "0");  // noise below the model's 1e-4
+  // Past the range of a double: 1.5 · 2^2000 is 1.72219…e+602, to 1e-4 of the model's 2.
+  CHECK(format_length(1.5, Scale(2, 2000)) == "1.722e+602");
+  CHECK(format_significant(-1.5, 2000, 3) == "-1.72e+602");
+  CHECK(format_significant(1, -1100, 4) == "7.362e-332");  // under the smallest subnormal
+  CHECK(format_significant(0, 5000, 3) == "0");
+}
+
+TEST_CASE("format_area: compact at any magnitude", "[render]") {
+  CHECK(format_area(1234.4, Scale(10)) == "1,234");
+  CHECK(format_area(0.25, Scale(1)) == "0.25");
+  // Issue 11: at 1e20 an area of 1e40 overflowed the whole-unit form.
+  CHECK(format_area(1e40, Scale(1e20)) == "1e+40");
+  // 2 stored at exponent 1000 is 2 · 2^2000 in file units (areas carry the exponent twice).
+  CHECK(format_area(2, Scale(1, 1000)) == "2.3e+602");
 }

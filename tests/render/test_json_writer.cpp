@@ -36,3 +36,15 @@ TEST_CASE("JsonWriter: non-finite numbers become null, doubles round-trip", "[re
   w.end_array();
   CHECK(w.str() == "[null, 0.1, 12345678901234]");
 }
+
+TEST_CASE("JsonWriter: a number stored in a unit of 2^exponent is written in the file's units",
+          "[render]") {
+  JsonWriter w;
+  w.begin_array();
+  w.value(1.5, 10);     // 1536, in range: the shortest form of the double
+  w.value(1.5, 2000);   // past the range of a double: JSON numbers have none
+  w.value(1.0, -1100);  // under the smallest subnormal
+  w.value(0.0, 5000);
+  w.end_array();
+  CHECK(w.str() == "[1536, 1.7221960429113818e+602, 7.3621518290228627e-332, 0]");
+}
