@@ -295,8 +295,12 @@ git bisect run git meshlog check model.obj --part leg --against good
 	the limit and this key. The triangle budget (2^25 = 33,554,432 triangles by default) and the
 	memory an Assimp import may use (2 GiB) grow in proportion.
 
-*color.meshlog*, *color.ui*, *core.pager*, *pager.meshlog*
-	As for git (*pager.meshlog* = false turns the pager off, another value is the pager).
+*color.meshlog*, *color.diff*, *color.ui*, *core.pager*, *pager.meshlog*
+	As for git (*pager.meshlog* = false turns the pager off, another value is the pager). *diff*
+	takes its colour from *color.diff*, then *color.ui*; the log, *--no-index* and *blame* from
+	*color.meshlog*, then *color.ui*. A colour other than _always_, _never_, _auto_ or a boolean
+	is an error. Every subcommand reads *meshlog.alpha*, *meshlog.sigma* and
+	*meshlog.tolerance*; only the log pages.
 
 Settings given as *git -c* _key_=_value_ (GIT_CONFIG_PARAMETERS, and *git --config-env*'s
 GIT_CONFIG_COUNT) win over the config files and are checked the same way.

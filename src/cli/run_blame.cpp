@@ -7,6 +7,7 @@
 
 #include "cli/command.hpp"
 #include "cli/configured_read_limits.hpp"
+#include "cli/read_config.hpp"
 #include "cli/read_history.hpp"
 #include "render/render_blame.hpp"
 #include "util/errors.hpp"
@@ -32,6 +33,7 @@ static FatalError blame_usage(const std::string& message) {
 int run_blame(const std::vector<std::string>& args) {
   OutputFormat format = OutputFormat::text;
   ColorWhen color = ColorWhen::auto_;
+  bool color_set = false;
   std::optional<bool> lfs_fetch;
   std::vector<std::string> positional;
   bool options_done = false;
@@ -47,7 +49,7 @@ int run_blame(const std::vector<std::string>& args) {
       std::fputs(kBlameUsage, stdout);
       return 0;
     } else if (parse_output_option(args, i, color, format, kBlameUsage)) {
-      // --color, --no-color or --format, already applied
+      color_set = color_set || a.starts_with("--color") || a == "--no-color";
     } else if (parse_lfs_option(a, lfs_fetch)) {
       // --lfs-fetch or --no-lfs-fetch, already applied
     } else {
@@ -68,8 +70,13 @@ int run_blame(const std::vector<std::string>& args) {
   walk.path = repository_path(repo, cwd, user_path);
   if (walk.path.empty()) throw fatal(fmt::format("'{}' is a directory", user_path));
 
-  Report report = read_history(repo, walk, AnalysisOptions{}, lfs_fetch_wanted(repo, lfs_fetch),
-                               nullptr, configured_read_limits(&repo));
+  // color.meshlog, then color.ui, and meshlog.*, as the log reads them (read_config).
+  const Config config = read_config(&repo);
+  color = configured_color(config, false, color, color_set);
+  AnalysisOptions analysis;
+  apply_analysis_config(config, analysis);
+  Report report = read_history(repo, walk, analysis, lfs_fetch_wanted(repo, lfs_fetch), nullptr,
+                               configured_read_limits(&repo));
   if (report.frames.empty() || report.frames.back().deleted)
     throw fatal(fmt::format("path '{}' does not exist in '{}'", walk.path, rev));
   const FrameInfo& newest = report.frames.back();

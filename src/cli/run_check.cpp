@@ -16,6 +16,7 @@
 #include "cli/command.hpp"
 #include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
+#include "cli/read_config.hpp"
 #include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
 #include "git/read_file_at.hpp"
@@ -305,7 +306,8 @@ int run_check(const std::vector<std::string>& args) {
     sources.push_back(std::move(src));
   }
   Report report;
-  AnalysisOptions analysis;
+  AnalysisOptions analysis;  // meshlog.* from `git -c` and the config files, as the log reads
+  apply_analysis_config(read_config(&repo), analysis);
   load_frames(sources, analysis, report, nullptr, configured_read_limits(&repo));
   if (report.frames[0].status != "ok")
     throw fatal(fmt::format("cannot read '{}' at {}: {}", path, o.against, report.frames[0].error));

@@ -15,6 +15,7 @@
 #include "cli/command.hpp"
 #include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
+#include "cli/read_config.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/read_history.hpp"
 #include "git/read_file_at.hpp"
@@ -36,6 +37,7 @@ FatalError diff_usage(const std::string& message) {
 struct DiffArgs {
   OutputFormat format = OutputFormat::text;
   ColorWhen color = ColorWhen::auto_;
+  bool color_set = false;  // given on the command line: config does not apply
   bool exit_code = false;
   bool help = false;
   std::optional<bool> lfs_fetch;  // unset: meshlog.lfsFetch
@@ -58,7 +60,7 @@ DiffArgs parse_diff_args(const std::vector<std::string>& args) {
     } else if (a == "-h" || a == "--help") {
       d.help = true;
     } else if (parse_output_option(args, i, d.color, d.format, kDiffUsage)) {
-      // --color, --no-color or --format, already applied
+      d.color_set = d.color_set || a.starts_with("--color") || a == "--no-color";
     } else if (a == "--exit-code") {
       d.exit_code = true;
     } else if (a == "--no-exit-code") {
@@ -181,6 +183,12 @@ int run_diff(const std::vector<std::string>& args) {
     std::fputs(kDiffUsage, stdout);
     return 0;
   }
+  // color.diff, then color.ui, and meshlog.*: from `git -c` (which git hands on to a textconv
+  // and an external diff) or the config files (read_config).
+  const Config config = read_config(nullptr);
+  d.color = configured_color(config, true, d.color, d.color_set);
+  AnalysisOptions options;
+  apply_analysis_config(config, options);
   Style style{use_color(d.color)};
   const std::vector<std::string>& ops = d.operands;
 
@@ -244,7 +252,6 @@ int run_diff(const std::vector<std::string>& args) {
   }
 
   Report report;
-  AnalysisOptions options;
   load_frames(sources, options, report, nullptr, limits);
   // An unreadable side is reported, in the text and as its frame's status in JSON, with exit 0:
   // a failing diff driver or difftool stops git's whole run.

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -12,9 +11,9 @@
 #include "cli/load_frames.hpp"
 #include "cli/pager.hpp"
 #include "cli/progress.hpp"
+#include "cli/read_config.hpp"
 #include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
-#include "git/command_line_config.hpp"
 #include "git/history_graph.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
@@ -25,67 +24,6 @@
 #include "util/errors.hpp"
 
 namespace meshlog {
-
-// git config values that fill what the command line left unset.
-struct Config {
-  std::optional<std::string> alpha, sigma, tolerance, compress, color_ui, core_pager, pager_meshlog;
-};
-
-// `git -c name=value` first, as git reads it, then the config files.
-static std::optional<std::string> config_string(git_config* config, const char* name) {
-  if (auto given = command_line_config(name)) return given;
-  git_buf buf = GIT_BUF_INIT;
-  if (git_config_get_string_buf(&buf, config, name) < 0) return std::nullopt;
-  std::string value(buf.ptr, buf.size);
-  git_buf_dispose(&buf);
-  return value;
-}
-
-static Config read_config(const Repository& repo) {
-  git_config* raw = nullptr;
-  Config c;
-  if (git_repository_config_snapshot(&raw, repo.get()) < 0) return c;
-  ConfigHandle config(raw);
-  c.alpha = config_string(raw, "meshlog.alpha");
-  c.sigma = config_string(raw, "meshlog.sigma");
-  c.tolerance = config_string(raw, "meshlog.tolerance");
-  c.compress = config_string(raw, "meshlog.compress");
-  c.color_ui = config_string(raw, "color.meshlog");
-  if (!c.color_ui) c.color_ui = config_string(raw, "color.ui");
-  c.core_pager = config_string(raw, "core.pager");
-  c.pager_meshlog = config_string(raw, "pager.meshlog");
-  return c;
-}
-
-static double config_number(const std::string& name, const std::string& text, double lo,
-                            double hi) {
-  double v = 0;
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || !(v >= lo && v <= hi))
-    throw fatal(fmt::format("bad config value '{}' for '{}': expected a number in [{}, {}]", text,
-                            name, lo, hi));
-  return v;
-}
-
-static bool config_bool(const std::string& name, const std::string& text) {
-  if (text == "true" || text == "yes" || text == "on" || text == "1") return true;
-  if (text == "false" || text == "no" || text == "off" || text == "0" || text.empty()) return false;
-  throw fatal(fmt::format("bad boolean config value '{}' for '{}'", text, name));
-}
-
-static void apply_config(Command& cmd, const Config& c) {
-  if (!cmd.alpha_set && c.alpha) cmd.analysis.alpha = config_number("meshlog.alpha", *c.alpha, 0, 1);
-  if (!cmd.sigma_set && c.sigma) cmd.analysis.sigma = config_number("meshlog.sigma", *c.sigma, 0, 1);
-  if (!cmd.tolerance_set && c.tolerance)
-    cmd.analysis.tolerance = config_number("meshlog.tolerance", *c.tolerance, 0, 1);
-  if (!cmd.compress && c.compress) cmd.compress = config_bool("meshlog.compress", *c.compress);
-  if (!cmd.color_set && c.color_ui) {
-    const std::string& v = *c.color_ui;
-    if (v == "always") cmd.color = ColorWhen::always;
-    else if (v == "never" || v == "false" || v == "off" || v == "no") cmd.color = ColorWhen::never;
-    else cmd.color = ColorWhen::auto_;
-  }
-}
 
 int run_log(Command cmd) {
   GitEnvironment env = git_environment_from_process();
@@ -116,7 +54,7 @@ int run_log(Command cmd) {
   if (cmd.graph && (cmd.view == LogView::timeline || cmd.format == OutputFormat::json))
     throw usage_error("--graph draws beside the log; it takes no --timeline or --format=json");
   Repository& repo = *opened;
-  Config config = read_config(repo);
+  Config config = read_config(&repo);
   apply_config(cmd, config);
 
   WalkOptions walk;

@@ -8,6 +8,7 @@
 #include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
 #include "cli/progress.hpp"
+#include "cli/read_config.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/select_part.hpp"
 #include "render/render_history.hpp"
@@ -18,7 +19,11 @@
 
 namespace meshlog {
 
-int run_no_index(const Command& cmd) {
+int run_no_index(const Command& given) {
+  // meshlog.* and the colour from `git -c` and the config files around (read_config), as the
+  // log reads them.
+  Command cmd = given;
+  apply_config(cmd, read_config(nullptr));
   ReadLimits limits = configured_read_limits(nullptr);
   // -n keeps the newest n files, and reads the one before them as context for the first step,
   // as the log does.

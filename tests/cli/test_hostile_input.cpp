@@ -209,6 +209,60 @@ TEST_CASE("hostile: git -c settings are honoured and validated like config files
   CHECK(contains(small.out, "over the size limit of 1 KiB"));
 }
 
+TEST_CASE("hostile: every subcommand takes git -c colour and meshlog.* like config files",
+          "[cli]") {
+  // Issue 11 item 7: only the log read color.* and meshlog.*; diff, blame, check and --no-index
+  // ignored `git -c` (and the config files) for them.
+  GitRepo repo;
+  repo.write("model.obj", table_obj());
+  repo.commit("a table");
+  repo.write("model.obj", table_obj({.top_lift = 0.2}));
+  repo.commit("top lifted");
+  auto git_c = [&](const std::vector<std::string>& settings, const std::vector<std::string>& args) {
+    std::vector<std::string> argv = {"git"};
+    for (const std::string& s : settings) argv.insert(argv.end(), {"-c", s});
+    argv.push_back("meshlog");
+    argv.insert(argv.end(), args.begin(), args.end());
+    return run_process(argv, repo.dir(), git_env(repo.dir()));
+  };
+  const std::vector<std::string> diff = {"diff", "HEAD~1:model.obj", "HEAD:model.obj"};
+  const std::vector<std::string> blame = {"blame", "model.obj"};
+  TempDir dir;
+  const std::string file = write_file(dir, "t.obj", table_obj());
+  const std::vector<std::string> no_index = {"--no-index", file};
+  for (const auto& args : {diff, blame, no_index}) {
+    INFO(args[0]);
+    CHECK(contains(git_c({"color.ui=always"}, args).out, "\x1b["));
+    CHECK_FALSE(contains(git_c({"color.ui=always", "color.ui=never"}, args).out, "\x1b["));
+    CHECK_FALSE(contains(git_c({"color.ui=always", "color.ui=false"}, args).out, "\x1b["));
+    // The command line wins over config.
+    std::vector<std::string> no_color = args;
+    no_color.insert(no_color.begin() + 1, "--no-color");
+    ProcessResult plain = git_c({"color.ui=always"}, no_color);
+    CHECK(plain.exit_code == 0);
+    CHECK_FALSE(contains(plain.out, "\x1b["));
+    ProcessResult bad = git_c({"meshlog.alpha=5"}, args);
+    CHECK(bad.exit_code == 128);
+    CHECK(contains(bad.err, "bad config value '5' for 'meshlog.alpha'"));
+    ProcessResult bad_color = git_c({"color.ui=sometimes"}, args);
+    CHECK(bad_color.exit_code == 128);
+    CHECK(contains(bad_color.err, "bad boolean config value 'sometimes' for 'color.ui'"));
+  }
+  // diff takes git diff's own key first, the others color.meshlog.
+  CHECK(contains(git_c({"color.ui=never", "color.diff=always"}, diff).out, "\x1b["));
+  CHECK_FALSE(contains(git_c({"color.ui=always", "color.diff=never"}, diff).out, "\x1b["));
+  CHECK(contains(git_c({"color.ui=never", "color.meshlog=always"}, blame).out, "\x1b["));
+  // The same value from a config file is the same error.
+  repo.git("config meshlog.tolerance 7");
+  ProcessResult from_file = git_c({}, diff);
+  CHECK(from_file.exit_code == 128);
+  CHECK(contains(from_file.err, "bad config value '7' for 'meshlog.tolerance'"));
+  CHECK(git_c({"meshlog.tolerance=0.001"}, diff).exit_code == 0);  // -c wins over the file
+  ProcessResult check = git_c({}, {"check", "--against=HEAD~1", "--part=top", "model.obj"});
+  CHECK(check.exit_code == 128);
+  CHECK(contains(check.err, "bad config value '7' for 'meshlog.tolerance'"));
+}
+
 TEST_CASE("hostile: the smaller ones — --help without a page, a hint for --no-index", "[cli]") {
   TempDir dir;
   // No page under MANPATH: man would exit 16 with "No manual entry"; the usage is printed.
