@@ -198,7 +198,7 @@ int run_diff(const std::vector<std::string>& args) {
   // reader. An unreadable side is printed, not fatal: a failing external diff stops git's diff.
   bool external = ops.size() == 7 || ops.size() == 9;
   if (ops.size() == 1 && std::getenv("GIT_DIFF_PATH_COUNTER")) {
-    std::printf("* Unmerged path %s\n", ops[0].c_str());
+    std::printf("* Unmerged path %s\n", escape_text(ops[0]).c_str());
     return 0;
   }
   if (!external && ops.size() != 2) {

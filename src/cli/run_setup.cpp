@@ -17,6 +17,7 @@
 #include "git/libgit2.hpp"
 #include "git/repository.hpp"
 #include "util/errors.hpp"
+#include "util/escape_text.hpp"
 
 namespace meshlog {
 
@@ -250,7 +251,8 @@ std::vector<std::string> stage_attributes(const fs::path& path, const fs::path& 
       // Appended after it, ours would silently override the user's choice.
       std::fprintf(stderr,
                    "warning: %s already has '%s'; left alone, so %s is not diffed in parts\n",
-                   shown.c_str(), own->second.c_str(), pattern.c_str());
+                   escape_text(shown).c_str(), escape_text(own->second).c_str(),
+                   escape_text(pattern).c_str());
       continue;
     }
     append += line + "\n";
@@ -336,10 +338,11 @@ int run_setup(const std::vector<std::string>& args) {
   discard();
   printed.insert(printed.end(), attributes.begin(), attributes.end());
   if (printed.empty()) {
-    std::printf("git-meshlog is already set up in %s and %s\n", display_path(config_path).c_str(),
-                display_path(attributes_path).c_str());
+    std::printf("git-meshlog is already set up in %s and %s\n",
+                escape_text(display_path(config_path)).c_str(),
+                escape_text(display_path(attributes_path)).c_str());
   }
-  for (const std::string& line : printed) std::printf("%s\n", line.c_str());
+  for (const std::string& line : printed) std::printf("%s\n", escape_text(line).c_str());
   return 0;
 }
 

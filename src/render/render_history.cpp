@@ -190,7 +190,8 @@ std::string render_history(const Report& report, const HistoryOptions& options,
         report.timeline.restores[size_t(k)] >= 0) {
       const FrameInfo& old = report.frames[report.analysed[size_t(report.timeline.restores[size_t(k)])]];
       note += (note.empty() ? "" : "; ") +
-              fmt::format("restores the version of {}", old.short_id.empty() ? old.name : old.short_id);
+              fmt::format("restores the version of {}",
+                          escape_text(old.short_id.empty() ? old.name : old.short_id));
     }
 
     if (options.view == HistoryView::oneline) {

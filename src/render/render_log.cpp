@@ -260,7 +260,8 @@ std::vector<std::string> describe_step(const Timeline& timeline,
         std::string ids;
         for (size_t m = 0; m < members.size(); ++m) ids += (m ? ", " : "") + std::to_string(members[m]);
         subject = name.empty() ? fmt::format("{} parts ({})", members.size(), ids)
-                               : fmt::format("{} × \"{}\" (parts {})", members.size(), name, ids);
+                               : fmt::format("{} × \"{}\" (parts {})", members.size(),
+                                             escape_text(name), ids);
         subject = style.flow(subject, e.flow);
       }
     }
@@ -356,8 +357,9 @@ std::string render_compressed_log(const Report& report, const Style& style) {
     const FrameInfo& a = report.frames[report.analysed[col.from]];
     const FrameInfo& b = report.frames[report.analysed[col.to]];
     std::string range = col.to == col.from + 1
-                            ? fmt::format("{} → {}", a.name, b.name)
-                            : fmt::format("{} → {} ({} steps)", a.name, b.name, col.to - col.from);
+                            ? fmt::format("{} → {}", escape_text(a.name), escape_text(b.name))
+                            : fmt::format("{} → {} ({} steps)", escape_text(a.name),
+                                          escape_text(b.name), col.to - col.from);
     out += style.paint(fmt::format("step {}", c + 1), "33") + " " + range + "\n";
     if (by_column[c].empty()) out += "    no part changed\n";
     for (const std::string& line : describe_step(report.timeline, by_column[c], scale, style))

@@ -1,5 +1,6 @@
 // End-to-end: the hostile and careless input of issue 11 — special files, sizes over the limit,
 // names that would drive the terminal, importers that crash — through the real binary.
+#include <fmt/format.h>
 #include <sys/stat.h>
 
 #include <catch2/catch.hpp>
@@ -101,6 +102,79 @@ TEST_CASE("hostile: escape bytes in a part name reach no text output raw", "[cli
   CHECK(contains(json.out, "evil\\u001b]0;TITLE\\u0007\\u001b[2J"));
 }
 
+TEST_CASE("hostile: escape bytes in file names and folded part names reach no output raw",
+          "[cli]") {
+  // Issue 11 item 3, the paths left: the compressed --no-index view's step header, a folded line
+  // ("2 × \"name\""), "restores the version of <file>", the unmerged-path line, check and errors.
+  // Two triangles of one evil name, both lifted alike, fold into one line; four that stay put
+  // keep it from being a move of the whole model.
+  auto twins = [](double lift) {
+    std::string obj = "o evil\x1b]0;TITLE\a\x1b[2J\n";
+    for (double x : {0.0, 5.0})
+      obj += fmt::format("v {} 0 {}\nv {} 0 {}\nv {} 1 {}\n", x, lift, x + 1, lift, x, lift);
+    obj += "f 1 2 3\nf 4 5 6\no base\n";
+    for (double x : {0.0, 3.0, 6.0, 9.0})
+      obj += fmt::format("v {} 8 0\nv {} 8 0\nv {} 9 0\n", x, x + 2, x);
+    return obj + "f 7 8 9\nf 10 11 12\nf 13 14 15\nf 16 17 18\n";
+  };
+  TempDir dir;
+  const std::string a = write_file(dir, "a\x1b]0;T\a.obj", twins(0));
+  const std::string b = write_file(dir, "b\x1b[2J.obj", twins(2));
+  const std::string a2 = write_file(dir, "c\x1b[2J.obj", twins(0));
+  const std::string broken = write_file(dir, "d\x1b[2J.obj", "v 0 0 0\nf 1 2 9\n");
+  const std::string padded =
+      write_file(dir, "e\x1b[2J.stl", binary_stl(cube_facets(box_cube())) + "\n");
+  std::vector<std::vector<std::string>> runs = {
+      {"--no-index", a, b, a2, broken},
+      {"--no-index", "--oneline", a, b, a2},
+      {"--no-index", "--stat", a, b, a2},
+      {"--no-index", "--timeline", a, b, a2},
+      {"--no-index", "--compress", a, b, a2},
+      {"--no-index", "-v", padded},
+      {"summary", a},
+      {"summary", broken},
+      {"diff", a, b},
+      {"diff", a, broken},
+      {"--no-index", std::string("missing\x1b[2J.obj")},
+  };
+  for (const auto& args : runs) {
+    ProcessResult r = run_git_meshlog(dir.dir(), args);
+    INFO(args[0] << " " << args[1] << ": " << r.out << r.err);
+    CHECK(r.exit_code == (args[1].starts_with("missing") ? 128 : 0));
+    CHECK_FALSE(has_control_bytes(r.out));
+    CHECK_FALSE(has_control_bytes(r.err));
+  }
+  ProcessResult log = run_git_meshlog(dir.dir(), {"--no-index", "--color=never", a, b});
+  CHECK(contains(log.out, "2 × \"evil\\x1b]0;TITLE\\x07\\x1b[2J\""));
+  ProcessResult compressed = run_git_meshlog(dir.dir(), {"--no-index", "--compress", a, b});
+  CHECK(contains(compressed.out, "a\\x1b]0;T\\x07.obj → "));
+  ProcessResult oneline = run_git_meshlog(dir.dir(), {"--no-index", "--oneline", a, b, a2});
+  CHECK(contains(oneline.out, "restores the version of "));
+  ProcessResult unmerged =
+      run_process({MESHLOG_BINARY, "diff", "m\x1b[2J.obj"}, dir.dir(), {"GIT_DIFF_PATH_COUNTER=1"});
+  CHECK(unmerged.out == "* Unmerged path m\\x1b[2J.obj\n");
+
+  // check, in a repository whose model path and part name carry the bytes.
+  GitRepo repo;
+  const std::string path = "m\x1b[2J.obj";
+  repo.write(path, twins(0));
+  repo.commit("first");
+  repo.write(path, twins(2));
+  repo.commit("lift");
+  for (std::vector<std::string> args :
+       {std::vector<std::string>{"check", "--against=HEAD~1", "--part=evil\x1b]0;TITLE\a\x1b[2J",
+                                 path},
+        {"check", "--against=HEAD~1", "--part=nothing", path},
+        {"--color=never", path},
+        {"blame", path}}) {
+    ProcessResult r = run_git_meshlog(repo.dir(), args);
+    INFO(args[0] << ": " << r.out << r.err);
+    CHECK(r.exit_code != 139);
+    CHECK_FALSE(has_control_bytes(r.out));
+    CHECK_FALSE(has_control_bytes(r.err));
+  }
+}
+
 TEST_CASE("hostile: a COLLADA that crashes Assimp is one unreadable frame", "[cli]") {
   // Issue 11: every command died of SIGSEGV (exit 139), `check` included, so bisect aborted.
   GitRepo repo;
@@ -134,8 +208,8 @@ TEST_CASE("hostile: two different unreadable versions give different textconv li
   CHECK(contains(ra.out, "unreadable: 16 bytes, blob "));
   CHECK(ra.out != rb.out);
   ProcessResult rp = run_git_meshlog(dir.dir(), {"summary", pa});
-  CHECK(contains(rp.out, "lfs-pointer: a Git LFS pointer (object " + std::string(12, 'a') +
-                            "…, 1234 bytes)"));
+  CHECK(contains(
+      rp.out, "lfs-pointer: a Git LFS pointer (object " + std::string(12, 'a') + "…, 1234 bytes)"));
 }
 
 TEST_CASE("hostile: a padded binary STL is read, with a warning from summary", "[cli]") {
