@@ -11,11 +11,12 @@
 // "4294967296", "1e308", ...), a 32-bit word set to a huge length (GLB chunk headers), the file cut
 // short; for 3MF the model XML is mutated and zipped again (valid CRCs) as often as the raw zip.
 //
-// Prints per format: mutants, read ok, unreadable (the guard's status or the reader's error),
-// other exits, crashes of git-meshlog itself (a signal), runs past the time limit, and the slowest
-// run with the largest peak resident memory that wait4 reports for the run (git-meshlog and the
-// guarded child it waited for; the child's address space is bounded by the guard, 2 GiB). The exit
-// status is 1 when anything crashed or ran over; with
+// Prints per format: mutants, read ok, unreadable (the guard's status or the reader's error; of
+// those, "caught": the importer crashed in the guarded child, "limit": it ran out of memory or
+// time there), other exits, crashes of git-meshlog itself (a signal), runs past the time limit, and
+// the slowest run with the largest peak resident memory that wait4 reports for the run (git-meshlog
+// and the guarded child it waited for; the child's address space is bounded by the guard, 2 GiB).
+// The exit status is 1 when anything crashed or ran over; with
 // --keep, those mutants are copied to DIR (then a test input each).
 //
 // Choices: the real binary, not load_mesh in this process, so that a crash of the parent is seen
@@ -372,6 +373,7 @@ Running start(const std::string& binary, const fs::path& file, const std::string
 
 struct Tally {
   int mutants = 0, ok = 0, unreadable = 0, other_exit = 0, crashed = 0, over_time = 0;
+  int importer_crashed = 0, importer_limit = 0;  // of `unreadable`: what the guard caught
   double slowest = 0;
   long max_rss_kib = 0;
 };
@@ -490,6 +492,10 @@ int main(int argc, char** argv) {
         ++t.ok;
       } else {
         ++t.unreadable;
+        if (r.output.find("crashed on this file") != std::string::npos) ++t.importer_crashed;
+        if (r.output.find("needed more than") != std::string::npos ||
+            r.output.find("did not finish within") != std::string::npos)
+          ++t.importer_limit;
       }
       if (!is_seed && (timed_out || crashed)) {
         bad.push_back(fmt::format("{} {} ({})", r.format, r.file.filename().string(),
@@ -507,24 +513,28 @@ int main(int argc, char** argv) {
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 
-  std::printf("\n%-8s %8s %6s %11s %6s %8s %10s %10s %12s\n", "format", "mutants", "ok",
-              "unreadable", "other", "crashed", "over time", "slowest", "peak RSS");
+  std::printf("\n%-8s %8s %6s %11s %8s %8s %6s %8s %10s %10s %12s\n", "format", "mutants", "ok",
+              "unreadable", "(caught", "limit)", "other", "crashed", "over time", "slowest",
+              "peak RSS");
   Tally all;
   for (const auto& [name, t] : tallies) {
-    std::printf("%-8s %8d %6d %11d %6d %8d %10d %9.2fs %9ld KiB\n", name.c_str(), t.mutants, t.ok,
-                t.unreadable, t.other_exit, t.crashed, t.over_time, t.slowest, t.max_rss_kib);
+    std::printf("%-8s %8d %6d %11d %8d %8d %6d %8d %10d %9.2fs %9ld KiB\n", name.c_str(), t.mutants,
+                t.ok, t.unreadable, t.importer_crashed, t.importer_limit, t.other_exit, t.crashed,
+                t.over_time, t.slowest, t.max_rss_kib);
     all.mutants += t.mutants;
     all.ok += t.ok;
     all.unreadable += t.unreadable;
+    all.importer_crashed += t.importer_crashed;
+    all.importer_limit += t.importer_limit;
     all.other_exit += t.other_exit;
     all.crashed += t.crashed;
     all.over_time += t.over_time;
     all.slowest = std::max(all.slowest, t.slowest);
     all.max_rss_kib = std::max(all.max_rss_kib, t.max_rss_kib);
   }
-  std::printf("%-8s %8d %6d %11d %6d %8d %10d %9.2fs %9ld KiB\n", "all", all.mutants, all.ok,
-              all.unreadable, all.other_exit, all.crashed, all.over_time, all.slowest,
-              all.max_rss_kib);
+  std::printf("%-8s %8d %6d %11d %8d %8d %6d %8d %10d %9.2fs %9ld KiB\n", "all", all.mutants,
+              all.ok, all.unreadable, all.importer_crashed, all.importer_limit, all.other_exit,
+              all.crashed, all.over_time, all.slowest, all.max_rss_kib);
   std::printf("%.0f s in all, %d at a time, seed %llu\n", total, jobs,
               static_cast<unsigned long long>(seed));
   for (const std::string& b : bad) std::printf("bad: %s\n", b.c_str());
