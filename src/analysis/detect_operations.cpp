@@ -135,54 +135,56 @@ Event make_event(uint32_t frame, Op op, uint32_t flow, const Vec3& centroid) {
   return event;
 }
 
-// Changes of one flow from its previous presence p to frame j, from the comparison of the two
-// surfaces (compare_parts) in the frame of the model's own transform when there was one.
-void detect_changes(const Context& context, size_t flow, std::vector<Event>& events) {
+// Changes of one flow at its presence i (>= 1) from the previous one, from the comparison of the
+// two surfaces (compare_parts) in the frame of the model's own transform when there was one.
+void detect_changes(const Context& context, size_t flow, size_t i, std::vector<Event>& events) {
   const Presence& at = context.presence[flow];
-  for (size_t i = 1; i < at.size(); ++i) {
-    const auto [p, cp] = at[i - 1];
-    const auto [j, cj] = at[i];
-    const Component& before = context.component(p, cp);
-    const Component& after = context.component(j, cj);
-    const uint32_t id = context.ids[flow];
-    CompareOptions options;
-    options.tolerance = context.tolerance(p, j);
-    const Similarity model = p + 1 == j && context.model[j] ? *context.model[j] : Similarity{};
-    const PartComparison cmp = compare_parts(context.frames[p].surface(cp), before,
-                                             context.frames[j].surface(cj), after, options, model);
-    if (cmp.identical) continue;
+  const auto [p, cp] = at[i - 1];
+  const auto [j, cj] = at[i];
+  const Component& before = context.component(p, cp);
+  const Component& after = context.component(j, cj);
+  const uint32_t id = context.ids[flow];
+  CompareOptions options;
+  options.tolerance = context.tolerance(p, j);
+  const Similarity model = p + 1 == j && context.model[j] ? *context.model[j] : Similarity{};
+  const PartComparison cmp = compare_parts(context.frames[p].surface(cp), before,
+                                           context.frames[j].surface(cj), after, options, model);
+  if (cmp.identical) return;
 
-    if (after.polygons != before.polygons) {
-      Event event = make_event(j, after.polygons > before.polygons ? Op::polycount_increased
-                                                                   : Op::polycount_decreased,
-                               id, after.centroid);
-      event.polygons = {before.polygons, after.polygons};
-      event.same_shape = cmp.same_shape;
-      events.push_back(event);
-    }
-    if (!cmp.same_shape) {
-      const int order = size_change(cmp.size_before, cmp.size_after, options.tolerance);
-      const Op op = order > 0 ? Op::size_increased : order < 0 ? Op::size_decreased : Op::reshaped;
-      Event event = make_event(j, op, id, after.centroid);
-      event.size = {cmp.size_before, cmp.size_after};
-      event.volume = {cmp.size_before.prod(), cmp.size_after.prod()};
-      event.regions = cmp.regions;
-      events.push_back(event);
-    }
-    if (cmp.degrees > 0) {
-      Event event = make_event(j, Op::rotated, id, after.centroid);
-      event.rotation_axis = cmp.axis;
-      event.rotation_degrees = cmp.degrees;
-      events.push_back(event);
-    }
-    // Within the tolerance the motion was snapped to none; what is left is round-off.
-    if (cmp.translation.norm() > options.tolerance) {
-      Event event = make_event(j, Op::translated, id, after.centroid);
-      event.translation = cmp.translation;
-      events.push_back(event);
-    }
+  if (after.polygons != before.polygons) {
+    Event event = make_event(j, after.polygons > before.polygons ? Op::polycount_increased
+                                                                 : Op::polycount_decreased,
+                             id, after.centroid);
+    event.polygons = {before.polygons, after.polygons};
+    event.same_shape = cmp.same_shape;
+    events.push_back(event);
   }
-  const auto [last, c] = at.back();
+  if (!cmp.same_shape) {
+    const int order = size_change(cmp.size_before, cmp.size_after, options.tolerance);
+    const Op op = order > 0 ? Op::size_increased : order < 0 ? Op::size_decreased : Op::reshaped;
+    Event event = make_event(j, op, id, after.centroid);
+    event.size = {cmp.size_before, cmp.size_after};
+    event.volume = {cmp.size_before.prod(), cmp.size_after.prod()};
+    event.regions = cmp.regions;
+    events.push_back(event);
+  }
+  if (cmp.degrees > 0) {
+    Event event = make_event(j, Op::rotated, id, after.centroid);
+    event.rotation_axis = cmp.axis;
+    event.rotation_degrees = cmp.degrees;
+    events.push_back(event);
+  }
+  // Within the tolerance the motion was snapped to none; what is left is round-off.
+  if (cmp.translation.norm() > options.tolerance) {
+    Event event = make_event(j, Op::translated, id, after.centroid);
+    event.translation = cmp.translation;
+    events.push_back(event);
+  }
+}
+
+// The flow's end, when it ends before the last frame.
+void detect_deletion(const Context& context, size_t flow, std::vector<Event>& events) {
+  const auto [last, c] = context.presence[flow].back();
   if (last + 1 < context.frames.size()) {
     events.push_back(make_event(last + 1, Op::deleted, context.ids[flow],
                                 context.component(last, c).centroid));
@@ -494,12 +496,26 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
   for (uint32_t j = 1; j < frames.size(); ++j) detect_births(context, j, templates, twins, events);
   // Every flow's pairs are compared on their own (the costly part: registration and surface
   // distances), on every core, and their events appended in flow order.
-  std::vector<std::vector<Event>> changes(context.presence.size());
-  parallel_for(changes.size(), [&](size_t k) {
-    if (!context.presence[k].empty()) detect_changes(context, k, changes[k]);
+  // Every step of every flow on its own (a single-body part's steps too), flow by flow, its
+  // deletion after its steps, so the events come out in the order one thread would give.
+  struct Task {
+    uint32_t flow;
+    uint32_t step;  // presence index >= 1; 0: the flow's deletion
+  };
+  std::vector<Task> tasks;
+  for (size_t k = 0; k < context.presence.size(); ++k) {
+    if (context.presence[k].empty()) continue;
+    for (size_t i = 1; i < context.presence[k].size(); ++i)
+      tasks.push_back({uint32_t(k), uint32_t(i)});
+    tasks.push_back({uint32_t(k), 0});
+  }
+  std::vector<std::vector<Event>> changes(tasks.size());
+  parallel_for(tasks.size(), [&](size_t t) {
+    if (tasks[t].step > 0) detect_changes(context, tasks[t].flow, tasks[t].step, changes[t]);
+    else detect_deletion(context, tasks[t].flow, changes[t]);
   });
-  for (const std::vector<Event>& flow_events : changes)
-    events.insert(events.end(), flow_events.begin(), flow_events.end());
+  for (const std::vector<Event>& task_events : changes)
+    events.insert(events.end(), task_events.begin(), task_events.end());
   detect_instances(context, templates, twins, events);
 
   std::stable_sort(events.begin(), events.end(), [](const Event& a, const Event& b) {
