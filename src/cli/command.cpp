@@ -101,6 +101,37 @@ bool parse_lfs_option(std::string_view arg, std::optional<bool>& fetch) {
   return true;
 }
 
+// The on/off options of the log: `--name` (or its short form) turns one on, `--no-name` off.
+struct Switch {
+  std::string_view name;        // without the leading "--"
+  std::string_view short_name;  // "-q", or empty
+  bool Command::*field;
+};
+constexpr Switch kSwitches[] = {
+    {"reverse", "", &Command::reverse},
+    {"full-history", "", &Command::full_history},
+    {"first-parent", "", &Command::first_parent},
+    {"graph", "", &Command::graph},
+    {"follow", "", &Command::follow},
+    {"quiet", "-q", &Command::quiet},
+    {"verbose", "-v", &Command::verbose},
+};
+
+static bool parse_switch(std::string_view arg, Command& cmd) {
+  for (const Switch& s : kSwitches) {
+    if ((!s.short_name.empty() && arg == s.short_name) ||
+        (arg.starts_with("--") && arg.substr(2) == s.name)) {
+      cmd.*s.field = true;
+      return true;
+    }
+    if (arg.starts_with("--no-") && arg.substr(5) == s.name) {
+      cmd.*s.field = false;
+      return true;
+    }
+  }
+  return false;
+}
+
 // Reads a number option and checks that it lies in [lo, hi].
 static double number_option(std::string_view name, std::string_view text, double lo, double hi) {
   double v = 0;
@@ -169,26 +200,8 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.compress = false;
     } else if (parse_output_option(args, i, cmd.color, cmd.format)) {
       cmd.color_set = cmd.color_set || a.starts_with("--color") || a == "--no-color";
-    } else if (a == "--reverse") {
-      cmd.reverse = true;
-    } else if (a == "--no-reverse") {
-      cmd.reverse = false;
-    } else if (a == "--full-history") {
-      cmd.full_history = true;
-    } else if (a == "--no-full-history") {
-      cmd.full_history = false;
-    } else if (a == "--first-parent") {
-      cmd.first_parent = true;
-    } else if (a == "--no-first-parent") {
-      cmd.first_parent = false;
-    } else if (a == "--graph") {
-      cmd.graph = true;
-    } else if (a == "--no-graph") {
-      cmd.graph = false;
-    } else if (a == "--follow") {
-      cmd.follow = true;
-    } else if (a == "--no-follow") {
-      cmd.follow = false;
+    } else if (parse_switch(a, cmd)) {
+      // --reverse, --graph, -q ... or their --no- forms, already applied
     } else if (a == "--oneline") {
       cmd.view = LogView::oneline;
     } else if (a == "--stat") {
@@ -201,14 +214,6 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.pager = true;
     } else if (parse_lfs_option(a, cmd.lfs_fetch)) {
       // --lfs-fetch or --no-lfs-fetch, already applied
-    } else if (a == "-q" || a == "--quiet") {
-      cmd.quiet = true;
-    } else if (a == "--no-quiet") {
-      cmd.quiet = false;
-    } else if (a == "-v" || a == "--verbose") {
-      cmd.verbose = true;
-    } else if (a == "--no-verbose") {
-      cmd.verbose = false;
     } else if (auto v = value_of("--alpha")) {
       cmd.analysis.alpha = number_option("--alpha", *v, 0, 1);
       cmd.alpha_set = true;
