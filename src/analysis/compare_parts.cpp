@@ -698,9 +698,9 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
-    const std::optional<double> overlap =
+    const std::optional<double> boxes =
         box_overlap(lo, hi, new_part.bounds_min, new_part.bounds_max, tolerance);
-    const bool apart = overlap && *overlap < 0.5;
+    const bool apart = boxes && *boxes < 0.5;
     if (apart && score(from, to, candidates[shift_index], reach, cap, kFitSamples).mean <
                      0.8 * score(from, to, candidates[0], reach, cap, kFitSamples).mean)
       chosen = shift_index;
