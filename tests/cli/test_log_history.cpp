@@ -26,6 +26,19 @@ std::vector<std::string> git_log_ids(GitRepo& repo, const std::string& flags,
   return split_lines(repo.git("log --format=%h " + flags + " -- " + shell_quote(path)));
 }
 
+// `git meshlog --oneline [flag] <path>`, checked to succeed and to list exactly the commits
+// `git log [flag] -- <path>` lists, in its order; its output.
+std::string oneline_as_git_log(GitRepo& repo, const std::string& flag, const std::string& path) {
+  std::vector<std::string> args = {"--color=never", "--oneline"};
+  if (!flag.empty()) args.push_back(flag);
+  args.push_back(path);
+  ProcessResult r = git_meshlog(repo.dir(), args);
+  INFO(flag << "\n" << r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(shown_ids(r.out) == git_log_ids(repo, flag, path));
+  return r.out;
+}
+
 // The oneline entry of the commit with this subject.
 std::string line_of(const std::string& oneline, const std::string& subject) {
   for (const std::string& line : split_lines(oneline))
@@ -57,25 +70,17 @@ TEST_CASE("log: two branches edit different parts, each step is against its own 
   REQUIRE(repo.git("show -s --format=%p HEAD").find(' ') != std::string::npos);  // a merge
   auto before = hash_tree(repo.dir());
 
-  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "--oneline", "m.obj"});
-  INFO(r.out << r.err);
-  REQUIRE(r.exit_code == 0);
   // Exactly the commits git log lists, in its order.
-  CHECK(shown_ids(r.out) == git_log_ids(repo, "", "m.obj"));
+  const std::string out = oneline_as_git_log(repo, "", "m.obj");
   // The side commit is compared with the table it branched from, not with "Lift the top" that
   // comes before it in the log: it only added the lamp.
-  CHECK(line_of(r.out, "Lamp on the side").ends_with("(+1 part)"));
-  CHECK(line_of(r.out, "Lift the top").ends_with("(1 moved)"));
+  CHECK(line_of(out, "Lamp on the side").ends_with("(+1 part)"));
+  CHECK(line_of(out, "Lift the top").ends_with("(1 moved)"));
   // The merge's step is from its first parent (the lifted top): the lamp came in.
-  CHECK(line_of(r.out, "Merge side").ends_with("(merge; +1 part)"));
+  CHECK(line_of(out, "Merge side").ends_with("(merge; +1 part)"));
 
-  ProcessResult first =
-      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--first-parent", "m.obj"});
-  CHECK(shown_ids(first.out) == git_log_ids(repo, "--first-parent", "m.obj"));
-  CHECK(!contains(first.out, "Lamp on the side"));
-  ProcessResult full =
-      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--full-history", "m.obj"});
-  CHECK(shown_ids(full.out) == git_log_ids(repo, "--full-history", "m.obj"));
+  CHECK(!contains(oneline_as_git_log(repo, "--first-parent", "m.obj"), "Lamp on the side"));
+  oneline_as_git_log(repo, "--full-history", "m.obj");
 
   // The full log names the merge's parents as git log does.
   std::string lifted = repo.git("log -1 --format=%h main^1");
@@ -142,17 +147,12 @@ TEST_CASE("log: an octopus merge lists and steps like git log", "[cli][history]"
   repo.git("merge -q --no-ff -m Octopus lamp lift notes");
   REQUIRE(split_lines(repo.git("show -s --format='%p%n' HEAD")).front().size() > 20);
 
-  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "--oneline", "m.obj"});
-  INFO(r.out << r.err);
-  REQUIRE(r.exit_code == 0);
-  CHECK(shown_ids(r.out) == git_log_ids(repo, "", "m.obj"));
-  CHECK(line_of(r.out, "Lamp").ends_with("(+1 part)"));
-  CHECK(line_of(r.out, "Lift").ends_with("(1 moved)"));
+  const std::string out = oneline_as_git_log(repo, "", "m.obj");
+  CHECK(line_of(out, "Lamp").ends_with("(+1 part)"));
+  CHECK(line_of(out, "Lift").ends_with("(1 moved)"));
   // Against the first parent (the table): the lamp came in and the top went up.
-  CHECK(line_of(r.out, "Octopus").ends_with("(merge; +1 part, 1 moved)"));
-  ProcessResult first =
-      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--first-parent", "m.obj"});
-  CHECK(shown_ids(first.out) == git_log_ids(repo, "--first-parent", "m.obj"));
+  CHECK(line_of(out, "Octopus").ends_with("(merge; +1 part, 1 moved)"));
+  oneline_as_git_log(repo, "--first-parent", "m.obj");
   // The notes branch never touched the file: it is not a parent in the graph.
   ProcessResult json = git_meshlog(repo.dir(), {"--format=json", "m.obj"});
   CHECK(count(json.out, "\"merge\": true, \"parents\": [") == 1);
@@ -173,20 +173,15 @@ TEST_CASE("log: a merge that takes one side is not shown, as in git log", "[cli]
   // that parent, so the side's commit is hidden too.
   repo.git("merge -q --no-ff -s ours -m 'Merge side, keep ours' side");
 
-  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "--oneline", "m.obj"});
-  INFO(r.out << r.err);
-  REQUIRE(r.exit_code == 0);
-  CHECK(shown_ids(r.out) == git_log_ids(repo, "", "m.obj"));
-  CHECK(split_lines(r.out).size() == 2);
-  CHECK(!contains(r.out, "Merge side"));
-  CHECK(line_of(r.out, "Drop a leg").ends_with("(-1)"));
+  const std::string out = oneline_as_git_log(repo, "", "m.obj");
+  CHECK(split_lines(out).size() == 2);
+  CHECK(!contains(out, "Merge side"));
+  CHECK(line_of(out, "Drop a leg").ends_with("(-1)"));
   // --full-history follows the side too; the merge differs from the side's file, so it shows,
   // its step from the first parent: nothing changed.
-  ProcessResult full =
-      git_meshlog(repo.dir(), {"--color=never", "--oneline", "--full-history", "m.obj"});
-  CHECK(shown_ids(full.out) == git_log_ids(repo, "--full-history", "m.obj"));
-  CHECK(line_of(full.out, "Lamp on the side").ends_with("(+1 part)"));
-  CHECK(line_of(full.out, "Merge side, keep ours").ends_with("(merge; no part changed)"));
+  const std::string full = oneline_as_git_log(repo, "--full-history", "m.obj");
+  CHECK(line_of(full, "Lamp on the side").ends_with("(+1 part)"));
+  CHECK(line_of(full, "Merge side, keep ours").ends_with("(merge; no part changed)"));
 }
 
 TEST_CASE("log: a shallow clone shows the versions it has and says where history is cut",
@@ -206,21 +201,19 @@ TEST_CASE("log: a shallow clone shows the versions it has and says where history
     // file:// so that git really makes a shallow clone of the local repository.
     GitRepo clone("file://" + origin.dir(), "--depth " + std::to_string(depth));
     REQUIRE(std::filesystem::exists(clone.dir() + "/.git/shallow"));
-    ProcessResult r = git_meshlog(clone.dir(), {"--color=never", "--oneline", "m.obj"});
-    INFO("--depth " << depth << "\n" << r.out << r.err);
-    REQUIRE(r.exit_code == 0);
-    CHECK(shown_ids(r.out) == git_log_ids(clone, "", "m.obj"));
-    std::vector<std::string> lines = split_lines(r.out);
+    INFO("--depth " << depth);
+    const std::string out = oneline_as_git_log(clone, "", "m.obj");
+    std::vector<std::string> lines = split_lines(out);
     REQUIRE(!lines.empty());
     CHECK(contains(lines.back(), "(shallow clone: the history is cut here)"));
-    CHECK(count(r.out, "shallow clone") == 1);
+    CHECK(count(out, "shallow clone") == 1);
     ProcessResult json = git_meshlog(clone.dir(), {"--format=json", "m.obj"});
     CHECK(count(json.out, "\"shallow\": true") == 1);
     if (depth == 3) {
       // The commits there: Notes (the cut, holding the lamp version), Lift, No lamp.
       CHECK(lines.size() == 3);
-      CHECK(line_of(r.out, "Lift").ends_with("(1 moved)"));
-      CHECK(line_of(r.out, "No lamp").ends_with("(-1)"));
+      CHECK(line_of(out, "Lift").ends_with("(1 moved)"));
+      CHECK(line_of(out, "No lamp").ends_with("(-1)"));
     }
   }
 }
