@@ -21,11 +21,7 @@
 //
 // Choices: the real binary, not load_mesh in this process, so that a crash of the parent is seen
 // as what a user would see; summary, because it reads one file and exits 0 for a bad one.
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <signal.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -38,10 +34,14 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <random>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
+
+#include "util/run_child.hpp"
 
 namespace fs = std::filesystem;
 
@@ -329,46 +329,16 @@ std::string mutate(std::string s, std::mt19937_64& rng) {
 
 // ---- running --------------------------------------------------------------------------------
 
-struct Outcome {
-  int status = 0;  // wait status
-  double seconds = 0;
-  long max_rss_kib = 0;
-  std::string first_line;
-  bool timed_out = false;
-};
-
-struct Running {
-  pid_t pid = -1;
-  int out_fd = -1;
-  std::chrono::steady_clock::time_point start;
-  fs::path file;
-  std::string format;
-  std::string output;
-};
-
 constexpr double kTimeLimit = 240;  // beyond the guard's own 180 s of wall-clock time
 
-Running start(const std::string& binary, const fs::path& file, const std::string& format) {
-  int fds[2];
-  if (pipe(fds) != 0) std::abort();
-  Running r;
-  r.file = file;
-  r.format = format;
-  r.start = std::chrono::steady_clock::now();
-  r.pid = fork();
-  if (r.pid == 0) {
-    dup2(fds[1], 1);
-    int null = open("/dev/null", O_WRONLY);
-    dup2(null, 2);
-    close(fds[0]);
-    close(fds[1]);
-    execl(binary.c_str(), binary.c_str(), "summary", file.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(fds[1]);
-  fcntl(fds[0], F_SETFL, O_NONBLOCK);
-  r.out_fd = fds[0];
-  return r;
+// `git-meshlog summary <file>`, its stdout captured, its stderr thrown away.
+meshlog::ChildResult summarise(const std::string& binary, const fs::path& file) {
+  meshlog::ChildOptions o;
+  o.argv = {binary, "summary", file.string()};
+  o.out = meshlog::ChildOutput::capture;
+  o.err = meshlog::ChildOutput::discard;
+  o.timeout_ms = int(kTimeLimit * 1000);
+  return meshlog::run_child(o);
 }
 
 struct Tally {
@@ -439,77 +409,62 @@ int main(int argc, char** argv) {
     std::abort();
   };
   std::vector<std::string> bad;
-  std::vector<Running> running;
+  std::mutex lock;  // over the tallies, `bad`, stdout and `next`
   size_t next = 0;
   const auto began = std::chrono::steady_clock::now();
-  while (next < work.size() || !running.empty()) {
-    while (next < work.size() && int(running.size()) < jobs) {
-      running.push_back(start(binary, work[next].second, work[next].first));
-      ++next;
-    }
-    for (size_t i = 0; i < running.size();) {
-      Running& r = running[i];
-      char buf[4096];
-      ssize_t n;
-      while ((n = read(r.out_fd, buf, sizeof buf)) > 0) r.output.append(buf, size_t(n));
-      int status = 0;
-      rusage usage{};
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - r.start).count();
-      pid_t done = wait4(r.pid, &status, WNOHANG, &usage);
-      bool timed_out = false;
-      if (done == 0 && seconds > kTimeLimit) {
-        kill(r.pid, SIGKILL);
-        done = wait4(r.pid, &status, 0, &usage);
-        timed_out = true;
+  auto worker = [&] {
+    for (;;) {
+      size_t i;
+      {
+        std::lock_guard hold(lock);
+        if (next == work.size()) return;
+        i = next++;
       }
-      if (done == 0) {
-        ++i;
-        continue;
-      }
-      while ((n = read(r.out_fd, buf, sizeof buf)) > 0) r.output.append(buf, size_t(n));
-      close(r.out_fd);
-      Tally& t = tally_of(r.format);
-      const bool is_seed = r.file.stem().string().ends_with("-00000");
+      const auto& [format, file] = work[i];
+      meshlog::ChildResult r = summarise(binary, file);
+      std::lock_guard hold(lock);
+      Tally& t = tally_of(format);
+      const bool is_seed = file.stem().string().ends_with("-00000");
       if (!is_seed) ++t.mutants;
+      const double seconds = r.wall_ms / 1e3;
       t.slowest = std::max(t.slowest, seconds);
-      t.max_rss_kib = std::max(t.max_rss_kib, long(usage.ru_maxrss));
-      const bool crashed = WIFSIGNALED(status);
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      t.max_rss_kib = std::max(t.max_rss_kib, r.max_rss_kib);
+      const bool crashed = r.signal != 0 && !r.timed_out;
       if (is_seed) {
         // "format …" and "parts …": the seed must read, with its parts.
-        const size_t second = r.output.find('\n', r.output.find('\n') + 1);
-        std::string head = r.output.substr(0, second);
+        const size_t second = r.out.find('\n', r.out.find('\n') + 1);
+        std::string head = r.out.substr(0, second);
         std::replace(head.begin(), head.end(), '\n', ',');
-        std::printf("seed %-8s %s\n", r.format.c_str(), head.c_str());
-      } else if (timed_out) {
+        std::printf("seed %-8s %s\n", format.c_str(), head.c_str());
+      } else if (r.timed_out) {
         ++t.over_time;
       } else if (crashed) {
         ++t.crashed;
-      } else if (code != 0) {
+      } else if (r.exit_code != 0) {
         ++t.other_exit;
-      } else if (r.output.starts_with("format ")) {
+      } else if (r.out.starts_with("format ")) {
         ++t.ok;
       } else {
         ++t.unreadable;
-        if (r.output.find("crashed on this file") != std::string::npos) ++t.importer_crashed;
-        if (r.output.find("needed more than") != std::string::npos ||
-            r.output.find("did not finish within") != std::string::npos)
+        if (r.out.find("crashed on this file") != std::string::npos) ++t.importer_crashed;
+        if (r.out.find("needed more than") != std::string::npos ||
+            r.out.find("did not finish within") != std::string::npos)
           ++t.importer_limit;
       }
-      if (!is_seed && (timed_out || crashed)) {
-        bad.push_back(fmt::format("{} {} ({})", r.format, r.file.filename().string(),
-                                  timed_out ? "over time" : strsignal(WTERMSIG(status))));
+      if (!is_seed && (r.timed_out || crashed)) {
+        bad.push_back(fmt::format("{} {} ({})", format, file.filename().string(),
+                                  r.timed_out ? "over time" : strsignal(r.signal)));
         if (!keep.empty()) {
           fs::create_directories(keep);
-          fs::copy_file(r.file, fs::path(keep) / r.file.filename(),
+          fs::copy_file(file, fs::path(keep) / file.filename(),
                         fs::copy_options::overwrite_existing);
         }
       }
-      running.erase(running.begin() + long(i));
     }
-    usleep(2000);
-  }
+  };
+  std::vector<std::thread> workers;
+  for (int j = 0; j < jobs; ++j) workers.emplace_back(worker);
+  for (std::thread& w : workers) w.join();
   const double total =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 

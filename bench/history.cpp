@@ -14,12 +14,8 @@
 // git cat-file --batch fed the blob ids collected beforehand, their ratio (the aim is <= 3x before
 // any caching), and git log --follow for reference. Every child runs with GIT_CONFIG_NOSYSTEM=1
 // and HOME inside the temporary directory, so neither system nor user configuration interferes.
-#include <fcntl.h>
 #include <fmt/format.h>
 #include <stdlib.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -35,6 +31,7 @@
 
 #include "generate_sequence.hpp"
 #include "io/load_mesh.hpp"
+#include "util/run_child.hpp"
 #include "write_mesh.hpp"
 
 namespace fs = std::filesystem;
@@ -47,8 +44,8 @@ enum class Out { capture, discard };
 struct ProcessResult {
   int status = -1;     // exit status; 128 + signal when killed by one
   std::string out;     // stdout when captured
-  std::string err;     // the first few KB of stderr (kept in a file, so it can never block)
-  double wall_ms = 0;  // fork to reap
+  std::string err;     // the first few KB of stderr
+  double wall_ms = 0;  // start to reap
   double cpu_ms = 0;   // the child's user + system time
 };
 
@@ -57,60 +54,26 @@ std::string read_file(const fs::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-// Runs argv (argv[0] looked up on PATH, no shell) in `cwd`. `input_file` empty: stdin is
-// /dev/null. `env` entries NAME=VALUE are added to the inherited environment. stderr goes to
-// `err_file` and its head is returned.
+// Runs argv (argv[0] looked up on PATH, no shell) in `cwd` with run_child. `input_file` empty:
+// stdin is /dev/null. `env` entries NAME=VALUE are added to the inherited environment.
 ProcessResult run(const std::vector<std::string>& argv, const fs::path& cwd, Out out_mode,
-                  const fs::path& err_file, const fs::path& input_file = {},
-                  const std::vector<std::string>& env = {}) {
-  int out_pipe[2] = {-1, -1};
-  if (out_mode == Out::capture && pipe(out_pipe) != 0) throw std::runtime_error("pipe failed");
-  auto start = std::chrono::steady_clock::now();
-  pid_t pid = fork();
-  if (pid < 0) throw std::runtime_error("fork failed");
-  if (pid == 0) {
-    int in = open(input_file.empty() ? "/dev/null" : input_file.c_str(), O_RDONLY);
-    int err = open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (in < 0 || err < 0) _exit(127);
-    dup2(in, 0);
-    dup2(err, 2);
-    if (out_mode == Out::capture) {
-      dup2(out_pipe[1], 1);
-      close(out_pipe[0]);
-      close(out_pipe[1]);
-    } else {
-      int null = open("/dev/null", O_WRONLY);
-      if (null < 0) _exit(127);
-      dup2(null, 1);
-      close(null);
-    }
-    close(in);
-    close(err);
-    if (chdir(cwd.c_str()) != 0) _exit(127);
-    for (const std::string& e : env) putenv(strdup(e.c_str()));
-    std::vector<char*> args;
-    for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-    args.push_back(nullptr);
-    execvp(args[0], args.data());
-    _exit(127);
-  }
+                  const fs::path& input_file = {}, const std::vector<std::string>& env = {}) {
+  meshlog::ChildOptions o;
+  o.argv = argv;
+  o.cwd = cwd;
+  o.env = env;
+  o.input_file = input_file;
+  o.out = out_mode == Out::capture ? meshlog::ChildOutput::capture : meshlog::ChildOutput::discard;
+  // stderr is captured too, but only its head is kept: the rest is drained, never blocking.
+  o.err = meshlog::ChildOutput::capture;
+  meshlog::ChildResult child = meshlog::run_child(o);
+  if (!child.started) throw std::runtime_error("cannot run " + argv[0]);
   ProcessResult r;
-  if (out_mode == Out::capture) {
-    close(out_pipe[1]);
-    char buf[65536];
-    ssize_t n;
-    while ((n = read(out_pipe[0], buf, sizeof buf)) > 0) r.out.append(buf, size_t(n));
-    close(out_pipe[0]);
-  }
-  int status = 0;
-  rusage usage{};
-  wait4(pid, &status, 0, &usage);
-  r.wall_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  r.cpu_ms = (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e3 +
-             (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e3;
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.err = read_file(err_file).substr(0, 4096);
+  r.status = child.signal ? 128 + child.signal : child.exit_code;
+  r.out = std::move(child.out);
+  r.err = child.err.substr(0, 4096);
+  r.wall_ms = child.wall_ms;
+  r.cpu_ms = child.cpu_ms;
   return r;
 }
 
@@ -151,7 +114,6 @@ class TempDir {
 
 struct Context {
   fs::path tmp;
-  fs::path err_file;  // scratch for children's stderr
   fs::path meshlog;   // the binary under test
 };
 
@@ -160,7 +122,7 @@ std::string git(const Context& ctx, const fs::path& repo, const std::vector<std:
                 const std::vector<std::string>& env = {}) {
   std::vector<std::string> argv = {"git"};
   argv.insert(argv.end(), args.begin(), args.end());
-  ProcessResult r = run(argv, repo, Out::capture, ctx.err_file, {}, env);
+  ProcessResult r = run(argv, repo, Out::capture, {}, env);
   if (r.status != 0) {
     std::string what;
     for (const std::string& a : args) what += " " + a;
@@ -230,7 +192,7 @@ Timing best_of(int runs, const std::vector<std::string>& argv, const fs::path& c
   Timing t;
   double spent = 0;
   for (int i = 0; i < runs; ++i) {
-    ProcessResult r = run(argv, cwd, Out::discard, ctx.err_file, input);
+    ProcessResult r = run(argv, cwd, Out::discard, input);
     if (i == 0 || r.wall_ms < t.best_ms) t.best_ms = r.wall_ms;
     if (i == 0 || r.cpu_ms < t.best_cpu_ms) t.best_cpu_ms = r.cpu_ms;
     spent += r.wall_ms;
@@ -272,8 +234,8 @@ void bench(const Context& ctx, const Repo& repo) {
   }
   // Sizes from --batch-check, untimed.
   size_t bytes = 0;
-  ProcessResult sizes = run({"git", "cat-file", "--batch-check=%(objectsize)"}, repo.dir,
-                            Out::capture, ctx.err_file, ids);
+  ProcessResult sizes =
+      run({"git", "cat-file", "--batch-check=%(objectsize)"}, repo.dir, Out::capture, ids);
   for (const std::string& line : split_lines(sizes.out)) bytes += std::stoull(line);
 
   Timing meshlog =
@@ -309,7 +271,7 @@ int main(int argc, char** argv) {
                                         "shared/data/histories";
 
     TempDir tmp;
-    Context ctx{tmp.path(), tmp.path() / "stderr.txt", meshlog};
+    Context ctx{tmp.path(), meshlog};
     fs::create_directories(ctx.tmp / "home");
     // Every child inherits this: no system or user git configuration, fixed identities, no pager.
     setenv("GIT_CONFIG_NOSYSTEM", "1", 1);

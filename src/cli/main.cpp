@@ -1,10 +1,7 @@
 // git-meshlog: parse the command line, dispatch, map the outcome to an exit code.
-#include <fcntl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -19,6 +16,7 @@
 #include "cli/run_summary.hpp"
 #include "util/errors.hpp"
 #include "util/escape_text.hpp"
+#include "util/run_child.hpp"
 
 namespace {
 
@@ -36,19 +34,11 @@ constexpr Subcommand kSubcommands[] = {
 
 // Whether `man -w git-meshlog` finds the page (its output and errors go to /dev/null).
 bool man_page_installed() {
-  pid_t pid = fork();
-  if (pid < 0) return false;
-  if (pid == 0) {
-    int null = open("/dev/null", O_WRONLY);
-    dup2(null, STDOUT_FILENO);
-    dup2(null, STDERR_FILENO);
-    execlp("man", "man", "-w", "git-meshlog", static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+  meshlog::ChildOptions man;
+  man.argv = {"man", "-w", "git-meshlog"};
+  man.out = man.err = meshlog::ChildOutput::discard;
+  man.timeout_ms = 10 * 1000;
+  return meshlog::run_child(man).ok();
 }
 
 }  // namespace

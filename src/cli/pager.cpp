@@ -1,11 +1,13 @@
 #include "cli/pager.hpp"
 
+#include <fcntl.h>
 #include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
+
+#include "util/run_child.hpp"
 
 namespace meshlog {
 
@@ -19,24 +21,21 @@ std::string choose_pager(const std::string& core_pager) {
 Pager::Pager(const std::string& command) {
   if (command.empty() || command == "cat" || !isatty(STDOUT_FILENO)) return;
   int fds[2];
-  if (pipe(fds) != 0) return;
+  if (pipe2(fds, O_CLOEXEC) != 0) return;
   std::fflush(stdout);
-  pid_t pid = fork();
+  ChildOptions pager;
+  pager.argv = {"/bin/sh", "-c", command};
+  pager.input_fd = fds[0];
+  for (const char* setting : {"LESS=FRX", "LV=-c"}) {
+    std::string entry = setting;
+    if (!std::getenv(entry.substr(0, entry.find('=')).c_str())) pager.env.push_back(entry);
+  }
+  pid_t pid = start_child(pager);
+  close(fds[0]);
   if (pid < 0) {
-    close(fds[0]);
     close(fds[1]);
     return;
   }
-  if (pid == 0) {
-    dup2(fds[0], STDIN_FILENO);
-    close(fds[0]);
-    close(fds[1]);
-    setenv("LESS", "FRX", 0);
-    setenv("LV", "-c", 0);
-    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(fds[0]);
   saved_stdout_ = dup(STDOUT_FILENO);
   dup2(fds[1], STDOUT_FILENO);
   close(fds[1]);
@@ -49,10 +48,9 @@ Pager::Pager(const std::string& command) {
 Pager::~Pager() {
   if (pid_ <= 0) return;
   std::fflush(stdout);
-  dup2(saved_stdout_, STDOUT_FILENO);
+  dup2(saved_stdout_, STDOUT_FILENO);  // the pager reads to the end of its input and quits
   close(saved_stdout_);
-  int status = 0;
-  waitpid(pid_, &status, 0);
+  wait_child(pid_);
 }
 
 }  // namespace meshlog

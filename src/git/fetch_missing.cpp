@@ -60,10 +60,10 @@ std::vector<std::string> fetch_missing_objects(const Repository& repo,
     if (missing.empty()) break;
     std::string input;
     for (const std::string& id : missing) input += id + "\n";
-    run_child({options.git, "--git-dir=" + repo.git_dir, "-c", "fetch.negotiationAlgorithm=noop",
-               "fetch", remote, "--no-tags", "--no-write-fetch-head", "--recurse-submodules=no",
-               "--filter=blob:none", "--stdin"},
-              options.timeout_ms, input);
+    run_helper({options.git, "--git-dir=" + repo.git_dir, "-c", "fetch.negotiationAlgorithm=noop",
+                "fetch", remote, "--no-tags", "--no-write-fetch-head", "--recurse-submodules=no",
+                "--filter=blob:none", "--stdin"},
+               options.timeout_ms, input);
     missing = missing_objects(repo, missing);
   }
   return missing;

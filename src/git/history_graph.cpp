@@ -23,7 +23,7 @@ std::optional<std::vector<GraphLine>> history_graph(const Repository& repo,
   argv.insert(argv.end(), walk.revisions.begin(), walk.revisions.end());
   argv.push_back("--");
   argv.push_back(":(top,literal)" + walk.path);
-  std::optional<std::string> text = run_child_output(argv, 60 * 1000);
+  std::optional<std::string> text = run_helper_output(argv, 60 * 1000);
   if (!text) return std::nullopt;
   std::vector<GraphLine> lines;
   std::string last_commit;

@@ -216,7 +216,7 @@ std::string lfs_fetch(const Repository& repo, const std::vector<LfsVersion>& ver
       argv.push_back(remote);
       size_t to = std::min(commits.size(), from + kCommitsPerFetch);
       argv.insert(argv.end(), commits.begin() + long(from), commits.begin() + long(to));
-      int status = run_child(argv, options.timeout_ms);
+      int status = run_helper(argv, options.timeout_ms);
       if (status != 0)
         return status < 0 ? "`git lfs fetch` could not run or did not finish"
                           : fmt::format("`git lfs fetch` exited with {}", status);

@@ -1,14 +1,14 @@
 #include "support/git_repo.hpp"
 
-#include <stdio.h>
 #include <stdlib.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "util/run_child.hpp"
 
 namespace meshlog::test {
 
@@ -27,19 +27,12 @@ std::string shell_quote(const std::string& text) {
 }
 
 CommandResult run_command(const std::string& command_line) {
-  CommandResult result;
-  FILE* pipe = popen(command_line.c_str(), "r");
-  if (pipe == nullptr) {
-    throw std::runtime_error("popen failed: " + command_line);
-  }
-  char buffer[4096];
-  size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) {
-    result.output.append(buffer, n);
-  }
-  int status = pclose(pipe);
-  result.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return result;
+  ChildOptions shell;
+  shell.argv = {"sh", "-c", command_line};
+  shell.out = ChildOutput::capture;
+  ChildResult child = run_child(shell);
+  if (!child.started) throw std::runtime_error("cannot run sh for: " + command_line);
+  return {child.exit_code, std::move(child.out)};
 }
 
 std::vector<std::string> split_lines(const std::string& text) {

@@ -1,5 +1,5 @@
 // run_process: runs a program (no shell) and captures its exit code, stdout and stderr — for
-// end-to-end tests of the real binary.
+// end-to-end tests of the real binary. A thin layer over run_child, which git-meshlog uses too.
 #pragma once
 
 #include <string>
@@ -14,7 +14,8 @@ struct ProcessResult {
 };
 
 // argv[0] is looked up on PATH. `cwd` empty = the current directory. `env` entries NAME=VALUE are
-// added to (or override) the inherited environment.
+// added to (or override) the inherited environment; a bare NAME removes it. `input` goes to
+// stdin. A program that cannot be started exits 127, as in a shell.
 ProcessResult run_process(const std::vector<std::string>& argv, const std::string& cwd = {},
                           const std::vector<std::string>& env = {},
                           const std::string& input = {});
