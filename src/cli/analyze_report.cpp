@@ -146,7 +146,7 @@ void analyze_report(Report& report, const AnalysisOptions& options) {
     int32_t from = frame.base;
     while (from >= 0 && key_of[size_t(from)] < 0) {
       assert(report.frames[size_t(from)].base < from);
-      frame.readded = frame.readded || report.frames[size_t(from)].deleted;
+      frame.readded = frame.readded || report.frames[size_t(from)].status.deleted();
       from = report.frames[size_t(from)].base;
     }
     frame.step_from = from;

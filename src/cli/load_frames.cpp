@@ -28,7 +28,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
   std::unordered_map<std::string, size_t> first_with_key;
   for (size_t i = 0; i < n; ++i) {
     leader[i] = i;
-    if (!sources[i].key.empty() && sources[i].status.empty()) {
+    if (!sources[i].key.empty() && sources[i].status.ok()) {
       auto [it, fresh] = first_with_key.emplace(sources[i].key, i);
       leader[i] = it->second;
       if (!fresh) continue;
@@ -52,9 +52,8 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
     size_t i = todo[t];
     const FrameSource& src = sources[i];
     FrameInfo& f = frames[i];
-    if (!src.status.empty()) {
+    if (!src.status.ok()) {
       f.status = src.status;
-      f.error = src.error;
       return;
     }
     if (src.empty_model) {
@@ -63,12 +62,15 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       return;
     }
     try {
-      std::string bytes = src.read();
-      LoadResult loaded = load_mesh(bytes, src.file_name, src.read_sibling, limits);
-      bytes = std::string();
+      FrameBytes read = src.read();
+      if (!read.status.ok()) {
+        f.status = std::move(read.status);
+        return;
+      }
+      LoadResult loaded = load_mesh(read.bytes, src.file_name, src.read_sibling, limits);
+      read.bytes = std::string();
       if (!loaded.ok()) {
-        f.status = "unreadable";
-        f.error = loaded.error;
+        f.status = {FrameStatus::Kind::unreadable, loaded.error};
         return;
       }
       f.format = loaded.mesh.format;
@@ -78,18 +80,13 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       f.polygons = k.polygons;
       polygons += k.polygons;
       keyframes[i] = std::move(k);
-    } catch (const FrameStatus& s) {
-      f.status = s.status;
-      f.error = s.error;
     } catch (const FatalError&) {
       throw;  // parallel_for rethrows the first, once every version is done
     } catch (const std::bad_alloc&) {
-      f.status = "unreadable";
-      f.error = "out of memory while loading";
+      f.status = {FrameStatus::Kind::unreadable, "out of memory while loading"};
     } catch (const std::exception& e) {
       // One bad version must not stop the history: mark it and go on.
-      f.status = "unreadable";
-      f.error = e.what();
+      f.status = {FrameStatus::Kind::unreadable, e.what()};
     }
   });
 

@@ -10,7 +10,6 @@
 #include <cstring>
 #include <filesystem>
 
-#include "cli/load_frames.hpp"
 #include "util/errors.hpp"
 
 namespace meshlog {
@@ -57,11 +56,11 @@ uint64_t require_regular_file(const std::string& path) {
   return size;
 }
 
-std::string read_disk_file(const std::string& path, const ReadLimits& limits) {
+FrameBytes read_disk_file(const std::string& path, const ReadLimits& limits) {
   uint64_t size = 0;
   Fd file = open_regular_file(path, size);
   if (std::string why = size_limit_error(size, limits); !why.empty())
-    throw FrameStatus{"unreadable", why};
+    return FrameStatus{FrameStatus::Kind::unreadable, why};
   std::string bytes(size, '\0');
   size_t got = 0;
   while (got < size) {
@@ -89,10 +88,10 @@ SiblingReader disk_siblings(const std::string& model_path, const ReadLimits& lim
     auto [f, p] = std::mismatch(folder.begin(), folder.end(), file.begin(), file.end());
     if (f != folder.end() || p == file.end()) return std::nullopt;
     try {
-      return read_disk_file(file.string(), limits);
+      FrameBytes read = read_disk_file(file.string(), limits);
+      if (!read.status.ok()) return std::nullopt;
+      return std::move(read.bytes);
     } catch (const FatalError&) {
-      return std::nullopt;
-    } catch (const FrameStatus&) {
       return std::nullopt;
     }
   };

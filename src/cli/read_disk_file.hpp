@@ -5,6 +5,7 @@
 #include <string>
 
 #include "io/load_mesh.hpp"
+#include "render/frame_status.hpp"
 
 namespace meshlog {
 
@@ -12,10 +13,10 @@ namespace meshlog {
 //   - missing, not readable, a directory, or not a regular file (/dev/zero, a FIFO, a socket):
 //     throws FatalError at once ("fatal: cannot read '/dev/zero': not a regular file (a
 //     character device)"), since the path is the user's mistake, not a damaged version;
-//   - larger than limits.max_bytes: throws FrameStatus {"unreadable", size_limit_error(...)},
+//   - larger than limits.max_bytes: returns the status unreadable with size_limit_error(...),
 //     so that the frame says which limit and how to raise it.
-// Returns exactly the bytes that fstat(2) reported.
-std::string read_disk_file(const std::string& path, const ReadLimits& limits);
+// Otherwise returns exactly the bytes that fstat(2) reported.
+FrameBytes read_disk_file(const std::string& path, const ReadLimits& limits);
 
 // The checks of read_disk_file that come before reading, for commands that check every path
 // before they start: throws the same FatalErrors; returns the file's size.

@@ -54,17 +54,18 @@ void fetch_lfs_objects(const Repository& repo, const LfsStore& store,
                  error.c_str());
 }
 
-std::string resolve_lfs(std::string bytes, const LfsStore& store, bool offer_flag) {
+FrameBytes resolve_lfs(std::string bytes, const LfsStore& store, bool offer_flag) {
   std::optional<LfsPointer> pointer = parse_lfs_pointer(bytes);
   if (!pointer) return bytes;
   LfsObject object = read_lfs_object(store, *pointer);
   if (object.bytes) return std::move(*object.bytes);
   // The oid and size make pointers to different objects read differently (a textconv summary).
-  throw FrameStatus{"lfs-pointer",
-                    fmt::format("a Git LFS pointer (object {}…, {} bytes): {}; run `git lfs fetch` "
-                                "(or `git lfs pull`) to bring it here{}",
-                                pointer->oid.substr(0, 12), pointer->size, object.problem,
-                                offer_flag ? ", or pass --lfs-fetch" : "")};
+  return FrameStatus{
+      FrameStatus::Kind::lfs_pointer,
+      fmt::format("a Git LFS pointer (object {}…, {} bytes): {}; run `git lfs fetch` "
+                  "(or `git lfs pull`) to bring it here{}",
+                  pointer->oid.substr(0, 12), pointer->size, object.problem,
+                  offer_flag ? ", or pass --lfs-fetch" : "")};
 }
 
 LfsStore lfs_store_here() {
@@ -141,11 +142,9 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
     src.name = v.short_id;
     src.file_name = v.path;
     if (v.kind == VersionKind::deleted) {
-      src.status = "deleted";
-      src.error = "the commit removed the file";
+      src.status = {FrameStatus::Kind::deleted, "the commit removed the file"};
     } else if (missing.count(v.blob_id)) {
-      src.status = "missing";
-      src.error = missing_hint(repo, v.blob_id);
+      src.status = {FrameStatus::Kind::missing, missing_hint(repo, v.blob_id)};
     } else if (v.symlink) {
       // The blob holds the link's target; reading it as a model said "no triangles".
       std::string target;
@@ -153,19 +152,18 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
         std::lock_guard lock(git_lock);
         if (blob_size(repo, v.blob_id) <= 4096) target = read_blob(repo, v.blob_id);
       }
-      src.status = "symlink";
-      src.error = fmt::format(
-          "a symbolic link to '{}', not a model file; name the file it "
-          "points to",
-          target);
+      src.status = {FrameStatus::Kind::symlink,
+                    fmt::format("a symbolic link to '{}', not a model file; name the file it "
+                                "points to",
+                                target)};
     } else {
       src.key = v.blob_id;
-      src.read = [&repo, &git_lock, &store, &limits, blob = v.blob_id] {
+      src.read = [&repo, &git_lock, &store, &limits, blob = v.blob_id]() -> FrameBytes {
         std::string bytes;
         {
           std::lock_guard lock(git_lock);
           std::string why = size_limit_error(blob_size(repo, blob), limits);
-          if (!why.empty()) throw FrameStatus{"unreadable", why};
+          if (!why.empty()) return FrameStatus{FrameStatus::Kind::unreadable, why};
           bytes = read_blob(repo, blob);
         }
         return resolve_lfs(std::move(bytes), store);
@@ -191,7 +189,6 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
     f.author = fmt::format("{} <{}>", v.author_name, v.author_email);
     f.date = iso_date(v.author_time, v.author_offset);
     f.subject = v.subject;
-    f.deleted = v.kind == VersionKind::deleted;
     f.merge = v.merge;
     f.shallow = v.shallow;
     // Parents outside the versions read (-n, a range) are not frames: they are left out.

@@ -12,12 +12,13 @@
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
 #include "io/load_mesh.hpp"
+#include "render/frame_status.hpp"
 #include "render/report.hpp"
 
 namespace meshlog {
 
 // Frames carry their commit, blob, path, author, date and subject; a commit that deleted the
-// file is a frame with status "deleted". Versions stored in Git LFS are read from the local LFS
+// file is a frame with status deleted. Versions stored in Git LFS are read from the local LFS
 // store; with lfs_fetch, the objects of the walked versions that are missing there are fetched
 // first (fetch_lfs_objects). progress, when given, is told after each version. A blob over
 // limits.max_bytes is an unreadable frame, refused before its bytes are read.
@@ -44,10 +45,10 @@ void fetch_lfs_objects(const Repository& repo, const LfsStore& store,
                        const std::vector<LfsCandidate>& candidates);
 
 // A version's bytes as the user means them: a Git LFS pointer is replaced by its object from
-// `store` (checked against the pointer's size and SHA-256). When that cannot be, throws
-// FrameStatus {"lfs-pointer", why and how to fetch it}; `offer_flag` adds "or pass --lfs-fetch"
-// for the commands that take it.
-std::string resolve_lfs(std::string bytes, const LfsStore& store, bool offer_flag = true);
+// `store` (checked against the pointer's size and SHA-256). When that cannot be, returns the
+// status lfs_pointer with why and how to fetch it; `offer_flag` adds "or pass --lfs-fetch" for
+// the commands that take it.
+FrameBytes resolve_lfs(std::string bytes, const LfsStore& store, bool offer_flag = true);
 
 // The LFS store of the repository the current directory is in (GIT_DIR honoured), or no store
 // outside a repository: for files handed over by git (textconv, external diff) that may be

@@ -77,12 +77,12 @@ int run_blame(const std::vector<std::string>& args) {
   apply_analysis_config(config, analysis);
   Report report = read_history(repo, walk, analysis, lfs_fetch_wanted(repo, lfs_fetch), nullptr,
                                configured_read_limits(&repo));
-  if (report.frames.empty() || report.frames.back().deleted)
+  if (report.frames.empty() || report.frames.back().status.deleted())
     throw fatal(fmt::format("path '{}' does not exist in '{}'", walk.path, rev));
   const FrameInfo& newest = report.frames.back();
-  if (newest.status != "ok")
-    throw fatal(
-        fmt::format("cannot read '{}' at {}: {}", walk.path, newest.short_id, newest.error));
+  if (!newest.status.ok())
+    throw fatal(fmt::format("cannot read '{}' at {}: {}", walk.path, newest.short_id,
+                            newest.status.reason));
 
   std::vector<BlamedPart> parts = blame_parts(report);
   std::string out = format == OutputFormat::json

@@ -192,8 +192,8 @@ static std::vector<Selected> select_components(const Repository& repo, const std
                                   configured_read_limits(&repo));
     // The newest keyframe must be the known-good version itself for its component indices to
     // be those of `good`.
-    if (history.keyframes.empty() || history.frames.back().status != "ok" ||
-        history.frames.back().deleted || history.frames.back().blob != good_blob)
+    if (history.keyframes.empty() || !history.frames.back().status.ok() ||
+        history.frames.back().blob != good_blob)
       throw fatal(
           fmt::format("--part {}: cannot number the parts of '{}' at {}", id, path, o.against));
     const Timeline& t = history.timeline;
@@ -309,11 +309,12 @@ int run_check(const std::vector<std::string>& args) {
   AnalysisOptions analysis;  // meshlog.* from `git -c` and the config files, as the log reads
   apply_analysis_config(read_config(&repo), analysis);
   load_frames(sources, analysis, report, nullptr, configured_read_limits(&repo));
-  if (report.frames[0].status != "ok")
-    throw fatal(fmt::format("cannot read '{}' at {}: {}", path, o.against, report.frames[0].error));
-  if (report.frames[1].status != "ok")
-    return skip(
-        fmt::format("cannot read '{}' at {}: {}", path, tested_short, report.frames[1].error));
+  if (!report.frames[0].status.ok())
+    throw fatal(
+        fmt::format("cannot read '{}' at {}: {}", path, o.against, report.frames[0].status.reason));
+  if (!report.frames[1].status.ok())
+    return skip(fmt::format("cannot read '{}' at {}: {}", path, tested_short,
+                            report.frames[1].status.reason));
   const Keyframe& kg = report.keyframes[0];
   std::vector<Selected> selected = select_components(repo, path, o, kg, good->blob_id, lfs_fetch);
 

@@ -86,10 +86,10 @@ bool on_disk(const std::string& path) {
 // The bytes of a file on disk. A Git LFS pointer (git's temporary copy of a blob in an external
 // diff, or a work tree file never smudged) stands for its object in the store of the repository
 // we are in.
-std::string read_disk(const std::string& path, const ReadLimits& limits) {
-  std::string bytes = read_disk_file(path, limits);
-  if (!parse_lfs_pointer(bytes)) return bytes;
-  return resolve_lfs(std::move(bytes), lfs_store_here(), false);
+FrameBytes read_disk(const std::string& path, const ReadLimits& limits) {
+  FrameBytes read = read_disk_file(path, limits);
+  if (!read.status.ok() || !parse_lfs_pointer(read.bytes)) return read;
+  return resolve_lfs(std::move(read.bytes), lfs_store_here(), false);
 }
 
 FrameSource disk_source(const std::string& name, const std::string& path,
@@ -256,7 +256,7 @@ int run_diff(const std::vector<std::string>& args) {
   // An unreadable side is reported, in the text and as its frame's status in JSON, with exit 0:
   // a failing diff driver or difftool stops git's whole run.
   bool all_ok = true;
-  for (const FrameInfo& f : report.frames) all_ok = all_ok && f.status == "ok";
+  for (const FrameInfo& f : report.frames) all_ok = all_ok && f.status.ok();
   if (all_ok && report.keyframes.size() == 2) analyze_report(report, options);
 
   std::string out;
@@ -268,9 +268,9 @@ int run_diff(const std::vector<std::string>& args) {
     out = header;
     if (!all_ok) {
       for (const FrameInfo& f : report.frames)
-        if (f.status != "ok")
-          out += fmt::format("{} {}: {}\n", style.paint(f.status, "31"), escape_text(f.name),
-                             escape_text(f.error));
+        if (!f.status.ok())
+          out += fmt::format("{} {}: {}\n", style.paint(to_string(f.status.kind), "31"),
+                             escape_text(f.name), escape_text(f.status.reason));
     } else if (added) {
       out += style.paint("new file", "32") + ": " + parts_and_polygons(report.frames[1]) + "\n";
       out += render_step(report, style, changed);

@@ -92,12 +92,11 @@ int run_log(Command cmd) {
   // -n: the context is the newest readable version before the window. When the one before it
   // cannot be read (an LFS pointer, a broken file), look further back and read again from the
   // newest readable one found; the versions between it and the window stay hidden.
-  auto unreadable = [](const FrameInfo& f) { return f.status != "ok" && !f.deleted; };
   for (size_t extra = 1; cmd.max_count && extra < 64;) {
     size_t n = *cmd.max_count, before = report.frames.size() > n ? report.frames.size() - n : 0;
     size_t readable = before;  // the newest readable frame before the window, if any
     for (size_t i = before; i-- > 0;)
-      if (!unreadable(report.frames[i])) {
+      if (!report.frames[i].status.unreadable()) {
         readable = i;
         break;
       }

@@ -7,7 +7,6 @@
 
 #include "analysis/make_keyframe.hpp"
 #include "cli/configured_read_limits.hpp"
-#include "cli/load_frames.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/read_history.hpp"
 #include "git/libgit2.hpp"
@@ -56,24 +55,25 @@ int run_summary(const std::vector<std::string>& args) {
 
   ReadLimits limits = configured_read_limits(nullptr);
   std::string out;
-  try {
-    std::string bytes = read_disk_file(path, limits);
-    // Without git-lfs's filter configured, git hands us a blob stored in LFS as its pointer:
-    // the object comes from the store of the repository we are run in.
-    if (parse_lfs_pointer(bytes)) bytes = resolve_lfs(std::move(bytes), lfs_store_here(), false);
+  FrameBytes read = read_disk_file(path, limits);
+  // Without git-lfs's filter configured, git hands us a blob stored in LFS as its pointer:
+  // the object comes from the store of the repository we are run in.
+  if (read.status.ok() && parse_lfs_pointer(read.bytes))
+    read = resolve_lfs(std::move(read.bytes), lfs_store_here(), false);
+  if (!read.status.ok()) {
+    out = fmt::format("{}: {}\n", to_string(read.status.kind), escape_text(read.status.reason));
+  } else {
     // git hands a textconv driver a temporary file that keeps the extension, so the name picks
     // the reader.
-    LoadResult loaded = load_mesh(bytes, path, disk_siblings(path, limits), limits);
+    LoadResult loaded = load_mesh(read.bytes, path, disk_siblings(path, limits), limits);
     // stderr reaches the user of `git diff` too; stdout is the text git compares.
     if (!loaded.warning.empty())
       std::fprintf(stderr, "warning: %s\n", escape_text(loaded.warning).c_str());
     if (!loaded.ok()) {
-      out = fmt::format("unreadable: {}: {}\n", identify(bytes), escape_text(loaded.error));
+      out = fmt::format("unreadable: {}: {}\n", identify(read.bytes), escape_text(loaded.error));
     } else {
       out = render_summary(make_keyframe(loaded.mesh), loaded.mesh.format);
     }
-  } catch (const FrameStatus& s) {
-    out = fmt::format("{}: {}\n", s.status, escape_text(s.error));
   }
   std::fwrite(out.data(), 1, out.size(), stdout);
   return 0;

@@ -167,10 +167,11 @@ std::string render_history(const Report& report, const HistoryOptions& options,
       for (const auto& [flow, list] : by_frame[k]) events.insert(events.end(), list.begin(),
                                                                  list.end());
     std::string note;
-    if (f.deleted) {
+    if (f.status.deleted()) {
       note = style.paint("file deleted", "31");
-    } else if (f.status != "ok") {
-      note = fmt::format("{}: {}", style.paint(f.status, "31"), escape_text(f.error));
+    } else if (!f.status.ok()) {
+      note = fmt::format("{}: {}", style.paint(to_string(f.status.kind), "31"),
+                         escape_text(f.status.reason));
     } else if (f.readded && has_step) {
       note = fmt::format("file added again: compared with its version in {}",
                          escape_text(report.frames[size_t(f.step_from)].short_id));
@@ -221,7 +222,7 @@ std::string render_history(const Report& report, const HistoryOptions& options,
       out += style.dim(fmt::format("    {}, {}", escape_text(f.author), f.date)) + "\n";
     if (!note.empty()) out += "    " + note + "\n";
     if (options.view == HistoryView::stat) {
-      if (f.status == "ok" && !f.deleted) {
+      if (f.status.ok()) {
         std::string line = fmt::format("    {}, {}", format_count(f.components, "part", "parts"),
                                        format_count(f.polygons, "polygon", "polygons"));
         if (has_step) {
@@ -237,7 +238,7 @@ std::string render_history(const Report& report, const HistoryOptions& options,
       out += "\n";
       continue;
     }
-    if (f.status == "ok" && !f.deleted) {
+    if (f.status.ok()) {
       out += fmt::format("    {}, {}\n", format_count(f.components, "part", "parts"),
                          format_count(f.polygons, "polygon", "polygons"));
     }

@@ -25,12 +25,12 @@ static void write_frames(JsonWriter& w, const Report& report) {
     w.begin_object();
     w.key("index").value(uint64_t(i));
     w.key("name").value(f.name);
-    w.key("status").value(f.status);
-    if (f.status == "ok") {
+    w.key("status").value(to_string(f.status.kind));
+    if (f.status.ok()) {
       w.key("format").value(f.format);
       if (!f.warning.empty()) w.key("warning").value(f.warning);
     } else {
-      w.key("error").value(f.error);
+      w.key("error").value(f.status.reason);
     }
     w.key("components").value(f.components);
     w.key("polygons").value(f.polygons);
@@ -43,7 +43,7 @@ static void write_frames(JsonWriter& w, const Report& report) {
       w.key("author").value(f.author);
       w.key("date").value(f.date);
       w.key("subject").value(f.subject);
-      if (f.deleted) w.key("deleted").value(true);
+      if (f.status.deleted()) w.key("deleted").value(true);
       if (f.merge) w.key("merge").value(true);
       if (f.shallow) w.key("shallow").value(true);
       if (f.context) w.key("context").value(true);

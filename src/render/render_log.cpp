@@ -309,9 +309,9 @@ std::string render_log(const Report& report, const Style& style) {
   for (size_t i = 0; i < report.frames.size(); ++i) {
     const FrameInfo& f = report.frames[i];
     std::string head = style.paint(fmt::format("frame {}", i), "33");
-    if (f.status != "ok") {
-      out += fmt::format("{} {}: {}: {}\n", head, escape_text(f.name), style.paint(f.status, "31"),
-                         escape_text(f.error));
+    if (!f.status.ok()) {
+      out += fmt::format("{} {}: {}: {}\n", head, escape_text(f.name),
+                         style.paint(to_string(f.status.kind), "31"), escape_text(f.status.reason));
       continue;
     }
     out += fmt::format("{} {}: {}, {}\n", head, escape_text(f.name),

@@ -9,14 +9,13 @@
 #include "analysis/keyframe.hpp"
 #include "analysis/timeline.hpp"
 #include "render/format_number.hpp"
+#include "render/frame_status.hpp"
 
 namespace meshlog {
 
 struct FrameInfo {
   std::string name;            // file name, or `<short commit> <path>` in a repository
-  std::string status = "ok";   // "ok", "unreadable", "lfs-pointer", "missing", "symlink",
-                               // "deleted"
-  std::string error;           // why it is not "ok"
+  FrameStatus status;          // ok, or what kept it from being read and why
   std::string format;          // the loader's format when ok
   std::string warning;         // when ok, what the reader tolerated (an STL's padding), or empty
   uint32_t components = 0;
@@ -31,7 +30,6 @@ struct FrameInfo {
   std::string author;        // "Name <email>"
   std::string date;          // ISO 8601 with the author's offset
   std::string subject;
-  bool deleted = false;      // the commit removed the file
   bool merge = false;        // the commit is a merge
   bool shallow = false;      // a shallow clone's history is cut at this commit
   // The history graph: the frames this version follows (git's rewritten parents), first parent

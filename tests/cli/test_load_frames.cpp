@@ -44,12 +44,46 @@ TEST_CASE("load_frames: a bad version is marked and the others load", "[cli]") {
   }
   sources[0].read = [] { return test::table_obj(); };
   sources[1].read = [] { return std::string("f 1 2 3\n"); };  // indices with no vertices
-  sources[2].status = "deleted";
+  sources[2].status = {FrameStatus::Kind::deleted, "the commit removed the file"};
   Report report;
   load_frames(sources, {}, report);
-  CHECK(report.frames[0].status == "ok");
-  CHECK(report.frames[1].status == "unreadable");
-  CHECK(report.frames[1].error.find("obj") != std::string::npos);
-  CHECK(report.frames[2].status == "deleted");
+  CHECK(report.frames[0].status.ok());
+  CHECK(report.frames[1].status.kind == FrameStatus::Kind::unreadable);
+  CHECK(report.frames[1].status.reason.find("obj") != std::string::npos);
+  CHECK(report.frames[2].status.deleted());
+  CHECK(report.frames[2].status.reason == "the commit removed the file");
   CHECK(report.analysed == std::vector<uint32_t>{0});
+}
+
+TEST_CASE("load_frames: a status the reader returns is the frame's, with its reason", "[cli]") {
+  // An LFS pointer without its object: the read says so instead of giving bytes, and the
+  // version is neither loaded nor shared with another one of the same key.
+  std::vector<FrameSource> sources(2);
+  for (size_t i = 0; i < 2; ++i) {
+    sources[i].name = "v" + std::to_string(i);
+    sources[i].file_name = "m.obj";
+    sources[i].key = "same blob";
+  }
+  sources[0].read = [] {
+    return FrameStatus{FrameStatus::Kind::lfs_pointer, "a Git LFS pointer (object 1234…)"};
+  };
+  Report report;
+  load_frames(sources, {}, report);
+  REQUIRE(report.frames.size() == 2);
+  for (const FrameInfo& f : report.frames) {
+    CHECK(f.status.kind == FrameStatus::Kind::lfs_pointer);
+    CHECK(f.status.reason == "a Git LFS pointer (object 1234…)");
+    CHECK(f.status.unreadable());
+  }
+  CHECK(report.analysed.empty());
+}
+
+TEST_CASE("FrameStatus: each kind keeps the spelling the JSON and text always had", "[cli]") {
+  using K = FrameStatus::Kind;
+  CHECK(to_string(K::ok) == "ok");
+  CHECK(to_string(K::unreadable) == "unreadable");
+  CHECK(to_string(K::lfs_pointer) == "lfs-pointer");
+  CHECK(to_string(K::missing) == "missing");
+  CHECK(to_string(K::symlink) == "symlink");
+  CHECK(to_string(K::deleted) == "deleted");
 }
