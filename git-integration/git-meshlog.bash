@@ -7,8 +7,9 @@
 #     on demand through bash-completion's loader), or
 #   - source it from ~/.bashrc after git's completion.
 
-# Option lists, kept next to each command's usage text (src/cli/command.cpp kUsage and the
-# usage of each src/cli/run_<sub>.cpp).
+# Option lists: each is the option table of its command (src/cli/command.cpp kOptions for the
+# log, src/cli/run_<sub>.cpp for the others), as tests/cli/test_subcommands.cpp checks; --help is
+# added to every list below.
 __git_meshlog_subcommands="diff summary blame check setup"
 __git_meshlog_log_opts="
 	--max-count= --skip= --since= --until= --after= --before=
@@ -20,9 +21,10 @@ __git_meshlog_log_opts="
 	--lfs-fetch --no-lfs-fetch --alpha= --sigma= --tolerance= --version
 "
 __git_meshlog_diff_opts="--format= --color --color= --no-color --exit-code --no-exit-code
-	--lfs-fetch --no-lfs-fetch"
+	--lfs-fetch --no-lfs-fetch --no-pager --paginate"
 __git_meshlog_summary_opts=""
-__git_meshlog_blame_opts="--format= --color --color= --no-color --lfs-fetch --no-lfs-fetch"
+__git_meshlog_blame_opts="--format= --color --color= --no-color --lfs-fetch --no-lfs-fetch
+	--no-pager --paginate"
 __git_meshlog_check_opts="--part= --against= --rev= --tolerance= --polygons= --quiet
 	--lfs-fetch --no-lfs-fetch"
 __git_meshlog_setup_opts="--global --no-global"

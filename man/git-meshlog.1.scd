@@ -125,9 +125,11 @@ _revision-range_
 	Colour the output: _always_, _never_, or _auto_ (the default: when standard output is a
 	terminal and *NO_COLOR* is not set). *color.meshlog*, then *color.ui*, give the default.
 
-*--no-pager*
-	Do not pipe the output into a pager. Otherwise, when standard output is a terminal, the
-	pager is *GIT_PAGER*, *core.pager*, *PAGER* or *less* (with *LESS=FRX*), as for git.
+*--no-pager*, *--paginate*
+	Do not pipe the output into a pager, or do even when *pager.meshlog* is false. Otherwise,
+	when standard output is a terminal, the pager is *GIT_PAGER*, *core.pager*, *PAGER* or
+	*less* (with *LESS=FRX*), as for git. The text of *diff* and *blame* is paged the same way
+	and they take the same two options; JSON is never paged.
 
 *-v*, *--verbose*
 	What a reader tolerated in a version (a binary STL's padding, a facet count of 0 read from
@@ -259,7 +261,7 @@ _commit_)" where it went and "◌ part N back, after K versions without it" wher
 	is present and unchanged in the version under test (HEAD's tree, or *--rev*), 1 when it is
 	missing or changed (one line says how: moved, turned, resized or reshaped, by the log's
 	comparison), 125 when that version cannot be read. Tolerances: *--tolerance*=_rel_ (as the
-	log's *--tolerance*: relative to the model size, default 0.0001) and
+	log's *--tolerance*: relative to the model size, default *meshlog.tolerance*, else 0.0001) and
 	*--polygons*=_n_ (default 0). During a bisect, *--against* defaults to the newest
 	*refs/bisect/good-\** revision.
 
@@ -284,7 +286,7 @@ git bisect run git meshlog check model.obj --part leg --against good
 	Default for *--compress*.
 
 *meshlog.lfsFetch*
-	Default for *--lfs-fetch* (a boolean).
+	Default for *--lfs-fetch* (a boolean), for every subcommand that takes it.
 
 *lfs.storage*
 	Where git-lfs keeps its store, as git-lfs reads it (see GIT LFS).
@@ -299,8 +301,10 @@ git bisect run git meshlog check model.obj --part leg --against good
 	As for git (*pager.meshlog* = false turns the pager off, another value is the pager). *diff*
 	takes its colour from *color.diff*, then *color.ui*; the log, *--no-index* and *blame* from
 	*color.meshlog*, then *color.ui*. A colour other than _always_, _never_, _auto_ or a boolean
-	is an error. Every subcommand reads *meshlog.alpha*, *meshlog.sigma* and
-	*meshlog.tolerance*; only the log pages.
+	is an error. Every subcommand reads *meshlog.alpha*, *meshlog.sigma*,
+	*meshlog.tolerance*, *meshlog.maxSize* and *meshlog.lfsFetch* (*check* takes
+	*meshlog.tolerance* as the default of its own *--tolerance*); the log, *diff* and *blame*
+	page.
 
 Settings given as *git -c* _key_=_value_ (GIT_CONFIG_PARAMETERS, and *git --config-env*'s
 GIT_CONFIG_COUNT) win over the config files and are checked the same way.

@@ -3,9 +3,6 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include <cctype>
-#include <charconv>
-#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <optional>
@@ -37,7 +34,7 @@ const char* const kUsage =
     "    --format=<text|json>  output format (default text)\n"
     "    --compress            compress the timeline (§5.3); --no-compress for every step\n"
     "    --color[=<when>]      colour: always, never or auto (default); --no-color\n"
-    "    --no-pager            do not pipe the output into a pager\n"
+    "    --no-pager            do not pipe the output into a pager (--paginate: do)\n"
     "    -q, --quiet           no progress on stderr\n"
     "    -v, --verbose         what a reader tolerated (an STL's padding) on stderr\n"
     "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
@@ -60,192 +57,154 @@ bool use_color(ColorWhen when) {
   return isatty(STDOUT_FILENO);
 }
 
-bool parse_output_option(const std::vector<std::string>& args, size_t& i, ColorWhen& color,
-                         OutputFormat& format, const char* usage) {
-  auto bad = [&](const std::string& message) {
-    return FatalError("error: " + message + (usage ? std::string("\n\n") + usage : ""),
-                      kExitUsage);
-  };
-  std::string_view a = args[i];
-  if (a == "--color" || a == "--no-color") {
-    color = a == "--color" ? ColorWhen::always : ColorWhen::never;
-    return true;
-  }
-  if (a.starts_with("--color=")) {
-    std::string_view when = a.substr(8);
-    if (when == "always") color = ColorWhen::always;
-    else if (when == "never") color = ColorWhen::never;
-    else if (when == "auto") color = ColorWhen::auto_;
-    else throw bad(fmt::format("invalid --color value '{}' (always, never or auto)", when));
-    return true;
-  }
-  if (a == "--format" || a.starts_with("--format=")) {
-    std::string_view value;
-    if (a == "--format") {
-      if (i + 1 >= args.size()) throw bad("option '--format' needs a value");
-      value = args[++i];
+bool read_output_option(const Arg& a, OutputFormat& format, ColorWhen& color, bool& color_set) {
+  if (a.is("color")) {
+    std::string_view when = a.value.value_or("always");
+    if (a.negated || when == "never") {
+      color = ColorWhen::never;
+    } else if (when == "always") {
+      color = ColorWhen::always;
+    } else if (when == "auto") {
+      color = ColorWhen::auto_;
     } else {
-      value = a.substr(9);
+      throw usage_error(fmt::format("invalid --color value '{}' (always, never or auto)", when));
     }
-    if (value == "json") format = OutputFormat::json;
-    else if (value == "text") format = OutputFormat::text;
-    else throw bad(fmt::format("unknown format '{}' (expected text or json)", value));
+    color_set = true;
+    return true;
+  }
+  if (a.is("format")) {
+    if (*a.value == "json") {
+      format = OutputFormat::json;
+    } else if (*a.value == "text") {
+      format = OutputFormat::text;
+    } else {
+      throw usage_error(fmt::format("unknown format '{}' (expected text or json)", *a.value));
+    }
     return true;
   }
   return false;
 }
 
-bool parse_lfs_option(std::string_view arg, std::optional<bool>& fetch) {
-  if (arg != "--lfs-fetch" && arg != "--no-lfs-fetch") return false;
-  fetch = arg == "--lfs-fetch";
+bool read_pager_option(const Arg& a, std::optional<bool>& pager) {
+  if (!a.is("no-pager") && !a.is("paginate")) return false;
+  pager = a.is("paginate");
   return true;
 }
 
+namespace {
+
 // The on/off options of the log: `--name` (or its short form) turns one on, `--no-name` off.
 struct Switch {
-  std::string_view name;        // without the leading "--"
-  std::string_view short_name;  // "-q", or empty
+  std::string_view name;
   bool Command::*field;
 };
 constexpr Switch kSwitches[] = {
-    {"reverse", "", &Command::reverse},
-    {"full-history", "", &Command::full_history},
-    {"first-parent", "", &Command::first_parent},
-    {"graph", "", &Command::graph},
-    {"follow", "", &Command::follow},
-    {"quiet", "-q", &Command::quiet},
-    {"verbose", "-v", &Command::verbose},
+    {"reverse", &Command::reverse},
+    {"full-history", &Command::full_history},
+    {"first-parent", &Command::first_parent},
+    {"graph", &Command::graph},
+    {"follow", &Command::follow},
+    {"quiet", &Command::quiet},
+    {"verbose", &Command::verbose},
 };
 
-static bool parse_switch(std::string_view arg, Command& cmd) {
-  for (const Switch& s : kSwitches) {
-    if ((!s.short_name.empty() && arg == s.short_name) ||
-        (arg.starts_with("--") && arg.substr(2) == s.name)) {
-      cmd.*s.field = true;
-      return true;
-    }
-    if (arg.starts_with("--no-") && arg.substr(5) == s.name) {
-      cmd.*s.field = false;
-      return true;
-    }
-  }
-  return false;
-}
+constexpr Option kOptions[] = {
+    value_option("max-count", 'n', true),
+    value_option("skip"),
+    value_option("since"),
+    value_option("after"),
+    value_option("until"),
+    value_option("before"),
+    flag_option("reverse", true),
+    flag_option("full-history", true),
+    flag_option("first-parent", true),
+    flag_option("graph", true),
+    flag_option("follow", true),
+    flag_option("oneline"),
+    flag_option("stat"),
+    flag_option("timeline"),
+    value_option("part"),
+    flag_option("no-index"),
+    kFormatOption,
+    flag_option("compress", true),
+    kColorOption,
+    kNoPagerOption,
+    kPaginateOption,
+    flag_option("quiet", true, 'q'),
+    flag_option("verbose", true, 'v'),
+    kLfsFetchOption,
+    value_option("alpha"),
+    value_option("sigma"),
+    value_option("tolerance"),
+    short_option('C', Option::Value::required),
+    kShortHelpOption,
+    kHelpOption,
+    flag_option("version"),
+};
 
-// Reads a number option and checks that it lies in [lo, hi].
-static double number_option(std::string_view name, std::string_view text, double lo, double hi) {
-  double v = 0;
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v) || v < lo ||
-      v > hi) {
-    throw usage_error(fmt::format("option '{}' expects a number in [{}, {}], got '{}'", name, lo,
-                                  hi, text));
-  }
-  return v;
-}
+}  // namespace
 
-static size_t count_option(std::string_view name, std::string_view text) {
-  size_t v = 0;
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
-    throw usage_error(fmt::format("option '{}' expects a non-negative integer, got '{}'", name,
-                                  text));
-  return v;
-}
+const std::span<const Option> kLogOptions = kOptions;
 
 Command parse_command(const std::vector<std::string>& args) {
   Command cmd;
-  bool no_index = false, after_dashdash = false, help = false, man = false, version = false;
+  bool no_index = false, help = false, man = false, version = false;
   std::vector<std::string> positional, after;
-  for (size_t i = 0; i < args.size(); ++i) {
-    std::string_view a = args[i];
-    if (after_dashdash) {
-      after.emplace_back(a);
+  ArgReader reader(args, kLogOptions);
+  while (std::optional<Arg> a = reader.next()) {
+    if (!a->option) {
+      (a->after_dashdash ? after : positional).emplace_back(a->operand);
       continue;
     }
-    if (a.empty() || a[0] != '-' || a == "-") {
-      positional.emplace_back(a);
-      continue;
-    }
-    // Options with a value are accepted as `--name=value` and as `--name value`.
-    auto value_of = [&](std::string_view name) -> std::optional<std::string_view> {
-      if (a.starts_with(name) && a.size() > name.size() && a[name.size()] == '=')
-        return a.substr(name.size() + 1);
-      if (a == name) {
-        if (i + 1 >= args.size()) throw usage_error(fmt::format("option '{}' needs a value", name));
-        return std::string_view(args[++i]);
-      }
-      return std::nullopt;
+    auto on = [&](std::string_view name) {
+      for (const Switch& s : kSwitches)
+        if (s.name == name) cmd.*s.field = !a->negated;
     };
-    // Short options with a value: `-n 5`, `-n5`; and git's `-5` for `-n 5`.
-    auto short_value = [&](char c) -> std::optional<std::string_view> {
-      if (a.size() < 2 || a[1] != c) return std::nullopt;
-      if (a.size() > 2) return a.substr(2);
-      if (i + 1 >= args.size()) throw usage_error(fmt::format("switch '{}' needs a value", c));
-      return std::string_view(args[++i]);
-    };
-    if (a == "--") {
-      after_dashdash = true;
-    } else if (a == "--no-index") {
+    if (a->is("no-index")) {
       no_index = true;
-    } else if (a == "-h") {
+    } else if (a->is("h")) {
       help = true;
-    } else if (a == "--help") {
+    } else if (a->is("help")) {
       man = true;
-    } else if (a == "--version") {
+    } else if (a->is("version")) {
       version = true;
-    } else if (a == "--compress") {
-      cmd.compress = true;
-    } else if (a == "--no-compress") {
-      cmd.compress = false;
-    } else if (parse_output_option(args, i, cmd.color, cmd.format)) {
-      cmd.color_set = cmd.color_set || a.starts_with("--color") || a == "--no-color";
-    } else if (parse_switch(a, cmd)) {
-      // --reverse, --graph, -q ... or their --no- forms, already applied
-    } else if (a == "--oneline") {
+    } else if (a->is("compress")) {
+      cmd.compress = !a->negated;
+    } else if (read_output_option(*a, cmd.format, cmd.color, cmd.color_set)) {
+      // --format, --color or --no-color, already applied
+    } else if (read_pager_option(*a, cmd.pager)) {
+      // --no-pager or --paginate, already applied
+    } else if (a->is("oneline")) {
       cmd.view = LogView::oneline;
-    } else if (a == "--stat") {
+    } else if (a->is("stat")) {
       cmd.view = LogView::stat;
-    } else if (a == "--timeline") {
+    } else if (a->is("timeline")) {
       cmd.view = LogView::timeline;
-    } else if (a == "--no-pager") {
-      cmd.pager = false;
-    } else if (a == "--paginate") {
-      cmd.pager = true;
-    } else if (parse_lfs_option(a, cmd.lfs_fetch)) {
-      // --lfs-fetch or --no-lfs-fetch, already applied
-    } else if (auto v = value_of("--alpha")) {
-      cmd.analysis.alpha = number_option("--alpha", *v, 0, 1);
+    } else if (a->is("lfs-fetch")) {
+      cmd.lfs_fetch = !a->negated;
+    } else if (a->is("alpha")) {
+      cmd.analysis.alpha = a->number(0, 1);
       cmd.alpha_set = true;
-    } else if (auto v = value_of("--sigma")) {
-      cmd.analysis.sigma = number_option("--sigma", *v, 0, 1);
+    } else if (a->is("sigma")) {
+      cmd.analysis.sigma = a->number(0, 1);
       cmd.sigma_set = true;
-    } else if (auto v = value_of("--tolerance")) {
-      cmd.analysis.tolerance = number_option("--tolerance", *v, 0, 1);
+    } else if (a->is("tolerance")) {
+      cmd.analysis.tolerance = a->number(0, 1);
       cmd.tolerance_set = true;
-    } else if (auto v = value_of("--max-count")) {
-      cmd.max_count = count_option("--max-count", *v);
-    } else if (auto v = value_of("--skip")) {
-      cmd.skip = count_option("--skip", *v);
-    } else if (auto v = value_of("--since")) {
-      cmd.since = *v;
-    } else if (auto v = value_of("--after")) {
-      cmd.since = *v;
-    } else if (auto v = value_of("--until")) {
-      cmd.until = *v;
-    } else if (auto v = value_of("--before")) {
-      cmd.until = *v;
-    } else if (auto v = value_of("--part")) {
-      if (v->empty()) throw usage_error("--part needs a selector");
-      cmd.part = *v;
-    } else if (auto v = short_value('n')) {
-      cmd.max_count = count_option("-n", *v);
-    } else if (auto v = short_value('C')) {
-      cmd.start_dir = *v;
-    } else if (a.size() > 1 && a[0] == '-' && std::isdigit(static_cast<unsigned char>(a[1]))) {
-      cmd.max_count = count_option("-<n>", a.substr(1));
+    } else if (a->is("max-count")) {
+      cmd.max_count = a->count();
+    } else if (a->is("skip")) {
+      cmd.skip = a->count();
+    } else if (a->is("since") || a->is("after")) {
+      cmd.since = *a->value;
+    } else if (a->is("until") || a->is("before")) {
+      cmd.until = *a->value;
+    } else if (a->is("part")) {
+      cmd.part = a->text();
+    } else if (a->is("C")) {
+      cmd.start_dir = *a->value;
     } else {
-      throw usage_error(fmt::format("unknown option '{}'", a));
+      on(a->option->name);  // --reverse, --graph, -q ... or their --no- forms
     }
   }
   if (help) {
@@ -269,7 +228,7 @@ Command parse_command(const std::vector<std::string>& args) {
   }
   // `[<revision-range>] [--] <path>`: after `--` comes the path; without `--`, the last word is
   // the path and the words before it are revisions.
-  if (after_dashdash) {
+  if (reader.saw_dashdash()) {
     if (after.size() != 1) {
       throw usage_error(after.empty() ? "no path given after '--'"
                                       : "give exactly one model path (history is per file)");

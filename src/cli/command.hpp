@@ -2,11 +2,13 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "analysis/options.hpp"
+#include "cli/read_args.hpp"
 
 namespace meshlog {
 
@@ -49,20 +51,29 @@ struct Command {
   std::optional<bool> lfs_fetch;  // --lfs-fetch / --no-lfs-fetch; unset: meshlog.lfsFetch
 };
 
+// The log's options (also --no-index's, -h, --help and --version), for read_args.
+extern const std::span<const Option> kLogOptions;
+
 // Parses argv[1..]. Throws FatalError (exit 129) for bad usage.
 Command parse_command(const std::vector<std::string>& args);
 
-// The output options every command takes, in the spellings they accept: `--color`,
-// `--color=<always|never|auto>`, `--no-color`; `--format=<text|json>` and `--format <text|json>`
-// (which takes args[i + 1] and advances i). Returns whether args[i] was one of them, after
-// setting `color` or `format`. A bad value throws FatalError (exit 129) with `usage`, when given,
-// after the message.
-bool parse_output_option(const std::vector<std::string>& args, size_t& i, ColorWhen& color,
-                         OutputFormat& format, const char* usage = nullptr);
+// The options that more than one command takes, for their option tables.
+inline constexpr Option kFormatOption = value_option("format");
+inline constexpr Option kColorOption = optional_value_option("color", true);
+inline constexpr Option kLfsFetchOption = flag_option("lfs-fetch", true);
+inline constexpr Option kNoPagerOption = flag_option("no-pager");
+inline constexpr Option kPaginateOption = flag_option("paginate");
+inline constexpr Option kHelpOption = flag_option("help");
+inline constexpr Option kShortHelpOption = short_option('h');
 
-// `--lfs-fetch` and `--no-lfs-fetch`, taken by every command that reads versions from a
-// repository. Returns whether `arg` was one of them, after setting `fetch`.
-bool parse_lfs_option(std::string_view arg, std::optional<bool>& fetch);
+// Applies the output options every printing command takes, in the spellings they accept:
+// `--color`, `--color=<always|never|auto>`, `--no-color`; `--format=<text|json>` (or
+// `--format <text|json>`). Returns whether `a` was one of them, after setting `format`, or
+// `color` and `color_set`. A bad value throws FatalError (exit 129).
+bool read_output_option(const Arg& a, OutputFormat& format, ColorWhen& color, bool& color_set);
+
+// --no-pager and --paginate: returns whether `a` was one of them, after setting `pager`.
+bool read_pager_option(const Arg& a, std::optional<bool>& pager);
 
 // Whether to colour stdout: --color, then NO_COLOR, TERM=dumb, and whether stdout is a terminal.
 bool use_color(ColorWhen when);

@@ -2,17 +2,14 @@
 
 #include <fmt/format.h>
 
-#include "cli/read_config.hpp"
 #include "util/errors.hpp"
 #include "util/format_bytes.hpp"
 
 namespace meshlog {
 
-ReadLimits configured_read_limits(const Repository* repo) {
-  // `git -c` first, then the config files (read_config).
-  std::optional<std::string> setting = config_string(open_config(repo).get(), "meshlog.maxSize");
-  if (!setting) return ReadLimits{};
-  const std::string& text = *setting;
+ReadLimits configured_read_limits(const Config& config) {
+  if (!config.max_size) return ReadLimits{};
+  const std::string& text = *config.max_size;
   std::optional<uint64_t> size = parse_bytes(text);
   if (!size || *size == 0)
     throw fatal(

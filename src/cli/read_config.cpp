@@ -2,17 +2,20 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <charconv>
 
+#include "cli/pager.hpp"
+#include "cli/read_args.hpp"
 #include "git/command_line_config.hpp"
 #include "util/errors.hpp"
 
 namespace meshlog {
 
-ConfigHandle open_config(const Repository* repo) {
+ConfigHandle open_config(const Repository* repo, const std::string& dir) {
   Libgit2Session session;
   git_repository* found = nullptr;
-  if (!repo && git_repository_open_ext(&found, ".", 0, nullptr) < 0) found = nullptr;
+  if (!repo && git_repository_open_ext(&found, dir.c_str(), 0, nullptr) < 0) found = nullptr;
   RepositoryHandle around(found);
   git_repository* r = repo ? repo->get() : found;
   git_config* raw = nullptr;
@@ -30,14 +33,16 @@ std::optional<std::string> config_string(git_config* config, const char* name) {
   return value;
 }
 
-Config read_config(const Repository* repo) {
-  ConfigHandle config = open_config(repo);
+Config read_config(const Repository* repo, const std::string& dir) {
+  ConfigHandle config = open_config(repo, dir);
   git_config* raw = config.get();
   Config c;
   c.alpha = config_string(raw, "meshlog.alpha");
   c.sigma = config_string(raw, "meshlog.sigma");
   c.tolerance = config_string(raw, "meshlog.tolerance");
   c.compress = config_string(raw, "meshlog.compress");
+  c.max_size = config_string(raw, "meshlog.maxSize");
+  c.lfs_fetch = config_string(raw, "meshlog.lfsFetch");
   c.color_meshlog = config_string(raw, "color.meshlog");
   c.color_diff = config_string(raw, "color.diff");
   c.color_ui = config_string(raw, "color.ui");
@@ -48,18 +53,42 @@ Config read_config(const Repository* repo) {
 
 static double config_number(const std::string& name, const std::string& text, double lo,
                             double hi) {
-  double v = 0;
-  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || !(v >= lo && v <= hi))
+  std::optional<double> v = parse_number(text);  // the spellings the command line takes
+  if (!v || !(*v >= lo && *v <= hi))
     throw fatal(fmt::format("bad config value '{}' for '{}': expected a number in [{}, {}]", text,
                             name, lo, hi));
-  return v;
+  return *v;
 }
 
-static bool config_bool(const std::string& name, const std::string& text) {
-  if (text == "true" || text == "yes" || text == "on" || text == "1") return true;
-  if (text == "false" || text == "no" || text == "off" || text == "0" || text.empty()) return false;
+bool config_bool(const std::string& name, const std::string& text) {
+  std::string v = text;
+  for (char& ch : v) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  if (v == "true" || v == "yes" || v == "on") return true;
+  if (v == "false" || v == "no" || v == "off" || v.empty()) return false;
+  int64_t n = 0;
+  auto [end, ec] = std::from_chars(v.data(), v.data() + v.size(), n);
+  if (ec == std::errc() && end == v.data() + v.size()) return n != 0;
   throw fatal(fmt::format("bad boolean config value '{}' for '{}'", text, name));
+}
+
+bool lfs_fetch_wanted(const Config& c, std::optional<bool> flag) {
+  if (flag) return *flag;
+  return c.lfs_fetch && config_bool("meshlog.lfsFetch", *c.lfs_fetch);
+}
+
+std::string configured_pager(const Config& c, std::optional<bool> flag) {
+  std::string program = c.core_pager.value_or("");
+  bool page = true;
+  if (c.pager_meshlog) {
+    // A value that is not a boolean is the pager itself.
+    try {
+      page = config_bool("pager.meshlog", *c.pager_meshlog);
+    } catch (const FatalError&) {
+      program = *c.pager_meshlog;
+    }
+  }
+  if (!flag.value_or(page)) return "";
+  return choose_pager(program);
 }
 
 void apply_analysis_config(const Config& c, AnalysisOptions& options, bool alpha_set,

@@ -26,18 +26,6 @@ std::string iso_date(int64_t time, int offset_minutes) {
                      offset_minutes < 0 ? '-' : '+', off / 60, off % 60);
 }
 
-bool lfs_fetch_wanted(const Repository& repo, std::optional<bool> flag) {
-  if (flag) return *flag;
-  git_config* raw = nullptr;
-  check(git_repository_config_snapshot(&raw, repo.get()), "reading repository configuration");
-  ConfigHandle config(raw);
-  int value = 0;
-  int rc = git_config_get_bool(&value, config.get(), "meshlog.lfsfetch");
-  if (rc == GIT_ENOTFOUND) return false;
-  check(rc, "reading meshlog.lfsFetch");
-  return value != 0;
-}
-
 void fetch_lfs_objects(const Repository& repo, const LfsStore& store,
                        const std::vector<LfsCandidate>& candidates) {
   std::vector<LfsVersion> versions;

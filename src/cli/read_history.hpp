@@ -26,10 +26,6 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
                     bool lfs_fetch = false, Progress* progress = nullptr,
                     const ReadLimits& limits = {});
 
-// Whether to fetch missing LFS objects: --lfs-fetch / --no-lfs-fetch when given (`flag`), else
-// the repository's meshlog.lfsFetch (a git boolean), else no. A bad value is fatal.
-bool lfs_fetch_wanted(const Repository& repo, std::optional<bool> flag);
-
 // A version that may be stored in Git LFS: where it is, and its pointer (none when the version
 // is real content).
 struct LfsCandidate {

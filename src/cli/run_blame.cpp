@@ -1,13 +1,10 @@
 #include "cli/run_blame.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cstdio>
 
 #include "cli/command.hpp"
-#include "cli/configured_read_limits.hpp"
-#include "cli/read_config.hpp"
 #include "cli/read_history.hpp"
 #include "render/render_blame.hpp"
 #include "util/errors.hpp"
@@ -24,59 +21,53 @@ const char* const kBlameUsage =
     "    --color[=<when>]      colour: always, never or auto (default); --no-color\n"
     "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
     "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
+    "    --no-pager            do not pipe the text into a pager (--paginate: do)\n"
     "    -h                    show this help\n";
 
-static FatalError blame_usage(const std::string& message) {
-  return FatalError("error: " + message + "\n\n" + kBlameUsage, kExitUsage);
-}
+static constexpr Option kOptions[] = {
+    kFormatOption,   kColorOption,     kLfsFetchOption, kNoPagerOption,
+    kPaginateOption, kShortHelpOption, kHelpOption,
+};
+const std::span<const Option> kBlameOptions = kOptions;
 
-int run_blame(const std::vector<std::string>& args) {
+int run_blame(Invocation& inv) {
   OutputFormat format = OutputFormat::text;
   ColorWhen color = ColorWhen::auto_;
   bool color_set = false;
-  std::optional<bool> lfs_fetch;
+  std::optional<bool> lfs_fetch, pager;
   std::vector<std::string> positional;
-  bool options_done = false;
-  // Accepted: --format=text|json (or `--format json`), --color, --color=<when>, --no-color,
-  // --lfs-fetch, --no-lfs-fetch, -h, and `--` before a path that starts with '-'.
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (options_done || a.empty() || a[0] != '-' || a == "-") {
-      positional.push_back(a);
-    } else if (a == "--") {
-      options_done = true;
-    } else if (a == "-h" || a == "--help") {
+  // The options of kOptions in read_args' spellings, and `--` before a path that starts with '-'.
+  ArgReader reader(inv.args(), kBlameOptions);
+  while (std::optional<Arg> a = reader.next()) {
+    if (!a->option) {
+      positional.emplace_back(a->operand);
+    } else if (a->is("h") || a->is("help")) {
       std::fputs(kBlameUsage, stdout);
       return 0;
-    } else if (parse_output_option(args, i, color, format, kBlameUsage)) {
-      color_set = color_set || a.starts_with("--color") || a == "--no-color";
-    } else if (parse_lfs_option(a, lfs_fetch)) {
-      // --lfs-fetch or --no-lfs-fetch, already applied
-    } else {
-      throw blame_usage(fmt::format("unknown option '{}'", a));
+    } else if (a->is("lfs-fetch")) {
+      lfs_fetch = !a->negated;
+    } else if (!read_output_option(*a, format, color, color_set)) {
+      read_pager_option(*a, pager);
     }
   }
-  if (positional.empty()) throw blame_usage("no path given");
+  if (positional.empty()) throw usage_error("no path given");
   if (positional.size() > 2)
-    throw blame_usage(fmt::format("too many arguments: '{}'", positional[2]));
+    throw usage_error(fmt::format("too many arguments: '{}'", positional[2]));
   const std::string& user_path = positional[0];
   std::string rev = positional.size() == 2 ? positional[1] : "HEAD";
 
-  char cwd[4096];
-  if (!getcwd(cwd, sizeof cwd)) throw fatal("cannot read the current directory");
-  Repository repo = open_repository("", git_environment_from_process());
+  Repository& repo = inv.repo();
   WalkOptions walk;
   walk.revisions = {rev};
-  walk.path = repository_path(repo, cwd, user_path);
+  walk.path = repository_path(repo, inv.dir(), user_path);
   if (walk.path.empty()) throw fatal(fmt::format("'{}' is a directory", user_path));
 
   // color.meshlog, then color.ui, and meshlog.*, as the log reads them (read_config).
-  const Config config = read_config(&repo);
-  color = configured_color(config, false, color, color_set);
+  const bool colored = inv.color(color, color_set);
   AnalysisOptions analysis;
-  apply_analysis_config(config, analysis);
-  Report report = read_history(repo, walk, analysis, lfs_fetch_wanted(repo, lfs_fetch), nullptr,
-                               configured_read_limits(&repo));
+  apply_analysis_config(inv.config(), analysis);
+  Report report =
+      read_history(repo, walk, analysis, inv.lfs_fetch(lfs_fetch), nullptr, inv.read_limits());
   if (report.frames.empty() || report.frames.back().status.deleted())
     throw fatal(fmt::format("path '{}' does not exist in '{}'", walk.path, rev));
   const FrameInfo& newest = report.frames.back();
@@ -85,9 +76,10 @@ int run_blame(const std::vector<std::string>& args) {
                             newest.status.reason));
 
   std::vector<BlamedPart> parts = blame_parts(report);
-  std::string out = format == OutputFormat::json
-                        ? render_blame_json(report, parts)
-                        : render_blame(report, parts, Style{use_color(color)});
+  std::string out = format == OutputFormat::json ? render_blame_json(report, parts)
+                                                 : render_blame(report, parts, Style{colored});
+  std::unique_ptr<Pager> paged;
+  if (format == OutputFormat::text) paged = inv.page(pager);
   std::fwrite(out.data(), 1, out.size(), stdout);
   return 0;
 }

@@ -1,7 +1,6 @@
 #include "cli/run_check.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <charconv>
 #include <cmath>
@@ -14,9 +13,7 @@
 #include "analysis/compare_parts.hpp"
 #include "cli/analyze_report.hpp"
 #include "cli/command.hpp"
-#include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
-#include "cli/read_config.hpp"
 #include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
 #include "git/read_file_at.hpp"
@@ -42,84 +39,61 @@ const char* const kCheckUsage =
     "    --rev <rev>           the version under test (default HEAD)\n"
     "    --tolerance <rel>     allowed move, turn and surface change, relative to the model\n"
     "                          size (bounding-box diagonal at --against), never below 0.001 in\n"
-    "                          file units; default 1e-4 (the log's --tolerance)\n"
+    "                          file units; default meshlog.tolerance, else 1e-4 (the log's\n"
+    "                          --tolerance)\n"
     "    --polygons <n>        allowed change of the polygon count; default 0\n"
     "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
     "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
     "    -q, --quiet           print nothing, only exit\n"
     "    -h                    show this help\n";
 
-static FatalError check_usage(const std::string& message) {
-  return FatalError("error: " + message + "\n\n" + kCheckUsage, kExitUsage);
-}
+static constexpr Option kOptions[] = {
+    value_option("part"),      value_option("against"),  value_option("rev"),
+    value_option("tolerance"), value_option("polygons"), flag_option("quiet", false, 'q'),
+    kLfsFetchOption,           kShortHelpOption,         kHelpOption,
+};
+const std::span<const Option> kCheckOptions = kOptions;
 
 struct CheckOptions {
   std::string path, selector, against, rev = "HEAD";
-  double tolerance = 1e-4;
+  std::optional<double> tolerance;  // unset: meshlog.tolerance, else the log's default
   uint64_t polygons = 0;
   bool quiet = false;
   std::optional<bool> lfs_fetch;  // unset: meshlog.lfsFetch
 };
 
-// Accepted: `--opt value` and `--opt=value` for --part, --against, --rev, --tolerance,
-// --polygons; -q/--quiet; --lfs-fetch/--no-lfs-fetch; -h/--help; `--` before a path that
-// starts with '-'.
+// The options of kOptions in read_args' spellings; `--` before a path that starts with '-'.
 static CheckOptions parse_check(const std::vector<std::string>& args, bool& help) {
   CheckOptions o;
   std::vector<std::string> positional;
-  bool options_done = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&](const char* name) -> std::optional<std::string> {
-      std::string n = name;
-      if (a == n) {
-        if (i + 1 == args.size()) throw check_usage(fmt::format("option '{}' requires a value", n));
-        return args[++i];
-      }
-      if (a.starts_with(n + "=")) return a.substr(n.size() + 1);
-      return std::nullopt;
-    };
-    if (options_done || a.empty() || a[0] != '-' || a == "-") {
-      positional.push_back(a);
-    } else if (a == "--") {
-      options_done = true;
-    } else if (a == "-h" || a == "--help") {
+  ArgReader reader(args, kCheckOptions);
+  while (std::optional<Arg> a = reader.next()) {
+    if (!a->option) {
+      positional.emplace_back(a->operand);
+    } else if (a->is("h") || a->is("help")) {
       help = true;
       return o;
-    } else if (a == "-q" || a == "--quiet") {
+    } else if (a->is("quiet")) {
       o.quiet = true;
-    } else if (parse_lfs_option(a, o.lfs_fetch)) {
-      // --lfs-fetch or --no-lfs-fetch, already applied
-    } else if (auto v = value("--part")) {
-      if (v->empty()) throw check_usage("--part needs a selector");
-      o.selector = *v;
-    } else if (auto v = value("--against")) {
-      if (v->empty()) throw check_usage("--against needs a revision");
-      o.against = *v;
-    } else if (auto v = value("--rev")) {
-      if (v->empty()) throw check_usage("--rev needs a revision");
-      o.rev = *v;
-    } else if (auto v = value("--tolerance")) {
-      double t = 0;
-      auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), t);
-      if (ec != std::errc() || end != v->data() + v->size() || !std::isfinite(t) || t < 0)
-        throw check_usage(fmt::format("--tolerance '{}': expected a number >= 0", *v));
-      o.tolerance = t;
-    } else if (auto v = value("--polygons")) {
-      uint64_t n = 0;
-      auto [end, ec] = std::from_chars(v->data(), v->data() + v->size(), n);
-      if (ec != std::errc() || end != v->data() + v->size())
-        throw check_usage(fmt::format("--polygons '{}': expected a count >= 0", *v));
-      o.polygons = n;
-    } else {
-      throw check_usage(fmt::format("unknown option '{}'", a));
+    } else if (a->is("lfs-fetch")) {
+      o.lfs_fetch = !a->negated;
+    } else if (a->is("part")) {
+      o.selector = a->text();
+    } else if (a->is("against")) {
+      o.against = a->text();
+    } else if (a->is("rev")) {
+      o.rev = a->text();
+    } else if (a->is("tolerance")) {
+      o.tolerance = a->number(0, std::numeric_limits<double>::infinity());
+    } else if (a->is("polygons")) {
+      o.polygons = a->count();
     }
   }
-  if (positional.empty()) throw check_usage("no path given");
+  if (positional.empty()) throw usage_error("no path given");
   if (positional.size() > 1)
-    throw check_usage(fmt::format("too many arguments: '{}'", positional[1]));
+    throw usage_error(fmt::format("too many arguments: '{}'", positional[1]));
   o.path = positional[0];
-  if (o.selector.empty()) throw check_usage("--part <selector> is required");
+  if (o.selector.empty()) throw usage_error("--part <selector> is required");
   return o;
 }
 
@@ -167,14 +141,15 @@ static std::string component_label(const Keyframe& k, uint32_t c, const Scale& s
   return label + " at " + format_vec(k.components[c].centroid, scale);
 }
 
-static std::vector<Selected> select_components(const Repository& repo, const std::string& path,
+static std::vector<Selected> select_components(Invocation& inv, const std::string& path,
                                                const CheckOptions& o, const Keyframe& good,
-                                               const std::string& good_blob, bool lfs_fetch) {
+                                               const std::string& good_blob,
+                                               const AnalysisOptions& analysis, bool lfs_fetch) {
   std::vector<Selected> out;
   const Scale scale(good.scale, good.unit_exponent);
   if (o.selector.starts_with("@")) {
     std::optional<Vec3> p = parse_point(std::string_view(o.selector).substr(1));
-    if (!p) throw check_usage(fmt::format("--part '{}': expected @x,y,z", o.selector));
+    if (!p) throw usage_error(fmt::format("--part '{}': expected @x,y,z", o.selector));
     const int64_t pick = nearest_part(good, *p);
     if (pick < 0) throw fatal(fmt::format("--part: '{}' at {} has no parts", path, o.against));
     out.push_back({uint32_t(pick), component_label(good, uint32_t(pick), scale, std::nullopt)});
@@ -184,12 +159,13 @@ static std::vector<Selected> select_components(const Repository& repo, const std
   auto [end, ec] = std::from_chars(o.selector.data(), o.selector.data() + o.selector.size(), id);
   if (ec == std::errc() && end == o.selector.data() + o.selector.size()) {
     // Flow ids depend on the history (§5 orders rows by first frame and length), so the id is
-    // the one the log up to --against prints; its newest version is the known-good one.
+    // the one the log up to --against prints (with the same meshlog.* settings); its newest
+    // version is the known-good one.
     WalkOptions walk;
     walk.revisions = {o.against};
     walk.path = path;
-    Report history = read_history(repo, walk, AnalysisOptions{}, lfs_fetch, nullptr,
-                                  configured_read_limits(&repo));
+    Report history =
+        read_history(inv.repo(), walk, analysis, lfs_fetch, nullptr, inv.read_limits());
     // The newest keyframe must be the known-good version itself for its component indices to
     // be those of `good`.
     if (history.keyframes.empty() || !history.frames.back().status.ok() ||
@@ -228,19 +204,20 @@ static std::vector<Selected> select_components(const Repository& repo, const std
 // (compare_parts: the registered move and turn, the surface distance, the boxes a user sees),
 // with --tolerance as its tolerance and --polygons as the allowed polycount change.
 static std::string describe_change(const Keyframe& kg, uint32_t a_index, const Keyframe& kt,
-                                   uint32_t b_index, const Scale& scale, const CheckOptions& o) {
+                                   uint32_t b_index, const Scale& scale, double tolerance,
+                                   uint64_t polygons) {
   const Component& a = kg.components[a_index];
   const Component& b = kt.components[b_index];
   std::vector<std::string> how;
   uint64_t dp = a.polygons > b.polygons ? a.polygons - b.polygons : b.polygons - a.polygons;
-  if (dp > o.polygons)
+  if (dp > polygons)
     how.push_back(
         fmt::format("polycount {} → {}", format_count(a.polygons), format_count(b.polygons)));
   CompareOptions options;
-  options.tolerance = shape_tolerance(scale.size, o.tolerance);
+  options.tolerance = shape_tolerance(scale.size, tolerance);
   options.regions = false;
   const PartComparison cmp = compare_parts(kg.surface(a_index), a, kt.surface(b_index), b, options);
-  if (cmp.identical) return dp > o.polygons ? how.front() : std::string();
+  if (cmp.identical) return dp > polygons ? how.front() : std::string();
   if (cmp.translation.norm() > options.tolerance)
     how.push_back("moved by " + format_vec(cmp.translation, scale));
   if (cmp.degrees > 0) how.push_back(fmt::format("turned {:.3g}°", cmp.degrees));
@@ -258,22 +235,20 @@ static std::string describe_change(const Keyframe& kg, uint32_t a_index, const K
   return out;
 }
 
-int run_check(const std::vector<std::string>& args) {
+int run_check(Invocation& inv) {
   bool help = false;
-  CheckOptions o = parse_check(args, help);
+  CheckOptions o = parse_check(inv.args(), help);
   if (help) {
     std::fputs(kCheckUsage, stdout);
     return 0;
   }
-  char cwd[4096];
-  if (!getcwd(cwd, sizeof cwd)) throw fatal("cannot read the current directory");
-  Repository repo = open_repository("", git_environment_from_process());
-  std::string path = repository_path(repo, cwd, o.path);
+  const Repository& repo = inv.repo();
+  std::string path = repository_path(repo, inv.dir(), o.path);
   if (path.empty()) throw fatal(fmt::format("'{}' is a directory", o.path));
   if (o.against.empty()) {
     o.against = bisect_good(repo);
     if (o.against.empty())
-      throw check_usage("--against <rev> is required outside a bisect (no refs/bisect/good-*)");
+      throw usage_error("--against <rev> is required outside a bisect (no refs/bisect/good-*)");
   }
 
   std::optional<FileAtRevision> good = read_file_at(repo, o.against, path);
@@ -286,8 +261,13 @@ int run_check(const std::vector<std::string>& args) {
   };
   if (!tested) return skip(fmt::format("'{}' does not exist in {}", path, o.rev));
 
+  // meshlog.* from `git -c` and the config files, as the log reads them; meshlog.tolerance is
+  // also the default of --tolerance.
+  AnalysisOptions analysis;
+  apply_analysis_config(inv.config(), analysis);
+  const double tolerance = o.tolerance.value_or(analysis.tolerance);
   LfsStore store = lfs_store(repo);
-  bool lfs_fetch = lfs_fetch_wanted(repo, o.lfs_fetch);
+  bool lfs_fetch = inv.lfs_fetch(o.lfs_fetch);
   if (lfs_fetch) {
     fetch_lfs_objects(repo, store,
                       {{{good->commit_id, path}, parse_lfs_pointer(good->bytes)},
@@ -306,9 +286,7 @@ int run_check(const std::vector<std::string>& args) {
     sources.push_back(std::move(src));
   }
   Report report;
-  AnalysisOptions analysis;  // meshlog.* from `git -c` and the config files, as the log reads
-  apply_analysis_config(read_config(&repo), analysis);
-  load_frames(sources, analysis, report, nullptr, configured_read_limits(&repo));
+  load_frames(sources, analysis, report, nullptr, inv.read_limits());
   if (!report.frames[0].status.ok())
     throw fatal(
         fmt::format("cannot read '{}' at {}: {}", path, o.against, report.frames[0].status.reason));
@@ -316,7 +294,8 @@ int run_check(const std::vector<std::string>& args) {
     return skip(fmt::format("cannot read '{}' at {}: {}", path, tested_short,
                             report.frames[1].status.reason));
   const Keyframe& kg = report.keyframes[0];
-  std::vector<Selected> selected = select_components(repo, path, o, kg, good->blob_id, lfs_fetch);
+  std::vector<Selected> selected =
+      select_components(inv, path, o, kg, good->blob_id, analysis, lfs_fetch);
 
   // The two versions as one sequence, so correspondence finds the part even where it moved.
   analyze_report(report, analysis);
@@ -332,7 +311,7 @@ int run_check(const std::vector<std::string>& args) {
       if (frame == 1) now = c;
     std::string how =
         now < 0 ? "missing"
-                : describe_change(kg, s.component, kt, uint32_t(now), scale, o);
+                : describe_change(kg, s.component, kt, uint32_t(now), scale, tolerance, o.polygons);
     if (how.empty()) {
       lines += fmt::format("ok: {} unchanged in {}\n", s.label, tested_short);
     } else {

@@ -1,7 +1,6 @@
 #include "cli/run_diff.hpp"
 
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -13,9 +12,7 @@
 
 #include "cli/analyze_report.hpp"
 #include "cli/command.hpp"
-#include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
-#include "cli/read_config.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/read_history.hpp"
 #include "git/read_file_at.hpp"
@@ -30,9 +27,11 @@ namespace meshlog {
 
 namespace {
 
-FatalError diff_usage(const std::string& message) {
-  return FatalError(fmt::format("error: {}\n\n{}", message, kDiffUsage), kExitUsage);
-}
+constexpr Option kOptions[] = {
+    kFormatOption,    kColorOption,   flag_option("exit-code", true),
+    kLfsFetchOption,  kNoPagerOption, kPaginateOption,
+    kShortHelpOption, kHelpOption,
+};
 
 struct DiffArgs {
   OutputFormat format = OutputFormat::text;
@@ -41,34 +40,26 @@ struct DiffArgs {
   bool exit_code = false;
   bool help = false;
   std::optional<bool> lfs_fetch;  // unset: meshlog.lfsFetch
+  std::optional<bool> pager;      // --paginate / --no-pager; unset: pager.meshlog
   std::vector<std::string> operands;
 };
 
-// Accepted spellings: --format=text|json (also `--format json`), --color, --color=<when>,
-// --no-color, --exit-code, --no-exit-code, --lfs-fetch, --no-lfs-fetch, -h/--help, and `--`
-// before operands that start with '-'. Options may come anywhere before `--`; git's
-// external-diff call passes none.
+// The options of kOptions in read_args' spellings, anywhere before `--`; git's external-diff
+// call passes none.
 DiffArgs parse_diff_args(const std::vector<std::string>& args) {
   DiffArgs d;
-  bool options_done = false;
-  for (size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (options_done || a.size() < 2 || a[0] != '-') {
-      d.operands.push_back(a);
-    } else if (a == "--") {
-      options_done = true;
-    } else if (a == "-h" || a == "--help") {
+  ArgReader reader(args, kDiffOptions);
+  while (std::optional<Arg> a = reader.next()) {
+    if (!a->option) {
+      d.operands.emplace_back(a->operand);
+    } else if (a->is("h") || a->is("help")) {
       d.help = true;
-    } else if (parse_output_option(args, i, d.color, d.format, kDiffUsage)) {
-      d.color_set = d.color_set || a.starts_with("--color") || a == "--no-color";
-    } else if (a == "--exit-code") {
-      d.exit_code = true;
-    } else if (a == "--no-exit-code") {
-      d.exit_code = false;
-    } else if (parse_lfs_option(a, d.lfs_fetch)) {
-      // --lfs-fetch or --no-lfs-fetch, already applied
-    } else {
-      throw diff_usage(fmt::format("unknown option '{}'", a));
+    } else if (a->is("exit-code")) {
+      d.exit_code = !a->negated;
+    } else if (a->is("lfs-fetch")) {
+      d.lfs_fetch = !a->negated;
+    } else if (!read_output_option(*a, d.format, d.color, d.color_set)) {
+      read_pager_option(*a, d.pager);
     }
   }
   return d;
@@ -102,12 +93,6 @@ FrameSource disk_source(const std::string& name, const std::string& path,
   return src;
 }
 
-std::string current_dir() {
-  char cwd[4096];
-  if (!getcwd(cwd, sizeof cwd)) throw fatal("cannot read the current directory");
-  return cwd;
-}
-
 // One keyframe named on the command line: a file on disk, or else `<rev>:<path>` read from the
 // object database (the repository is opened only then). The path of `<rev>:<path>` is from the
 // top of the tree, as in `git show`; one starting with ./ or ../ is from the current directory.
@@ -127,8 +112,8 @@ FrameSource empty_source(const std::string& name) {
   return src;
 }
 
-Operand keyframe_source(const std::string& spec, std::optional<Repository>& repo,
-                        const LfsStore& store, std::mutex& git_lock, const ReadLimits& limits) {
+Operand keyframe_source(const std::string& spec, Invocation& inv, const LfsStore& store,
+                        std::mutex& git_lock, const ReadLimits& limits) {
   if (spec == "/dev/null") return {empty_source(spec), std::nullopt};
   if (on_disk(spec)) return {disk_source(spec, spec, spec, limits), std::nullopt};
   size_t colon = spec.find(':');
@@ -139,11 +124,11 @@ Operand keyframe_source(const std::string& spec, std::optional<Repository>& repo
     throw fatal(fmt::format("'{}': the index is not supported; name a revision, as in HEAD{}",
                             spec, spec));
   if (path.empty()) throw fatal(fmt::format("'{}': no path after the revision", spec));
-  if (!repo) repo.emplace(open_repository("", git_environment_from_process()));
+  const Repository& repo = inv.repo();
   std::string tree_path = path;
   if (path.starts_with("./") || path.starts_with("../"))
-    tree_path = repository_path(*repo, current_dir(), path);
-  std::optional<FileAtRevision> file = read_file_at(*repo, rev, tree_path);
+    tree_path = repository_path(repo, inv.dir(), path);
+  std::optional<FileAtRevision> file = read_file_at(repo, rev, tree_path);
   if (!file) throw fatal(fmt::format("path '{}' does not exist in '{}'", tree_path, rev));
   FrameSource src;
   src.name = spec;
@@ -152,7 +137,7 @@ Operand keyframe_source(const std::string& spec, std::optional<Repository>& repo
   LfsCandidate lfs{{file->commit_id, tree_path}, parse_lfs_pointer(file->bytes)};
   src.read = [bytes = std::move(file->bytes), &store] { return resolve_lfs(bytes, store); };
   // Files the model refers to come from the same commit's tree, as in the log.
-  src.read_sibling = tree_siblings(*repo, git_lock, file->commit_id, tree_path);
+  src.read_sibling = tree_siblings(repo, git_lock, file->commit_id, tree_path);
   return {std::move(src), std::move(lfs)};
 }
 
@@ -177,19 +162,19 @@ std::string render_step(const Report& report, const Style& style, bool& changed)
 
 }  // namespace
 
-int run_diff(const std::vector<std::string>& args) {
-  DiffArgs d = parse_diff_args(args);
+const std::span<const Option> kDiffOptions = kOptions;
+
+int run_diff(Invocation& inv) {
+  DiffArgs d = parse_diff_args(inv.args());
   if (d.help) {
     std::fputs(kDiffUsage, stdout);
     return 0;
   }
   // color.diff, then color.ui, and meshlog.*: from `git -c` (which git hands on to a textconv
   // and an external diff) or the config files (read_config).
-  const Config config = read_config(nullptr);
-  d.color = configured_color(config, true, d.color, d.color_set);
   AnalysisOptions options;
-  apply_analysis_config(config, options);
-  Style style{use_color(d.color)};
+  apply_analysis_config(inv.config(), options);
+  Style style{inv.color(d.color, d.color_set, Invocation::ColorKey::diff)};
   const std::vector<std::string>& ops = d.operands;
 
   // git's external-diff calls: 7 arguments (path old-file old-hex old-mode new-file new-hex
@@ -202,13 +187,12 @@ int run_diff(const std::vector<std::string>& args) {
     return 0;
   }
   if (!external && ops.size() != 2) {
-    throw diff_usage(ops.size() < 2 ? "expected two versions to compare, <old> <new>"
-                                    : fmt::format("expected 2 or 7 arguments, got {}",
-                                                  ops.size()));
+    throw usage_error(ops.size() < 2
+                          ? "expected two versions to compare, <old> <new>"
+                          : fmt::format("expected 2 or 7 arguments, got {}", ops.size()));
   }
 
-  ReadLimits limits = configured_read_limits(nullptr);
-  std::optional<Repository> repo;  // opened for the first <rev>:<path>
+  ReadLimits limits = inv.read_limits();
   std::mutex git_lock;             // load_frames reads each side on its own thread
   std::vector<FrameSource> sources;
   LfsStore store;  // of the repository, for <rev>:<path> versions stored in Git LFS
@@ -219,7 +203,7 @@ int run_diff(const std::vector<std::string>& args) {
     const std::string& new_path = ops.size() == 9 ? ops[7] : path;
     added = ops[1] == "/dev/null";
     deleted = ops[4] == "/dev/null";
-    if (added && deleted) throw diff_usage("both sides are /dev/null");
+    if (added && deleted) throw usage_error("both sides are /dev/null");
     header =
         style.bold(escape_text(fmt::format("diff --meshlog a/{} b/{}", path, new_path))) + "\n";
     for (int side = 0; side < 2; ++side) {
@@ -235,17 +219,18 @@ int run_diff(const std::vector<std::string>& args) {
     }
   } else {
     if (ops[0] == "/dev/null" && ops[1] == "/dev/null")
-      throw diff_usage("both sides are /dev/null");
+      throw usage_error("both sides are /dev/null");
     added = ops[0] == "/dev/null";
     deleted = ops[1] == "/dev/null";
-    Operand a = keyframe_source(ops[0], repo, store, git_lock, limits),
-            b = keyframe_source(ops[1], repo, store, git_lock, limits);
-    if (repo) {
-      store = lfs_store(*repo);
+    // The repository is opened for the first <rev>:<path>.
+    Operand a = keyframe_source(ops[0], inv, store, git_lock, limits),
+            b = keyframe_source(ops[1], inv, store, git_lock, limits);
+    if (inv.has_repo()) {
+      store = lfs_store(inv.repo());
       std::vector<LfsCandidate> lfs;
       for (const Operand* o : {&a, &b})
         if (o->lfs) lfs.push_back(*o->lfs);
-      if (lfs_fetch_wanted(*repo, d.lfs_fetch)) fetch_lfs_objects(*repo, store, lfs);
+      if (inv.lfs_fetch(d.lfs_fetch)) fetch_lfs_objects(inv.repo(), store, lfs);
     }
     sources.push_back(std::move(a.source));
     sources.push_back(std::move(b.source));
@@ -287,6 +272,8 @@ int run_diff(const std::vector<std::string>& args) {
       out += render_step(report, style, changed);
     }
   }
+  std::unique_ptr<Pager> pager;
+  if (d.format == OutputFormat::text) pager = inv.page(d.pager);
   std::fwrite(out.data(), 1, out.size(), stdout);
   return d.exit_code && changed ? 1 : 0;
 }

@@ -3,8 +3,10 @@
 // calling conventions.
 #pragma once
 
-#include <string>
-#include <vector>
+#include <span>
+
+#include "cli/invocation.hpp"
+#include "cli/read_args.hpp"
 
 namespace meshlog {
 
@@ -25,13 +27,16 @@ inline constexpr const char* kDiffUsage =
     "    --exit-code           exit 1 when any part changed, 0 otherwise; --no-exit-code\n"
     "    --lfs-fetch           fetch the Git LFS objects missing for <rev>:<path> versions\n"
     "                          first (with `git lfs fetch`); also meshlog.lfsFetch\n"
+    "    --no-pager            do not pipe the text into a pager (--paginate: do)\n"
     "    -h                    this help\n";
 
-// args: the words after "diff". Prints on stdout; returns the exit code: 0, or with --exit-code
-// 1 when any part changed. Throws FatalError 129 for bad usage, 128 for a missing file, a bad
-// revision or (in the two-argument form) a version that is not a readable model. In the
-// external-diff form an unreadable version is reported on stdout and the exit code stays 0, so
-// that git goes on with the other files.
-int run_diff(const std::vector<std::string>& args);
+extern const std::span<const Option> kDiffOptions;  // for read_args and the completions
+
+// The words after "diff" (invocation.args()). Prints on stdout, the text through the pager as the
+// log does; returns the exit code: 0, or with --exit-code 1 when any part changed. Throws
+// FatalError 129 for bad usage, 128 for a missing file, a bad revision or (in the two-argument
+// form) a version that is not a readable model. In the external-diff form an unreadable version
+// is reported on stdout and the exit code stays 0, so that git goes on with the other files.
+int run_diff(Invocation& invocation);
 
 }  // namespace meshlog

@@ -7,35 +7,40 @@
 #include <filesystem>
 #include <optional>
 
-#include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
 #include "cli/pager.hpp"
 #include "cli/progress.hpp"
-#include "cli/read_config.hpp"
 #include "cli/read_history.hpp"
+#include "cli/run_no_index.hpp"
 #include "cli/select_part.hpp"
+#include "cli/subcommands.hpp"
 #include "git/history_graph.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"
 #include "render/render_timeline.hpp"
-#include "util/edit_distance.hpp"
 #include "util/errors.hpp"
+#include "util/run_child.hpp"
 
 namespace meshlog {
 
-int run_log(Command cmd) {
-  GitEnvironment env = git_environment_from_process();
-  std::string start_dir = cmd.start_dir;
-  if (start_dir.empty()) {
-    char cwd[4096];
-    if (!getcwd(cwd, sizeof cwd)) throw fatal("cannot read the current directory");
-    start_dir = cwd;
-  }
-  std::optional<Repository> opened;
+namespace {
+
+// Whether `man -w git-meshlog` finds the page (its output and errors go to /dev/null).
+bool man_page_installed() {
+  ChildOptions man;
+  man.argv = {"man", "-w", "git-meshlog"};
+  man.out = man.err = ChildOutput::discard;
+  man.timeout_ms = 10 * 1000;
+  return run_child(man).ok();
+}
+
+int log(Command cmd, Invocation& inv) {
+  if (!cmd.start_dir.empty()) inv.change_dir(cmd.start_dir);
+  const std::string start_dir = inv.dir();
   try {
-    opened.emplace(open_repository(cmd.start_dir, env));
+    inv.repo();
   } catch (const FatalError& e) {
     // `git meshlog a.obj` outside a repository most likely meant the files themselves.
     std::error_code ec;
@@ -53,9 +58,8 @@ int run_log(Command cmd) {
   if (cmd.graph && cmd.reverse) throw usage_error("options '--reverse' and '--graph' cannot be used together");
   if (cmd.graph && (cmd.view == LogView::timeline || cmd.format == OutputFormat::json))
     throw usage_error("--graph draws beside the log; it takes no --timeline or --format=json");
-  Repository& repo = *opened;
-  Config config = read_config(&repo);
-  apply_config(cmd, config);
+  Repository& repo = inv.repo();
+  apply_config(cmd, inv.config());
 
   WalkOptions walk;
   walk.revisions = cmd.revisions;
@@ -70,8 +74,8 @@ int run_log(Command cmd) {
   walk.skip = cmd.skip;
   walk.since = cmd.since;
   walk.until = cmd.until;
-  ReadLimits limits = configured_read_limits(&repo);
-  bool lfs_fetch = lfs_fetch_wanted(repo, cmd.lfs_fetch);
+  ReadLimits limits = inv.read_limits();
+  bool lfs_fetch = inv.lfs_fetch(cmd.lfs_fetch);
   Report report;
   try {
     Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
@@ -82,11 +86,9 @@ int run_log(Command cmd) {
     if (cmd.revisions.empty() || what.find("bad revision '" + cmd.revisions[0] + "'") ==
                                      std::string_view::npos)
       throw;
-    for (const char* sub : {"diff", "summary", "blame", "check", "setup"}) {
-      if (edit_distance(cmd.revisions[0], sub, 2) <= 2)
-        throw FatalError(fmt::format("{}\nhint: did you mean 'git meshlog {}'?", what, sub),
-                         e.exit_code);
-    }
+    if (const Subcommand* sub = nearest_subcommand(cmd.revisions[0]))
+      throw FatalError(fmt::format("{}\nhint: did you mean 'git meshlog {}'?", what, sub->name),
+                       e.exit_code);
     throw;
   }
   // -n: the context is the newest readable version before the window. When the one before it
@@ -147,20 +149,35 @@ int run_log(Command cmd) {
     }
     out = render_history(report, h, style);
   }
-  // pager.meshlog: a boolean turns paging off or on; any other value is the pager to run.
-  std::string pager_program = config.core_pager.value_or("");
-  bool page_default = true;
-  if (config.pager_meshlog) {
-    const std::string& v = *config.pager_meshlog;
-    if (v == "false" || v == "no" || v == "off" || v == "0")
-      page_default = false;
-    else if (v != "true" && v != "yes" && v != "on" && v != "1")
-      pager_program = v;
-  }
-  bool page = cmd.pager.value_or(page_default) && cmd.format == OutputFormat::text;
-  Pager pager(page ? choose_pager(pager_program) : "");
+  std::unique_ptr<Pager> pager;
+  if (cmd.format == OutputFormat::text) pager = inv.page(cmd.pager);
   std::fwrite(out.data(), 1, out.size(), stdout);
   return 0;
+}
+
+}  // namespace
+
+int run_log(Invocation& inv) {
+  Command cmd = parse_command(inv.args());
+  switch (cmd.kind) {
+    case Command::Kind::help:
+      std::fputs(kUsage, stdout);
+      return 0;
+    case Command::Kind::man:
+      // `git meshlog --help` reaches us only when git did not open the page itself. Without
+      // an installed page, man would exit 16 with "No manual entry": print the usage instead.
+      if (man_page_installed()) execlp("man", "man", "git-meshlog", static_cast<char*>(nullptr));
+      std::fputs(kUsage, stdout);
+      return 0;
+    case Command::Kind::version:
+      std::printf("git-meshlog %s\n", MESHLOG_VERSION);
+      return 0;
+    case Command::Kind::no_index:
+      return run_no_index(cmd, inv);
+    case Command::Kind::log:
+      break;
+  }
+  return log(std::move(cmd), inv);
 }
 
 }  // namespace meshlog

@@ -5,10 +5,8 @@
 #include <cstdio>
 
 #include "cli/analyze_report.hpp"
-#include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
 #include "cli/progress.hpp"
-#include "cli/read_config.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/select_part.hpp"
 #include "render/render_history.hpp"
@@ -19,12 +17,12 @@
 
 namespace meshlog {
 
-int run_no_index(const Command& given) {
+int run_no_index(const Command& given, Invocation& inv) {
   // meshlog.* and the colour from `git -c` and the config files around (read_config), as the
   // log reads them.
   Command cmd = given;
-  apply_config(cmd, read_config(nullptr));
-  ReadLimits limits = configured_read_limits(nullptr);
+  apply_config(cmd, inv.config());
+  ReadLimits limits = inv.read_limits();
   // -n keeps the newest n files, and reads the one before them as context for the first step,
   // as the log does.
   size_t first = 0;

@@ -14,6 +14,7 @@
 #include <system_error>
 #include <tuple>
 
+#include "cli/command.hpp"
 #include "git/libgit2.hpp"
 #include "git/repository.hpp"
 #include "util/errors.hpp"
@@ -61,6 +62,9 @@ const std::vector<std::string>& mesh_attribute_lines() {
   return lines;
 }
 
+static constexpr Option kOptions[] = {flag_option("global", true), kShortHelpOption, kHelpOption};
+const std::span<const Option> kSetupOptions = kOptions;
+
 namespace {
 
 struct Options {
@@ -69,18 +73,13 @@ struct Options {
 
 Options parse_setup_args(const std::vector<std::string>& args, bool& help) {
   Options options;
-  for (const std::string& a : args) {
-    if (a == "--global") {
-      options.global = true;
-    } else if (a == "--no-global") {
-      options.global = false;
-    } else if (a == "-h" || a == "--help") {
-      help = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw FatalError(fmt::format("error: unknown option '{}'\n\n{}", a, kSetupUsage), kExitUsage);
+  ArgReader reader(args, kSetupOptions);
+  while (std::optional<Arg> a = reader.next()) {
+    if (!a->option) throw usage_error(fmt::format("unexpected argument '{}'", a->operand));
+    if (a->is("global")) {
+      options.global = !a->negated;
     } else {
-      throw FatalError(fmt::format("error: unexpected argument '{}'\n\n{}", a, kSetupUsage),
-                       kExitUsage);
+      help = true;  // -h or --help
     }
   }
   return options;
@@ -283,25 +282,23 @@ void create_folder_of(const fs::path& path) {
 
 }  // namespace
 
-int run_setup(const std::vector<std::string>& args) {
+int run_setup(Invocation& inv) {
   bool help = false;
-  Options options = parse_setup_args(args, help);
+  Options options = parse_setup_args(inv.args(), help);
   if (help) {
     std::fputs(kSetupUsage, stdout);
     return 0;
   }
 
   fs::path config_path, attributes_path;
-  std::optional<Repository> repo;
   Libgit2Session session;
   if (options.global) {
     config_path = global_config_path();
     attributes_path = global_attributes_path(config_path);
   } else {
-    repo = open_repository("", git_environment_from_process());
     // The common directory, so a linked worktree writes the main repository's files (git keeps
     // config and info/ there).
-    fs::path common = git_repository_commondir(repo->get());
+    fs::path common = git_repository_commondir(inv.repo().get());
     config_path = common / "config";
     attributes_path = common / "info" / "attributes";
   }

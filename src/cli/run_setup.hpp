@@ -3,8 +3,12 @@
 // user's configuration, only when asked to, printing every line it adds. Idempotent.
 #pragma once
 
+#include <span>
 #include <string>
 #include <vector>
+
+#include "cli/invocation.hpp"
+#include "cli/read_args.hpp"
 
 namespace meshlog {
 
@@ -25,8 +29,10 @@ const std::vector<ConfigSetting>& mesh_config_settings();
 // git-integration/gitattributes must list the same, comments and blank lines aside.
 const std::vector<std::string>& mesh_attribute_lines();
 
-// args: the words after "setup". Prints on stdout; returns the exit code. Throws FatalError
-// (128 fatal, 129 usage) for errors that end the command.
-int run_setup(const std::vector<std::string>& args);
+extern const std::span<const Option> kSetupOptions;  // for read_args and the completions
+
+// The words after "setup" (invocation.args()). Prints on stdout; returns the exit code. Throws
+// FatalError (128 fatal, 129 usage) for errors that end the command.
+int run_setup(Invocation& invocation);
 
 }  // namespace meshlog

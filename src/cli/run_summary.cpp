@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "analysis/make_keyframe.hpp"
-#include "cli/configured_read_limits.hpp"
+#include "cli/command.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/read_history.hpp"
 #include "git/libgit2.hpp"
@@ -18,9 +18,8 @@
 
 namespace meshlog {
 
-static FatalError summary_usage(const std::string& message) {
-  return FatalError(fmt::format("error: {}\n\n{}", message, kSummaryUsage), kExitUsage);
-}
+static constexpr Option kOptions[] = {kShortHelpOption, kHelpOption};
+const std::span<const Option> kSummaryOptions = kOptions;
 
 // What tells two unreadable versions apart in `git diff`'s text: the size and git's blob id of
 // the bytes ("1,204 bytes, blob 3b18e51…"). An LFS pointer whose object is missing says its oid.
@@ -33,27 +32,22 @@ static std::string identify(std::string_view bytes) {
   return fmt::format("{} bytes, blob {}", format_count(bytes.size()), hex);
 }
 
-int run_summary(const std::vector<std::string>& args) {
+int run_summary(Invocation& inv) {
   // Accepted: `-h`/`--help`; `--` ends the options (for a file named like one); one file.
   std::vector<std::string> files;
-  bool options_done = false;
-  for (const std::string& a : args) {
-    if (!options_done && a == "--") {
-      options_done = true;
-    } else if (!options_done && (a == "-h" || a == "--help")) {
+  ArgReader reader(inv.args(), kSummaryOptions);
+  while (std::optional<Arg> a = reader.next()) {
+    if (a->option) {  // -h or --help
       std::fputs(kSummaryUsage, stdout);
       return 0;
-    } else if (!options_done && a.size() > 1 && a[0] == '-') {
-      throw summary_usage(fmt::format("unknown option '{}'", a));
-    } else {
-      files.push_back(a);
     }
+    files.emplace_back(a->operand);
   }
   if (files.size() != 1)
-    throw summary_usage(files.empty() ? "no file given" : "expected exactly one file");
+    throw usage_error(files.empty() ? "no file given" : "expected exactly one file");
   const std::string& path = files[0];
 
-  ReadLimits limits = configured_read_limits(nullptr);
+  ReadLimits limits = inv.read_limits();
   std::string out;
   FrameBytes read = read_disk_file(path, limits);
   // Without git-lfs's filter configured, git hands us a blob stored in LFS as its pointer:

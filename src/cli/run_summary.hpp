@@ -2,8 +2,10 @@
 // (`diff.mesh.textconv = git-meshlog summary`), so `git diff` shows which parts changed.
 #pragma once
 
-#include <string>
-#include <vector>
+#include <span>
+
+#include "cli/invocation.hpp"
+#include "cli/read_args.hpp"
 
 namespace meshlog {
 
@@ -17,12 +19,16 @@ inline constexpr const char* kSummaryUsage =
     "    a file that exists but cannot be read as a model prints 'unreadable: <size>, blob <id>:\n"
     "    <why>', exit 0; only regular files are read, within meshlog.maxSize (512m); a Git LFS\n"
     "    pointer is read from the local LFS store of the repository it is run in, or prints\n"
-    "    'lfs-pointer: <why>' when its object is not there\n";
+    "    'lfs-pointer: <why>' when its object is not there\n"
+    "\n"
+    "    -h                    this help\n";
 
-// args: the words after "summary". Prints on stdout; returns the exit code: 0, also when the file
-// is not a readable model (it prints "unreadable: <message>" as its summary, because git aborts
-// the whole diff when a textconv driver fails). Throws FatalError 129 for bad usage and 128 when
-// the file does not exist or is not a regular file (a typo, not a version git handed us).
-int run_summary(const std::vector<std::string>& args);
+extern const std::span<const Option> kSummaryOptions;  // for read_args and the completions
+
+// The words after "summary" (invocation.args()). Prints on stdout; returns the exit code: 0, also
+// when the file is not a readable model (it prints "unreadable: <message>" as its summary, because
+// git aborts the whole diff when a textconv driver fails). Throws FatalError 129 for bad usage and
+// 128 when the file does not exist or is not a regular file (a typo, not a version git handed us).
+int run_summary(Invocation& invocation);
 
 }  // namespace meshlog
