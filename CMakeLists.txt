@@ -21,7 +21,16 @@ find_package(Catch2 REQUIRED)
 # same code the tool runs.
 file(GLOB_RECURSE MESHLOG_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM MESHLOG_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
-add_library(meshlog STATIC ${MESHLOG_SOURCES})
+# The keyframe cache's engine version: a hash of the sources that make keyframes.
+file(GLOB_RECURSE MESHLOG_ENGINE_FILES CONFIGURE_DEPENDS src/io/* src/analysis/* src/util/*)
+set(MESHLOG_ENGINE_ID ${CMAKE_CURRENT_BINARY_DIR}/generated/engine_id.cpp)
+add_custom_command(OUTPUT ${MESHLOG_ENGINE_ID}
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${MESHLOG_ENGINE_ID}
+          "-DEXTRA=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION} ${CMAKE_BUILD_TYPE}"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/engine_id.cmake
+  DEPENDS ${MESHLOG_ENGINE_FILES} cmake/engine_id.cmake
+  COMMENT "Hashing the keyframe sources")
+add_library(meshlog STATIC ${MESHLOG_SOURCES} ${MESHLOG_ENGINE_ID})
 target_include_directories(meshlog PUBLIC src)
 target_compile_options(meshlog PRIVATE -Wall -Wextra)
 target_compile_definitions(meshlog PUBLIC MESHLOG_VERSION="${PROJECT_VERSION}")

@@ -1,8 +1,11 @@
 // bench-history: `git meshlog <path>` end to end, against the floor of reading every version's
 // blob with `git cat-file --batch`.
 //
-//   bench-history [<git-meshlog> [<histories-dir>]]
+//   bench-history [--scale] [<git-meshlog> [<histories-dir>]]
 //
+//   --scale           also a history of 10 versions of a ~1.5M-triangle, ~2,000-part OBJ (one
+//                     part edited per commit), with peak memory against the newest version alone
+//                     (--no-index) and that version's Assimp import alone (issue 9's evidence)
 //   <git-meshlog>     the binary to time; default: the git-meshlog next to this program
 //   <histories-dir>   folder of *.bundle histories; default: shared/data/histories beside the
 //                     checkout (found from this source file's path); skipped when absent
@@ -10,9 +13,10 @@
 // Builds, in a fresh temporary directory removed at exit, a generated 100-commit history of a
 // ~200-part OBJ model (fixtures/generate_sequence.hpp), and clones every bundle next to it. Per
 // repository it prints the versions of the model, their total blob bytes, the newest version's
-// triangles, then wall-clock times (best of 3): git-meshlog --no-pager --color=never --quiet,
-// git cat-file --batch fed the blob ids collected beforehand, their ratio (the aim is <= 3x before
-// any caching), and git log --follow for reference. Every child runs with GIT_CONFIG_NOSYSTEM=1
+// triangles, then wall-clock times (best of 3): git-meshlog --no-pager --color=never --quiet cold
+// (its keyframe cache, .git/meshlog, removed before each run) and warm (the cache the cold runs
+// filled), git cat-file --batch fed the blob ids collected beforehand, the cold and warm ratios to
+// it, warm / cold, and git log --follow for reference. Every child runs with GIT_CONFIG_NOSYSTEM=1
 // and HOME inside the temporary directory, so neither system nor user configuration interferes.
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -26,6 +30,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <optional>
 #include <sstream>
@@ -35,6 +40,7 @@
 
 #include "generate_sequence.hpp"
 #include "io/load_mesh.hpp"
+#include "io/read_assimp.hpp"
 #include "write_mesh.hpp"
 
 namespace fs = std::filesystem;
@@ -50,6 +56,7 @@ struct ProcessResult {
   std::string err;     // the first few KB of stderr (kept in a file, so it can never block)
   double wall_ms = 0;  // fork to reap
   double cpu_ms = 0;   // the child's user + system time
+  long max_rss_kb = 0; // the child's peak resident memory
 };
 
 std::string read_file(const fs::path& path) {
@@ -109,6 +116,7 @@ ProcessResult run(const std::vector<std::string>& argv, const fs::path& cwd, Out
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   r.cpu_ms = (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1e3 +
              (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1e3;
+  r.max_rss_kb = usage.ru_maxrss;
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   r.err = read_file(err_file).substr(0, 4096);
   return r;
@@ -177,14 +185,11 @@ struct Repo {
   std::optional<size_t> triangles;  // newest version, when it loads
 };
 
-// The generated history: one commit per frame, identical frames committed as empty commits.
-Repo make_generated(const Context& ctx) {
-  meshlog::GenerateOptions options;
-  options.seed = 7;
-  options.parts = 200;
-  options.frames = 100;
+// A generated history: one commit per frame, identical frames committed as empty commits.
+Repo make_generated(const Context& ctx, const meshlog::GenerateOptions& options,
+                    const std::string& name) {
   meshlog::GeneratedSequence sequence = meshlog::generate_sequence(options);
-  Repo repo{"generated-200x100", ctx.tmp / "generated", "model.obj", std::nullopt};
+  Repo repo{name, ctx.tmp / name, "model.obj", std::nullopt};
   fs::create_directories(repo.dir);
   git(ctx, repo.dir, {"init", "-q", "-b", "main"});
   const long long epoch = 1700000000;  // fixed dates, an hour apart, so the history is repeatable
@@ -219,20 +224,25 @@ std::optional<Repo> clone_bundle(const Context& ctx, const fs::path& bundle) {
 struct Timing {
   double best_ms = 0;
   double best_cpu_ms = 0;
+  long max_rss_kb = 0;  // the largest of the runs
   int status = 0;
   std::string err;
 };
 
 // Best wall time of `runs` runs (fewer when one run alone takes very long); the first failure
 // stops the repetition and is reported.
+// `before_each`, when given, runs untimed before every run.
 Timing best_of(int runs, const std::vector<std::string>& argv, const fs::path& cwd,
-               const Context& ctx, const fs::path& input = {}) {
+               const Context& ctx, const fs::path& input = {},
+               const std::function<void()>& before_each = {}) {
   Timing t;
   double spent = 0;
   for (int i = 0; i < runs; ++i) {
+    if (before_each) before_each();
     ProcessResult r = run(argv, cwd, Out::discard, ctx.err_file, input);
     if (i == 0 || r.wall_ms < t.best_ms) t.best_ms = r.wall_ms;
     if (i == 0 || r.cpu_ms < t.best_cpu_ms) t.best_cpu_ms = r.cpu_ms;
+    t.max_rss_kb = std::max(t.max_rss_kb, r.max_rss_kb);
     spent += r.wall_ms;
     if (r.status != 0) {
       t.status = r.status;
@@ -245,14 +255,39 @@ Timing best_of(int runs, const std::vector<std::string>& argv, const fs::path& c
 }
 
 void print_header() {
-  fmt::print("{:<22} {:>8} {:>8} {:>9} {:>11} {:>10} {:>11} {:>7} {:>10}\n", "repository",
-             "versions", "blob MB", "triangles", "meshlog ms", "(cpu ms)", "cat-file ms", "ratio",
-             "git log ms");
-  fmt::print("{:-<22} {:->8} {:->8} {:->9} {:->11} {:->10} {:->11} {:->7} {:->10}\n", "", "", "",
-             "", "", "", "", "", "");
+  fmt::print("{:<22} {:>8} {:>8} {:>9} {:>8} {:>9} {:>8} {:>8} {:>6} {:>6} {:>9} {:>7}\n",
+             "repository", "versions", "blob MB", "triangles", "cold ms", "(cpu ms)", "warm ms",
+             "cat ms", "cold", "warm", "warm/cold", "log ms");
+  fmt::print("{:-<22} {:->8} {:->8} {:->9} {:->8} {:->9} {:->8} {:->8} {:->6} {:->6} {:->9} {:->7}\n",
+             "", "", "", "", "", "", "", "", "", "", "", "");
 }
 
-void bench(const Context& ctx, const Repo& repo) {
+// The scale history's newest version on its own: --no-index and Assimp's import of the same
+// bytes, in this process, against the history's peak memory.
+void bench_alone(const Context& ctx, const Repo& repo, const Timing& history) {
+  const fs::path file = repo.dir / repo.file;
+  Timing alone = best_of(3, {ctx.meshlog.string(), "--no-index", "--format=json", "--quiet",
+                             file.string()},
+                         repo.dir, ctx);
+  const std::string bytes = read_file(file);
+  double assimp_ms = 0;
+  for (int i = 0; i < 3; ++i) {
+    auto start = std::chrono::steady_clock::now();
+    meshlog::LoadResult r = meshlog::read_assimp(bytes, "obj");
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                    .count();
+    if (!r.ok()) throw std::runtime_error("assimp: " + r.error);
+    assimp_ms = i == 0 ? ms : std::min(assimp_ms, ms);
+  }
+  fmt::print("\n{}: newest version alone ({:.1f} MB): --no-index --format=json {:.1f} ms, "
+             "peak RSS {:.0f} MB; Assimp's import alone {:.1f} ms ({:.1f}x)\n",
+             repo.name, bytes.size() / (1024.0 * 1024.0), alone.best_ms,
+             alone.max_rss_kb / 1024.0, assimp_ms, assimp_ms / std::max(alone.best_ms, 1e-3));
+  fmt::print("{}: history cold peak RSS {:.0f} MB = {:.2f}x the version alone\n", repo.name,
+             history.max_rss_kb / 1024.0, double(history.max_rss_kb) / std::max(alone.max_rss_kb, 1L));
+}
+
+Timing bench(const Context& ctx, const Repo& repo) {
   // Blob ids of every version, along renames as git-meshlog follows them: with --raw each commit
   // lists ":<old mode> <new mode> <old id> <new id> <status>\t<path>"; a deletion's new id is 0.
   std::vector<std::string> blobs;
@@ -276,35 +311,43 @@ void bench(const Context& ctx, const Repo& repo) {
                             Out::capture, ctx.err_file, ids);
   for (const std::string& line : split_lines(sizes.out)) bytes += std::stoull(line);
 
-  Timing meshlog =
-      best_of(3, {ctx.meshlog.string(), "--no-pager", "--color=never", "--quiet", repo.file},
-              repo.dir, ctx);
+  const std::vector<std::string> meshlog_argv = {ctx.meshlog.string(), "--no-pager",
+                                                 "--color=never", "--quiet", repo.file};
+  const fs::path cache = repo.dir / ".git" / "meshlog";
+  Timing meshlog = best_of(3, meshlog_argv, repo.dir, ctx, {}, [&] { fs::remove_all(cache); });
+  Timing warm = best_of(3, meshlog_argv, repo.dir, ctx);
   Timing cat = best_of(3, {"git", "cat-file", "--batch"}, repo.dir, ctx, ids);
   Timing log_time =
       best_of(3, {"git", "log", "--follow", "--format=%h", "--", repo.file}, repo.dir, ctx);
 
   std::string triangles = repo.triangles ? std::to_string(*repo.triangles) : "-";
-  fmt::print("{:<22} {:>8} {:>8.2f} {:>9} {:>11.1f} {:>10.1f} {:>11.1f} {:>6.1f}x {:>10.1f}\n",
-             repo.name, blobs.size(), bytes / (1024.0 * 1024.0), triangles, meshlog.best_ms,
-             meshlog.best_cpu_ms, cat.best_ms, meshlog.best_ms / std::max(cat.best_ms, 1e-3),
-             log_time.best_ms);
-  if (meshlog.status != 0)
-    fmt::print("  ! git-meshlog exited {}: {}\n", meshlog.status, meshlog.err);
+  const double floor_ms = std::max(cat.best_ms, 1e-3);
+  fmt::print(
+      "{:<22} {:>8} {:>8.2f} {:>9} {:>8.1f} {:>9.1f} {:>8.1f} {:>8.1f} {:>5.1f}x {:>5.1f}x {:>9.2f} "
+      "{:>7.1f}\n",
+      repo.name, blobs.size(), bytes / (1024.0 * 1024.0), triangles, meshlog.best_ms,
+      meshlog.best_cpu_ms, warm.best_ms, cat.best_ms, meshlog.best_ms / floor_ms,
+      warm.best_ms / floor_ms, warm.best_ms / std::max(meshlog.best_ms, 1e-3), log_time.best_ms);
+  for (const Timing* t : {&meshlog, &warm})
+    if (t->status != 0) fmt::print("  ! git-meshlog exited {}: {}\n", t->status, t->err);
   if (cat.status != 0) fmt::print("  ! git cat-file exited {}: {}\n", cat.status, cat.err);
   if (log_time.status != 0)
     fmt::print("  ! git log exited {}: {}\n", log_time.status, log_time.err);
   std::fflush(stdout);
+  return meshlog;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
-    fs::path meshlog = argc > 1 ? fs::path(argv[1])
+    std::vector<std::string> args(argv + 1, argv + argc);
+    const bool scale = std::erase(args, "--scale") > 0;
+    fs::path meshlog = args.size() > 0 ? fs::path(args[0])
                                 : fs::canonical("/proc/self/exe").parent_path() / "git-meshlog";
     if (!fs::exists(meshlog)) throw std::runtime_error("no git-meshlog at " + meshlog.string());
     meshlog = fs::absolute(meshlog);  // the children run in other directories
-    fs::path histories = argc > 2 ? fs::path(argv[2])
+    fs::path histories = args.size() > 1 ? fs::path(args[1])
                                   : fs::path(__FILE__).parent_path().parent_path().parent_path() /
                                         "shared/data/histories";
 
@@ -331,7 +374,11 @@ int main(int argc, char** argv) {
     fmt::print("{}", git(ctx, ctx.tmp, {"--version"}));
     auto start = std::chrono::steady_clock::now();
     std::vector<Repo> repos;
-    repos.push_back(make_generated(ctx));
+    meshlog::GenerateOptions generated;
+    generated.seed = 7;
+    generated.parts = 200;
+    generated.frames = 100;
+    repos.push_back(make_generated(ctx, generated, "generated-200x100"));
     double setup_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     fmt::print("generated history: 100 commits in {:.1f} s\n", setup_s);
@@ -346,9 +393,22 @@ int main(int argc, char** argv) {
         if (std::optional<Repo> repo = clone_bundle(ctx, bundle)) repos.push_back(*repo);
       }
     }
-    fmt::print("wall-clock ms, best of 3; ratio = git-meshlog / cat-file (aim: <= 3x)\n\n");
+    if (scale) {
+      meshlog::GenerateOptions big;
+      big.seed = 11;
+      big.parts = 2000;
+      big.frames = 10;
+      big.polygons_per_part = 750;
+      big.min_edits = big.max_edits = 1;
+      big.still_probability = 0;
+      repos.push_back(make_generated(ctx, big, "generated-2000x10"));
+    }
+    fmt::print("wall-clock ms, best of 3; cold, warm = git-meshlog / cat-file\n\n");
     print_header();
-    for (const Repo& repo : repos) bench(ctx, repo);
+    for (const Repo& repo : repos) {
+      Timing history = bench(ctx, repo);
+      if (repo.name == "generated-2000x10") bench_alone(ctx, repo, history);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fatal: %s\n", e.what());
     return 128;

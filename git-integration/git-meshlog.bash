@@ -17,14 +17,15 @@ __git_meshlog_log_opts="
 	--follow --no-follow --oneline --stat --timeline --part= --no-index
 	--format= --compress --no-compress --color --color= --no-color
 	--no-pager --paginate --quiet --no-quiet --verbose --no-verbose
-	--lfs-fetch --no-lfs-fetch --alpha= --sigma= --tolerance= --version
+	--lfs-fetch --no-lfs-fetch --cache --no-cache --alpha= --sigma= --tolerance= --version
 "
 __git_meshlog_diff_opts="--format= --color --color= --no-color --exit-code --no-exit-code
 	--lfs-fetch --no-lfs-fetch"
 __git_meshlog_summary_opts=""
-__git_meshlog_blame_opts="--format= --color --color= --no-color --lfs-fetch --no-lfs-fetch"
+__git_meshlog_blame_opts="--format= --color --color= --no-color --lfs-fetch --no-lfs-fetch
+	--cache --no-cache"
 __git_meshlog_check_opts="--part= --against= --rev= --tolerance= --polygons= --quiet
-	--lfs-fetch --no-lfs-fetch"
+	--lfs-fetch --no-lfs-fetch --cache --no-cache"
 __git_meshlog_setup_opts="--global --no-global"
 
 # Adds the model files (by extension, any case) and directories that start with $cur to

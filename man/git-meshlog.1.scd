@@ -23,11 +23,11 @@ git-meshlog - the part-level history of a 3D model in git
 # DESCRIPTION
 
 *git meshlog* walks the commits that changed a model file, reads every version straight from
-the object database (no checkout, nothing written), splits each version into parts (connected
-components after joining exactly-equal positions), tracks every part across the versions, and
-prints, commit by commit, what happened to which part: added, deleted, duplicated, instanced,
-copied in a row, moved, turned, resized, reshaped, refined or coarsened, and when the whole
-model was turned, scaled or shifted. It is a *git log* for parts.
+the object database (no checkout; nothing written but its own cache, see KEYFRAME CACHE),
+splits each version into parts (connected components after joining exactly-equal positions),
+tracks every part across the versions, and prints, commit by commit, what happened to which
+part: added, deleted, duplicated, instanced, copied in a row, moved, turned, resized, reshaped,
+refined or coarsened, and when the whole model was turned, scaled or shifted. It is a *git log* for parts.
 
 The versions are the commits *git log -- *_path_ lists: git's history simplification, merged
 branches included (see *--first-parent* and *--full-history*). Each version's step is computed
@@ -142,6 +142,11 @@ _revision-range_
 	Before reading, fetch the Git LFS objects that the versions to be read need and the local
 	LFS store lacks, with *git lfs fetch* (see GIT LFS). Also taken by *diff*, *blame* and
 	*check*. Default: *meshlog.lfsFetch*, else off.
+
+*--cache*, *--no-cache*
+	Read and store each version's keyframe and the comparisons into its parts in the keyframe
+	cache (see KEYFRAME CACHE), or neither read nor store them. Also taken by *blame* and
+	*check*. Default: *meshlog.cache*, else on.
 
 *--alpha*=_a_
 	Weight of the shape error against the location error when matching parts, between 0 and
@@ -273,7 +278,7 @@ git bisect run git meshlog check model.obj --part leg --against good
 	nothing twice. Both files are staged beside themselves and renamed over only when both
 	were staged, so a failure half way writes neither. A pattern the user already gave an
 	attribute of their own (*\*.obj -diff*) is left alone, with a warning. The only command
-	that writes.
+	that writes outside the keyframe cache.
 
 # CONFIGURATION
 
@@ -285,6 +290,12 @@ git bisect run git meshlog check model.obj --part leg --against good
 
 *meshlog.lfsFetch*
 	Default for *--lfs-fetch* (a boolean).
+
+*meshlog.cache*
+	Default for *--cache* (a boolean; default true).
+
+*meshlog.cacheSize*
+	The keyframe cache's size bound, in git's spelling (default 512m).
 
 *lfs.storage*
 	Where git-lfs keeps its store, as git-lfs reads it (see GIT LFS).
@@ -304,6 +315,27 @@ git bisect run git meshlog check model.obj --part leg --against good
 
 Settings given as *git -c* _key_=_value_ (GIT_CONFIG_PARAMETERS, and *git --config-env*'s
 GIT_CONFIG_COUNT) win over the config files and are checked the same way.
+
+# KEYFRAME CACHE
+
+The log, *blame* and *check* keep what they computed from each version in
+_common git dir_*/meshlog/cache/*: its keyframe (the parts' descriptors, names, hierarchy and
+groups, and each part's welded surface, which the comparison of matched parts measures
+distances to; never the file's mesh) and the comparisons of matched parts that lead into it. A
+later run takes them from there instead of reading the blob and registering the parts again,
+and prints exactly what it would have printed without the cache. It is the only place
+*git meshlog* writes in a repository, and it may be deleted at any time.
+
+A keyframe is keyed by the blob id, the reader the file's extension picks, the read limits
+(*meshlog.maxSize*) and a hash of the sources that build keyframes, so another build or other
+limits never read it; a comparison by everything it is computed from (both surfaces, both
+parts, the tolerance, the model's transform). A version
+stored in Git LFS is taken from the cache only while its object is in the local LFS store. A
+model made of several files (a glTF and its buffers) is not cached. Entries are written to a
+temporary file and renamed into place, and the least recently used go when the cache is over
+*meshlog.cacheSize*. A corrupt entry is a miss. Where the git directory is read-only or belongs
+to another user, the cache is only read, and nothing is said. *--no-cache* or
+*meshlog.cache* = false turn it off.
 
 # GIT LFS
 

@@ -29,6 +29,7 @@
 
 #include "analysis/box_overlap.hpp"
 #include "analysis/changed_regions.hpp"
+#include "analysis/comparison_memo.hpp"
 #include "util/triangle_tree.hpp"
 
 namespace meshlog {
@@ -519,9 +520,9 @@ double shape_tolerance(double scale, double relative) {
   return std::max(r * size, std::min(1e-3, 1e-2 * size));
 }
 
-PartComparison compare_parts(const PartSurface& before, const Component& old_part,
-                             const PartSurface& after, const Component& new_part,
-                             const CompareOptions& options, const Similarity& model) {
+static PartComparison compare_uncached(const PartSurface& before, const Component& old_part,
+                                       const PartSurface& after, const Component& new_part,
+                                       const CompareOptions& options, const Similarity& model) {
   const double tolerance = options.tolerance;
   const bool model_moved = !model.rotation.isIdentity(0) || model.scale != 1 ||
                            !model.translation.isZero(0);
@@ -753,6 +754,19 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
     regions.insert(regions.end(), removed.begin(), removed.end());
     out.regions = merge_regions(std::move(regions), reach);
   }
+  return out;
+}
+
+PartComparison compare_parts(const PartSurface& before, const Component& old_part,
+                             const PartSurface& after, const Component& new_part,
+                             const CompareOptions& options, const Similarity& model) {
+  ComparisonMemo* memo = active_comparison_memo();
+  std::optional<MemoKey> key;
+  if (memo) key = memo_key(before, old_part, after, new_part, options, model);
+  if (key)
+    if (std::optional<PartComparison> known = memo->find(*key)) return std::move(*known);
+  PartComparison out = compare_uncached(before, old_part, after, new_part, options, model);
+  if (key) memo->insert(*key, after.content, out);
   return out;
 }
 

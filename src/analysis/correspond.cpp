@@ -660,7 +660,7 @@ FrameMatch match_frames(const Keyframe& cur, const Keyframe& prev, const Analysi
   const std::optional<Similarity> model = fit_model_transform(prev, cur, pairs, tolerance);
   // Without surfaces (keyframes built from descriptors) a turn of the model cannot be registered,
   // so "no transform found" is no evidence of alignment, and the paper's matching stands.
-  const bool registrable = !cur.triangles.empty() && !prev.triangles.empty();
+  const bool registrable = !cur.surfaces.empty() && !prev.surfaces.empty();
   if (!model)
     return {aligned || registrable ? match_with(cur, prev, true, alpha, epsilon) : blind,
             std::nullopt};

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -34,7 +35,20 @@ struct Component {
 struct PartSurface {
   std::span<const Vec3> positions;
   std::span<const std::array<uint32_t, 3>> triangles;
+  uint64_t content = 0;  // SurfaceData::content, 0 when unknown
   bool empty() const { return triangles.empty(); }
+};
+
+// The welded points and triangles of one part, owned apart from any keyframe: versions where a
+// part is the same bytes share one (SurfacePool), so a history's memory grows with what changed,
+// not with its length times the model.
+struct SurfaceData {
+  std::vector<Vec3> positions;
+  std::vector<std::array<uint32_t, 3>> triangles;
+  uint64_t content = 0;  // hash of the bytes of both, set by SurfacePool; 0: not hashed
+  size_t bytes() const {
+    return positions.size() * sizeof(Vec3) + triangles.size() * sizeof(triangles[0]);
+  }
 };
 
 // Triangle t of a surface as its 9 coordinates from its lexicographically smallest corner on,
@@ -53,20 +67,15 @@ struct Keyframe {
   // × 2^-3e), so that the analysis runs on numbers near 1 at any scale (unit_exponent.hpp).
   int unit_exponent = 0;
 
-  // The surfaces of the parts, for comparing matched pairs (compare_parts): part c owns
-  // positions [vertex_begin[c], vertex_begin[c + 1]) and triangles [triangle_begin[c],
-  // triangle_begin[c + 1]). All empty when the keyframe was built from descriptors alone.
-  std::vector<Vec3> positions;
-  std::vector<std::array<uint32_t, 3>> triangles;
-  std::vector<uint32_t> vertex_begin;
-  std::vector<uint32_t> triangle_begin;
+  // The surfaces of the parts, for comparing matched pairs (compare_parts): surfaces[c] is part
+  // c's, never null when present, and shared with other keyframes where the part is the same
+  // bytes. Empty when the keyframe was built from descriptors alone.
+  std::vector<std::shared_ptr<const SurfaceData>> surfaces;
   uint64_t geometry_hash = 0;  // of all parts' surfaces, independent of their order in the file
 
   PartSurface surface(uint32_t c) const {
-    if (c + 1 >= vertex_begin.size() || c + 1 >= triangle_begin.size()) return {};
-    return {std::span(positions).subspan(vertex_begin[c], vertex_begin[c + 1] - vertex_begin[c]),
-            std::span(triangles).subspan(triangle_begin[c],
-                                         triangle_begin[c + 1] - triangle_begin[c])};
+    if (c >= surfaces.size()) return {};
+    return {surfaces[c]->positions, surfaces[c]->triangles, surfaces[c]->content};
   }
 };
 

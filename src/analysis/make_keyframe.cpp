@@ -54,7 +54,7 @@ std::array<double, 9> canonical_triangle(const PartSurface& surface, size_t t) {
   return out;
 }
 
-Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options) {
+Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, SurfacePool* pool) {
   Keyframe frame;
   frame.names = mesh.names;
   if (mesh.triangles.empty() || mesh.positions.empty()) return frame;
@@ -121,10 +121,6 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options) {
       part_triangles.push_back(t);
     }
     const PcaBox box = pca_box(points, part_triangles);
-    frame.vertex_begin.push_back(static_cast<uint32_t>(frame.positions.size()));
-    frame.triangle_begin.push_back(static_cast<uint32_t>(frame.triangles.size()));
-    frame.positions.insert(frame.positions.end(), points.begin(), points.end());
-    frame.triangles.insert(frame.triangles.end(), part_triangles.begin(), part_triangles.end());
     Component& part = frame.components[c];
     part.polygons = start[c + 1] - start[c];
     part.area = box.area;
@@ -142,6 +138,9 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options) {
     frame.bbox_min = frame.bbox_min.cwiseMin(part.bounds_min);
     frame.bbox_max = frame.bbox_max.cwiseMax(part.bounds_max);
     part.hash = surface_hash(points, part_triangles);
+    SurfaceData surface{points, part_triangles};
+    frame.surfaces.push_back(pool ? pool->intern(std::move(surface))
+                                  : std::make_shared<const SurfaceData>(std::move(surface)));
     if (named) {
       // The name with most triangles; ties go to the lowest name index.
       for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
@@ -165,8 +164,6 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options) {
     }
     frame.polygons += part.polygons;
   }
-  frame.vertex_begin.push_back(static_cast<uint32_t>(frame.positions.size()));
-  frame.triangle_begin.push_back(static_cast<uint32_t>(frame.triangles.size()));
   frame.scale = (frame.bbox_max - frame.bbox_min).norm();
   // Order-independent: the sorted part hashes, so a file that lists its parts in another order
   // still restores an earlier version.

@@ -5,10 +5,13 @@
 
 #include "analysis/keyframe.hpp"
 #include "analysis/options.hpp"
+#include "analysis/surface_pool.hpp"
 #include "io/mesh.hpp"
 
 namespace meshlog {
 
-Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options = {});
+// With a pool, part surfaces equal to ones already there are shared with them.
+Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options = {},
+                       SurfacePool* pool = nullptr);
 
 }  // namespace meshlog

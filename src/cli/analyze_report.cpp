@@ -4,8 +4,10 @@
 #include <cassert>
 #include <iterator>
 #include <map>
+#include <unordered_set>
 
 #include "analysis/analyze.hpp"
+#include "analysis/comparison_memo.hpp"
 #include "analysis/correspond.hpp"
 #include "analysis/unit_exponent.hpp"
 #include "util/union_find.hpp"
@@ -126,9 +128,8 @@ Timeline join_chains(const std::vector<Keyframe>& keyframes, const std::vector<C
   return whole;
 }
 
-}  // namespace
-
-void analyze_report(Report& report, const AnalysisOptions& options) {
+// analyze_report without the cache.
+void analyze_graph(Report& report, const AnalysisOptions& options) {
   report.timeline = Timeline{};
   // Versions compared in different units would read as scaled by a power of two.
   express_in_common_unit(report.keyframes);
@@ -191,6 +192,33 @@ void analyze_report(Report& report, const AnalysisOptions& options) {
     }
   }
   report.timeline = join_chains(report.keyframes, chains, parts, links);
+}
+
+// The cache entry of the comparisons into the parts of the keyframe with cache key `key`.
+std::string comparisons_key(const std::string& key) { return key + "comparisons\n"; }
+
+}  // namespace
+
+void analyze_report(Report& report, const AnalysisOptions& options, KeyframeCache* cache) {
+  if (!cache) return analyze_graph(report, options);
+  ComparisonMemo memo;
+  for (const std::string& key : report.cache_keys) {
+    if (key.empty()) continue;
+    std::optional<std::string> bytes = cache->read(comparisons_key(key));
+    if (bytes && !memo.decode(*bytes)) cache->erase(comparisons_key(key));
+  }
+  {
+    UseComparisonMemo use(&memo);
+    analyze_graph(report, options);
+  }
+  for (size_t k = 0; k < report.keyframes.size() && k < report.cache_keys.size(); ++k) {
+    if (report.cache_keys[k].empty()) continue;
+    std::unordered_set<uint64_t> contents;
+    for (const auto& surface : report.keyframes[k].surfaces)
+      if (surface->content) contents.insert(surface->content);
+    if (std::optional<std::string> bytes = memo.encode(contents, true))
+      cache->write(comparisons_key(report.cache_keys[k]), *bytes);
+  }
 }
 
 }  // namespace meshlog

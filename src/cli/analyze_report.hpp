@@ -2,6 +2,7 @@
 #pragma once
 
 #include "analysis/options.hpp"
+#include "cache/keyframe_cache.hpp"
 #include "render/report.hpp"
 
 namespace meshlog {
@@ -14,6 +15,9 @@ namespace meshlog {
 // joined, so a part is the same flow on every branch that keeps it.
 // Precondition: report.frames (with base), report.analysed and report.keyframes are filled
 // (load_frames), and every base points to an earlier frame.
-void analyze_report(Report& report, const AnalysisOptions& options);
+// With a cache, the comparisons of matched parts (compare_parts) made in earlier runs are taken
+// from it, and the new ones stored with the keyframe they lead into (Report::cache_keys).
+void analyze_report(Report& report, const AnalysisOptions& options,
+                    KeyframeCache* cache = nullptr);
 
 }  // namespace meshlog

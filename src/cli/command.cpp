@@ -42,6 +42,8 @@ const char* const kUsage =
     "    -v, --verbose         what a reader tolerated (an STL's padding) on stderr\n"
     "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
     "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
+    "    --no-cache            neither read nor store keyframes in .git/meshlog/cache;\n"
+    "                          also meshlog.cache=false\n"
     "    --alpha=<a>           weight of shape against location in matching, 0..1 (0.3)\n"
     "    --sigma=<s>           repeated-copy tolerance, relative to model size (0.0001)\n"
     "    --tolerance=<t>       same shape, no move, no turn below this, relative to model size\n"
@@ -95,10 +97,23 @@ bool parse_output_option(const std::vector<std::string>& args, size_t& i, ColorW
   return false;
 }
 
-bool parse_lfs_option(std::string_view arg, std::optional<bool>& fetch) {
-  if (arg != "--lfs-fetch" && arg != "--no-lfs-fetch") return false;
-  fetch = arg == "--lfs-fetch";
+// `--<name>` sets `value`, `--no-<name>` clears it.
+static bool parse_on_off(std::string_view arg, std::string_view name, std::optional<bool>& value) {
+  if (!arg.starts_with("--")) return false;
+  arg.remove_prefix(2);
+  const bool off = arg.starts_with("no-");
+  if (off) arg.remove_prefix(3);
+  if (arg != name) return false;
+  value = !off;
   return true;
+}
+
+bool parse_lfs_option(std::string_view arg, std::optional<bool>& fetch) {
+  return parse_on_off(arg, "lfs-fetch", fetch);
+}
+
+bool parse_cache_option(std::string_view arg, std::optional<bool>& cache) {
+  return parse_on_off(arg, "cache", cache);
 }
 
 // The on/off options of the log: `--name` (or its short form) turns one on, `--no-name` off.
@@ -212,8 +227,8 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.pager = false;
     } else if (a == "--paginate") {
       cmd.pager = true;
-    } else if (parse_lfs_option(a, cmd.lfs_fetch)) {
-      // --lfs-fetch or --no-lfs-fetch, already applied
+    } else if (parse_lfs_option(a, cmd.lfs_fetch) || parse_cache_option(a, cmd.cache)) {
+      // --lfs-fetch, --cache or their --no- forms, already applied
     } else if (auto v = value_of("--alpha")) {
       cmd.analysis.alpha = number_option("--alpha", *v, 0, 1);
       cmd.alpha_set = true;

@@ -47,6 +47,7 @@ struct Command {
   bool quiet = false;
   bool verbose = false;           // -v: the readers' warnings (an STL's padding) on stderr
   std::optional<bool> lfs_fetch;  // --lfs-fetch / --no-lfs-fetch; unset: meshlog.lfsFetch
+  std::optional<bool> cache;      // --cache / --no-cache; unset: meshlog.cache
 };
 
 // Parses argv[1..]. Throws FatalError (exit 129) for bad usage.
@@ -63,6 +64,9 @@ bool parse_output_option(const std::vector<std::string>& args, size_t& i, ColorW
 // `--lfs-fetch` and `--no-lfs-fetch`, taken by every command that reads versions from a
 // repository. Returns whether `arg` was one of them, after setting `fetch`.
 bool parse_lfs_option(std::string_view arg, std::optional<bool>& fetch);
+
+// `--cache` and `--no-cache`, taken by every command that reads versions from a repository.
+bool parse_cache_option(std::string_view arg, std::optional<bool>& cache);
 
 // Whether to colour stdout: --color, then NO_COLOR, TERM=dumb, and whether stdout is a terminal.
 bool use_color(ColorWhen when);

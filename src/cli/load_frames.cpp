@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "analysis/make_keyframe.hpp"
+#include "cache/keyframe_cache.hpp"
 #include "io/load_mesh.hpp"
 #include "util/errors.hpp"
 #include "util/escape_text.hpp"
@@ -15,10 +16,12 @@
 namespace meshlog {
 
 void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions& options,
-                 Report& report, Progress* progress, const ReadLimits& limits) {
+                 Report& report, Progress* progress, const ReadLimits& limits,
+                 KeyframeCache* cache) {
   size_t n = sources.size();
   std::vector<FrameInfo> frames(n);
   std::vector<std::optional<Keyframe>> keyframes(n);
+  std::vector<std::string> cache_keys(n);
 
   // Each worker takes the next version; only the Keyframe outlives the worker's Mesh, so memory
   // holds at most one mesh per thread.
@@ -36,6 +39,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
     todo.push_back(i);
   }
 
+  SurfacePool pool;  // unchanged parts are kept once over the history
   std::atomic<size_t> finished{0};
   std::atomic<uint64_t> polygons{0};
   parallel_for(todo.size(), [&](size_t t) {
@@ -62,9 +66,31 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       keyframes[i] = make_keyframe(Mesh{}, options);
       return;
     }
+    std::string cache_key;
     try {
+      if (cache && !src.key.empty() && (!src.cacheable || src.cacheable())) {
+        cache_key = KeyframeCache::key(src.key, src.file_name, limits, options);
+        cache_keys[i] = cache_key;
+        if (std::optional<StoredKeyframe> hit = cache->find(cache_key, &pool)) {
+          f.format = std::move(hit->format);
+          f.warning = std::move(hit->warning);
+          f.components = uint32_t(hit->keyframe.components.size());
+          f.polygons = hit->keyframe.polygons;
+          polygons += hit->keyframe.polygons;
+          keyframes[i] = std::move(hit->keyframe);
+          return;
+        }
+      }
+      // A model made of several files (a glTF and its buffers) is not one blob's keyframe.
+      bool read_siblings = false;
+      SiblingReader read_sibling;
+      if (src.read_sibling)
+        read_sibling = [&](std::string_view name) {
+          read_siblings = true;
+          return src.read_sibling(name);
+        };
       std::string bytes = src.read();
-      LoadResult loaded = load_mesh(bytes, src.file_name, src.read_sibling, limits);
+      LoadResult loaded = load_mesh(bytes, src.file_name, read_sibling, limits);
       bytes = std::string();
       if (!loaded.ok()) {
         f.status = "unreadable";
@@ -73,7 +99,9 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       }
       f.format = loaded.mesh.format;
       f.warning = loaded.warning;
-      Keyframe k = make_keyframe(loaded.mesh, options);
+      Keyframe k = make_keyframe(loaded.mesh, options, &pool);
+      if (!cache_key.empty() && !read_siblings)
+        cache->store(cache_key, {k, f.format, f.warning});
       f.components = uint32_t(k.components.size());
       f.polygons = k.polygons;
       polygons += k.polygons;
@@ -110,6 +138,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
     if (!k) continue;
     report.analysed.push_back(uint32_t(i));
     report.keyframes.push_back(*k);
+    report.cache_keys.push_back(cache_keys[leader[i]]);
   }
 }
 

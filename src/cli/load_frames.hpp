@@ -20,6 +20,10 @@ struct FrameSource {
   SiblingReader read_sibling;            // files the model refers to, from the same version
   std::string key;                       // sources with equal non-empty keys (a blob id) have
                                          // equal bytes: loaded and segmented once
+  // Whether a cached keyframe may stand for this version now; unset: it may. False where
+  // reading it would not give that keyframe (an LFS pointer whose object is not in the store
+  // now): then it is read, and its status is what reading says.
+  std::function<bool()> cacheable;
   std::string status;                    // preset status ("deleted"), empty to load
   std::string error;                     // message for a preset status
   bool empty_model = false;              // /dev/null: a readable model with no parts
@@ -37,8 +41,12 @@ struct FrameStatus {
 void print_frame_warnings(const Report& report);
 
 // progress, when given, is told after each version (from the worker threads). `limits` bounds
-// what each version may cost (meshlog.maxSize).
+// what each version may cost (meshlog.maxSize). With a cache, a source with a key (a blob id)
+// whose keyframe is there is not read at all (so `limits` does not apply to it); one that is
+// read and loads is stored there, unless its model read other files too.
+class KeyframeCache;
 void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions& options,
-                 Report& report, Progress* progress = nullptr, const ReadLimits& limits = {});
+                 Report& report, Progress* progress = nullptr, const ReadLimits& limits = {},
+                 KeyframeCache* cache = nullptr);
 
 }  // namespace meshlog

@@ -119,7 +119,8 @@ static std::string missing_hint(const Repository& repo, const std::string& blob)
 }
 
 Report read_history(const Repository& repo, const WalkOptions& walk, const AnalysisOptions& options,
-                    bool lfs_fetch, Progress* progress, const ReadLimits& limits) {
+                    bool lfs_fetch, Progress* progress, const ReadLimits& limits,
+                    KeyframeCache* cache) {
   std::vector<Version> versions = walk_history(repo, walk);
   std::unordered_set<std::string> missing = fetch_missing_blobs(repo, versions);
   LfsStore store = lfs_store(repo);
@@ -170,13 +171,18 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
         }
         return resolve_lfs(std::move(bytes), store);
       };
+      src.cacheable = [&repo, &git_lock, &store, blob = v.blob_id] {
+        std::lock_guard lock(git_lock);
+        std::optional<LfsPointer> pointer = blob_lfs_pointer(repo, blob);
+        return !pointer || lfs_object_present(store, *pointer);
+      };
       src.read_sibling = tree_siblings(repo, git_lock, v.commit_id, v.path);
     }
     sources.push_back(std::move(src));
   }
 
   Report report;
-  load_frames(sources, options, report, progress, limits);
+  load_frames(sources, options, report, progress, limits, cache);
   std::unordered_map<std::string, uint32_t> frame_of;  // commit id -> frame
   for (size_t i = 0; i < versions.size(); ++i) frame_of.emplace(versions[i].commit_id, uint32_t(i));
   for (size_t i = 0; i < versions.size(); ++i) {
@@ -202,7 +208,7 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
     f.base = base != frame_of.end() ? int32_t(base->second) : -1;
     f.base_unread = !v.base.empty() && base == frame_of.end();
   }
-  analyze_report(report, options);
+  analyze_report(report, options, cache);
   return report;
 }
 

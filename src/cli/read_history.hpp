@@ -7,6 +7,7 @@
 #include <string>
 
 #include "analysis/options.hpp"
+#include "cache/keyframe_cache.hpp"
 #include "cli/progress.hpp"
 #include "git/lfs.hpp"
 #include "git/repository.hpp"
@@ -20,10 +21,11 @@ namespace meshlog {
 // file is a frame with status "deleted". Versions stored in Git LFS are read from the local LFS
 // store; with lfs_fetch, the objects of the walked versions that are missing there are fetched
 // first (fetch_lfs_objects). progress, when given, is told after each version. A blob over
-// limits.max_bytes is an unreadable frame, refused before its bytes are read.
+// limits.max_bytes is an unreadable frame, refused before its bytes are read. With a cache,
+// keyframes are taken from it and stored in it (load_frames).
 Report read_history(const Repository& repo, const WalkOptions& walk, const AnalysisOptions& options,
                     bool lfs_fetch = false, Progress* progress = nullptr,
-                    const ReadLimits& limits = {});
+                    const ReadLimits& limits = {}, KeyframeCache* cache = nullptr);
 
 // Whether to fetch missing LFS objects: --lfs-fetch / --no-lfs-fetch when given (`flag`), else
 // the repository's meshlog.lfsFetch (a git boolean), else no. A bad value is fatal.

@@ -8,6 +8,7 @@
 #include "cli/command.hpp"
 #include "cli/configured_read_limits.hpp"
 #include "cli/read_config.hpp"
+#include "cli/open_cache.hpp"
 #include "cli/read_history.hpp"
 #include "render/render_blame.hpp"
 #include "util/errors.hpp"
@@ -24,6 +25,8 @@ const char* const kBlameUsage =
     "    --color[=<when>]      colour: always, never or auto (default); --no-color\n"
     "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
     "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
+    "    --no-cache            neither read nor store keyframes in .git/meshlog/cache;\n"
+    "                          also meshlog.cache=false\n"
     "    -h                    show this help\n";
 
 static FatalError blame_usage(const std::string& message) {
@@ -34,11 +37,11 @@ int run_blame(const std::vector<std::string>& args) {
   OutputFormat format = OutputFormat::text;
   ColorWhen color = ColorWhen::auto_;
   bool color_set = false;
-  std::optional<bool> lfs_fetch;
+  std::optional<bool> lfs_fetch, cache;
   std::vector<std::string> positional;
   bool options_done = false;
   // Accepted: --format=text|json (or `--format json`), --color, --color=<when>, --no-color,
-  // --lfs-fetch, --no-lfs-fetch, -h, and `--` before a path that starts with '-'.
+  // --lfs-fetch, --no-lfs-fetch, --cache, --no-cache, -h, and `--` before a path that starts with '-'.
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (options_done || a.empty() || a[0] != '-' || a == "-") {
@@ -50,8 +53,8 @@ int run_blame(const std::vector<std::string>& args) {
       return 0;
     } else if (parse_output_option(args, i, color, format, kBlameUsage)) {
       color_set = color_set || a.starts_with("--color") || a == "--no-color";
-    } else if (parse_lfs_option(a, lfs_fetch)) {
-      // --lfs-fetch or --no-lfs-fetch, already applied
+    } else if (parse_lfs_option(a, lfs_fetch) || parse_cache_option(a, cache)) {
+      // --lfs-fetch, --cache or their --no- forms, already applied
     } else {
       throw blame_usage(fmt::format("unknown option '{}'", a));
     }
@@ -75,8 +78,9 @@ int run_blame(const std::vector<std::string>& args) {
   color = configured_color(config, false, color, color_set);
   AnalysisOptions analysis;
   apply_analysis_config(config, analysis);
+  std::unique_ptr<KeyframeCache> keyframes = open_keyframe_cache(repo, cache);
   Report report = read_history(repo, walk, analysis, lfs_fetch_wanted(repo, lfs_fetch), nullptr,
-                               configured_read_limits(&repo));
+                               configured_read_limits(&repo), keyframes.get());
   if (report.frames.empty() || report.frames.back().deleted)
     throw fatal(fmt::format("path '{}' does not exist in '{}'", walk.path, rev));
   const FrameInfo& newest = report.frames.back();

@@ -17,6 +17,7 @@
 #include "cli/configured_read_limits.hpp"
 #include "cli/load_frames.hpp"
 #include "cli/read_config.hpp"
+#include "cli/open_cache.hpp"
 #include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
 #include "git/read_file_at.hpp"
@@ -46,6 +47,8 @@ const char* const kCheckUsage =
     "    --polygons <n>        allowed change of the polygon count; default 0\n"
     "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
     "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
+    "    --no-cache            neither read nor store keyframes in .git/meshlog/cache;\n"
+    "                          also meshlog.cache=false\n"
     "    -q, --quiet           print nothing, only exit\n"
     "    -h                    show this help\n";
 
@@ -59,10 +62,11 @@ struct CheckOptions {
   uint64_t polygons = 0;
   bool quiet = false;
   std::optional<bool> lfs_fetch;  // unset: meshlog.lfsFetch
+  std::optional<bool> cache;      // unset: meshlog.cache
 };
 
 // Accepted: `--opt value` and `--opt=value` for --part, --against, --rev, --tolerance,
-// --polygons; -q/--quiet; --lfs-fetch/--no-lfs-fetch; -h/--help; `--` before a path that
+// --polygons; -q/--quiet; --lfs-fetch/--no-lfs-fetch; --cache/--no-cache; -h/--help; `--` before a path that
 // starts with '-'.
 static CheckOptions parse_check(const std::vector<std::string>& args, bool& help) {
   CheckOptions o;
@@ -88,8 +92,8 @@ static CheckOptions parse_check(const std::vector<std::string>& args, bool& help
       return o;
     } else if (a == "-q" || a == "--quiet") {
       o.quiet = true;
-    } else if (parse_lfs_option(a, o.lfs_fetch)) {
-      // --lfs-fetch or --no-lfs-fetch, already applied
+    } else if (parse_lfs_option(a, o.lfs_fetch) || parse_cache_option(a, o.cache)) {
+      // --lfs-fetch, --cache or their --no- forms, already applied
     } else if (auto v = value("--part")) {
       if (v->empty()) throw check_usage("--part needs a selector");
       o.selector = *v;
@@ -169,7 +173,8 @@ static std::string component_label(const Keyframe& k, uint32_t c, const Scale& s
 
 static std::vector<Selected> select_components(const Repository& repo, const std::string& path,
                                                const CheckOptions& o, const Keyframe& good,
-                                               const std::string& good_blob, bool lfs_fetch) {
+                                               const std::string& good_blob, bool lfs_fetch,
+                                               KeyframeCache* cache) {
   std::vector<Selected> out;
   const Scale scale(good.scale, good.unit_exponent);
   if (o.selector.starts_with("@")) {
@@ -189,7 +194,7 @@ static std::vector<Selected> select_components(const Repository& repo, const std
     walk.revisions = {o.against};
     walk.path = path;
     Report history = read_history(repo, walk, AnalysisOptions{}, lfs_fetch, nullptr,
-                                  configured_read_limits(&repo));
+                                  configured_read_limits(&repo), cache);
     // The newest keyframe must be the known-good version itself for its component indices to
     // be those of `good`.
     if (history.keyframes.empty() || history.frames.back().status != "ok" ||
@@ -294,6 +299,7 @@ int run_check(const std::vector<std::string>& args) {
                        {{tested->commit_id, path}, parse_lfs_pointer(tested->bytes)}});
   }
   std::mutex git_lock;  // load_frames runs each version on its own thread
+  const ReadLimits limits = configured_read_limits(&repo);
   std::vector<FrameSource> sources;
   for (const FileAtRevision* f : {&*good, &*tested}) {
     FrameSource src;
@@ -302,23 +308,29 @@ int run_check(const std::vector<std::string>& args) {
     src.key = f->blob_id;
     // The bytes are already here; libgit2 is touched only for files the model refers to.
     src.read = [f, &store] { return resolve_lfs(f->bytes, store); };
+    src.cacheable = [f, &store] {
+      std::optional<LfsPointer> pointer = parse_lfs_pointer(f->bytes);
+      return !pointer || lfs_object_present(store, *pointer);
+    };
     src.read_sibling = tree_siblings(repo, git_lock, f->commit_id, path);
     sources.push_back(std::move(src));
   }
   Report report;
   AnalysisOptions analysis;  // meshlog.* from `git -c` and the config files, as the log reads
   apply_analysis_config(read_config(&repo), analysis);
-  load_frames(sources, analysis, report, nullptr, configured_read_limits(&repo));
+  std::unique_ptr<KeyframeCache> cache = open_keyframe_cache(repo, o.cache);
+  load_frames(sources, analysis, report, nullptr, limits, cache.get());
   if (report.frames[0].status != "ok")
     throw fatal(fmt::format("cannot read '{}' at {}: {}", path, o.against, report.frames[0].error));
   if (report.frames[1].status != "ok")
     return skip(
         fmt::format("cannot read '{}' at {}: {}", path, tested_short, report.frames[1].error));
   const Keyframe& kg = report.keyframes[0];
-  std::vector<Selected> selected = select_components(repo, path, o, kg, good->blob_id, lfs_fetch);
+  std::vector<Selected> selected = select_components(repo, path, o, kg, good->blob_id, lfs_fetch,
+                                                     cache.get());
 
   // The two versions as one sequence, so correspondence finds the part even where it moved.
-  analyze_report(report, analysis);
+  analyze_report(report, analysis, cache.get());
   const Timeline& t = report.timeline;
   const Keyframe& kt = report.keyframes[1];
   const Scale scale(kg.scale, kg.unit_exponent);

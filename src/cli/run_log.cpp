@@ -12,6 +12,7 @@
 #include "cli/pager.hpp"
 #include "cli/progress.hpp"
 #include "cli/read_config.hpp"
+#include "cli/open_cache.hpp"
 #include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
 #include "git/history_graph.hpp"
@@ -72,10 +73,11 @@ int run_log(Command cmd) {
   walk.until = cmd.until;
   ReadLimits limits = configured_read_limits(&repo);
   bool lfs_fetch = lfs_fetch_wanted(repo, cmd.lfs_fetch);
+  std::unique_ptr<KeyframeCache> cache = open_keyframe_cache(repo, cmd.cache);
   Report report;
   try {
     Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
-    report = read_history(repo, walk, cmd.analysis, lfs_fetch, &progress, limits);
+    report = read_history(repo, walk, cmd.analysis, lfs_fetch, &progress, limits, cache.get());
   } catch (const FatalError& e) {
     // `git meshlog blam model.obj` reads "blam" as a revision: suggest the subcommand.
     const std::string_view what = e.what();
@@ -110,7 +112,7 @@ int run_log(Command cmd) {
     } else {
       break;  // the history starts within what was read
     }
-    report = read_history(repo, walk, cmd.analysis, lfs_fetch, nullptr, limits);
+    report = read_history(repo, walk, cmd.analysis, lfs_fetch, nullptr, limits, cache.get());
     if (readable < before) break;
   }
   bool has_context = cmd.max_count && report.frames.size() > *cmd.max_count;

@@ -5,56 +5,12 @@
 #include <cstdint>
 #include <cstring>
 
+#include "util/byte_wire.hpp"
+
 namespace meshlog {
 namespace {
 
 constexpr std::string_view kMagic = "MLW1";
-
-template <typename T>
-void put(std::string& out, T v) {
-  char bytes[sizeof(T)];
-  std::memcpy(bytes, &v, sizeof(T));
-  out.append(bytes, sizeof(T));
-}
-
-void put_string(std::string& out, const std::string& s) {
-  put<uint32_t>(out, uint32_t(s.size()));
-  out += s;
-}
-
-// Reads from the front of `in`; every read fails (and stays failed) past the end.
-struct Reader {
-  std::string_view in;
-  bool ok = true;
-
-  template <typename T>
-  T get() {
-    T v{};
-    if (!ok || in.size() < sizeof(T)) {
-      ok = false;
-      return v;
-    }
-    std::memcpy(&v, in.data(), sizeof(T));
-    in.remove_prefix(sizeof(T));
-    return v;
-  }
-  // A count of elements of `element_bytes` each that must fit in what is left.
-  uint64_t count(size_t element_bytes) {
-    uint64_t n = get<uint64_t>();
-    if (!ok || n > in.size() / element_bytes) ok = false;
-    return ok ? n : 0;
-  }
-  std::string string() {
-    uint32_t n = get<uint32_t>();
-    if (!ok || n > in.size()) {
-      ok = false;
-      return {};
-    }
-    std::string s(in.substr(0, n));
-    in.remove_prefix(n);
-    return s;
-  }
-};
 
 }  // namespace
 
@@ -79,7 +35,7 @@ std::string encode_load_result(const LoadResult& result) {
 
 std::optional<LoadResult> decode_load_result(std::string_view bytes) {
   if (!bytes.starts_with(kMagic)) return std::nullopt;
-  Reader r{bytes.substr(kMagic.size())};
+  ByteReader r{bytes.substr(kMagic.size())};
   LoadResult result;
   Mesh& m = result.mesh;
   uint64_t n = r.count(24);

@@ -53,6 +53,9 @@ struct Report {
   // analysed[k]: the index in `frames` of keyframes[k]; the timeline's frame numbers are k.
   std::vector<uint32_t> analysed;
   std::vector<Keyframe> keyframes;
+  // The keyframe cache's key of each keyframe (parallel to keyframes), empty where it has none:
+  // analyze_report keeps the comparisons into that keyframe under it.
+  std::vector<std::string> cache_keys;
   Timeline timeline;
   // The model's size, for rounding printed coordinates: the largest keyframe scale, with the
   // keyframes' common unit (analyze_report brings them to one).

@@ -138,10 +138,21 @@ TempDir::~TempDir() {
   fs::remove_all(dir_, ignored);
 }
 
+bool in_keyframe_cache(const std::string& root, const fs::path& file) {
+  const std::string relative = fs::relative(file, root).string();
+  for (size_t at = relative.find("meshlog/cache/"); at != std::string::npos;
+       at = relative.find("meshlog/cache/", at + 1)) {
+    if (at > 0 && relative[at - 1] != '/') continue;
+    const fs::path git_dir = fs::path(root) / relative.substr(0, at);
+    if (fs::exists(git_dir / "HEAD") && fs::exists(git_dir / "objects")) return true;
+  }
+  return false;
+}
+
 std::vector<std::pair<std::string, uint64_t>> hash_tree(const std::string& root) {
   std::vector<std::pair<std::string, uint64_t>> hashes;
   for (const auto& entry : fs::recursive_directory_iterator(root)) {
-    if (!entry.is_regular_file()) {
+    if (!entry.is_regular_file() || in_keyframe_cache(root, entry.path())) {
       continue;
     }
     std::ifstream in(entry.path(), std::ios::binary);

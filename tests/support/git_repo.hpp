@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -70,8 +71,12 @@ class TempDir {
   std::string dir_;
 };
 
-// Content hash of every file under root (the .git directory included), keyed by relative path,
-// to prove that reading a repository changed nothing.
+// Whether `file` is in the keyframe cache of a git directory under `root`
+// (<git dir>/meshlog/cache/), the one place git-meshlog may write in a repository.
+bool in_keyframe_cache(const std::string& root, const std::filesystem::path& file);
+
+// Content hash of every file under root (the .git directory included, its keyframe cache not),
+// keyed by relative path, to prove that reading a repository changed nothing else.
 std::vector<std::pair<std::string, uint64_t>> hash_tree(const std::string& root);
 
 }  // namespace meshlog::test

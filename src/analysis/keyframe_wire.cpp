@@ -1,0 +1,167 @@
+#include "analysis/keyframe_wire.hpp"
+
+#include <cmath>
+#include <cstring>
+
+#include "util/byte_wire.hpp"
+#include "util/hash.hpp"
+
+namespace meshlog {
+
+namespace {
+
+constexpr std::string_view kMagic = "MLK1";
+constexpr uint32_t kByteOrder = 0x01020304;
+
+void put_vec(std::string& out, const Vec3& v) {
+  for (int k = 0; k < 3; ++k) put<double>(out, v[k]);
+}
+
+// A run of trivially copyable elements, count first.
+template <typename T>
+void put_array(std::string& out, const std::vector<T>& v) {
+  put<uint64_t>(out, v.size());
+  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+}
+
+struct Decoder : ByteReader {
+  bool finite = true;
+
+  double number() {
+    const double v = get<double>();
+    finite = finite && std::isfinite(v);
+    return v;
+  }
+  Vec3 vec() {
+    Vec3 v;
+    for (int k = 0; k < 3; ++k) v[k] = number();
+    return v;
+  }
+  template <typename T>
+  std::vector<T> array() {
+    const uint64_t n = count(sizeof(T));
+    std::vector<T> v(n);
+    if (n) std::memcpy(v.data(), in.data(), n * sizeof(T));
+    in.remove_prefix(n * sizeof(T));
+    return v;
+  }
+};
+
+}  // namespace
+
+std::string encode_keyframe(std::string_view key, const StoredKeyframe& stored) {
+  const Keyframe& k = stored.keyframe;
+  std::string out(kMagic);
+  size_t surface_bytes = 0;
+  for (const auto& s : k.surfaces) surface_bytes += s->bytes() + 16;
+  out.reserve(256 + key.size() + k.components.size() * 240 + surface_bytes);
+  put<uint32_t>(out, kByteOrder);
+  put_string(out, key);
+  put_string(out, stored.format);
+  put_string(out, stored.warning);
+  put<uint64_t>(out, k.polygons);
+  put<uint32_t>(out, k.groups);
+  put_vec(out, k.bbox_min);
+  put_vec(out, k.bbox_max);
+  put<double>(out, k.scale);
+  put<int32_t>(out, k.unit_exponent);
+  put<uint64_t>(out, k.geometry_hash);
+  put<uint64_t>(out, k.names.size());
+  for (const std::string& name : k.names) put_string(out, name);
+  put<uint64_t>(out, k.components.size());
+  for (const Component& c : k.components) {
+    put<uint32_t>(out, c.polygons);
+    put<double>(out, c.area);
+    put_vec(out, c.centroid);
+    for (int i = 0; i < 9; ++i) put<double>(out, c.axes.data()[i]);
+    put_vec(out, c.extents);
+    put_vec(out, c.box_center);
+    put<double>(out, c.volume);
+    put<int32_t>(out, c.parent);
+    put<uint32_t>(out, c.group);
+    put<int32_t>(out, c.name);
+    put_vec(out, c.bounds_min);
+    put_vec(out, c.bounds_max);
+    put<uint64_t>(out, c.hash);
+  }
+  put<uint64_t>(out, k.surfaces.size());
+  for (const auto& s : k.surfaces) {
+    put_array(out, s->positions);
+    put_array(out, s->triangles);
+  }
+  put<uint64_t>(out, hash_bytes(out.data(), out.size()));
+  return out;
+}
+
+std::optional<StoredKeyframe> decode_keyframe(std::string_view bytes, std::string_view key,
+                                              SurfacePool* pool) {
+  if (bytes.size() < kMagic.size() + 8 || !bytes.starts_with(kMagic)) return std::nullopt;
+  const std::string_view body = bytes.substr(0, bytes.size() - 8);
+  uint64_t sum;
+  std::memcpy(&sum, bytes.data() + body.size(), 8);
+  if (sum != hash_bytes(body.data(), body.size())) return std::nullopt;
+
+  Decoder r;
+  r.in = body.substr(kMagic.size());
+  if (r.get<uint32_t>() != kByteOrder || r.string() != key) return std::nullopt;
+  StoredKeyframe out;
+  out.format = r.string();
+  out.warning = r.string();
+  Keyframe& k = out.keyframe;
+  k.polygons = r.get<uint64_t>();
+  k.groups = r.get<uint32_t>();
+  k.bbox_min = r.vec();
+  k.bbox_max = r.vec();
+  k.scale = r.number();
+  k.unit_exponent = r.get<int32_t>();
+  k.geometry_hash = r.get<uint64_t>();
+  const uint64_t names = r.count(4);
+  for (uint64_t i = 0; i < names && r.ok; ++i) k.names.push_back(r.string());
+  const uint64_t n = r.count(4 + 8 * 26 + 4 * 3 + 8);  // a component's bytes
+  k.components.resize(n);
+  for (Component& c : k.components) {
+    c.polygons = r.get<uint32_t>();
+    c.area = r.number();
+    c.centroid = r.vec();
+    for (int i = 0; i < 9; ++i) c.axes.data()[i] = r.number();
+    c.extents = r.vec();
+    c.box_center = r.vec();
+    c.volume = r.number();
+    c.parent = r.get<int32_t>();
+    c.group = r.get<uint32_t>();
+    c.name = r.get<int32_t>();
+    c.bounds_min = r.vec();
+    c.bounds_max = r.vec();
+    c.hash = r.get<uint64_t>();
+  }
+  if (!r.ok || !r.finite) return std::nullopt;
+  uint64_t polygons = 0;
+  for (const Component& c : k.components) {
+    if (c.parent < -1 || c.parent >= int64_t(n) || c.group >= k.groups ||
+        c.name < -1 || c.name >= int64_t(k.names.size()))
+      return std::nullopt;
+    polygons += c.polygons;
+  }
+  if (polygons != k.polygons || k.groups > n) return std::nullopt;
+
+  const uint64_t surfaces = r.count(16);
+  if (surfaces != 0 && surfaces != n) return std::nullopt;
+  k.surfaces.reserve(surfaces);
+  for (uint64_t c = 0; c < surfaces && r.ok; ++c) {
+    SurfaceData s;
+    s.positions = r.array<Vec3>();
+    s.triangles = r.array<std::array<uint32_t, 3>>();
+    if (!r.ok || s.triangles.size() != k.components[c].polygons) return std::nullopt;
+    for (const Vec3& p : s.positions)
+      if (!p.allFinite()) return std::nullopt;
+    for (const auto& t : s.triangles)
+      for (uint32_t v : t)
+        if (v >= s.positions.size()) return std::nullopt;
+    k.surfaces.push_back(pool ? pool->intern(std::move(s))
+                              : std::make_shared<const SurfaceData>(std::move(s)));
+  }
+  if (!r.ok || !r.in.empty()) return std::nullopt;
+  return out;
+}
+
+}  // namespace meshlog

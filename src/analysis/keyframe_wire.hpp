@@ -1,0 +1,35 @@
+// keyframe_wire: a Keyframe as bytes and back, for the keyframe cache (cache/keyframe_cache.hpp)
+// and the notes that share it. What is stored is what the analysis reads: the parts'
+// descriptors, names, hierarchy and groups, and each part's welded surface, which the pair
+// comparison measures distances to (compare_parts). Never the file's mesh (normals, texture
+// coordinates, materials, unwelded corners).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "analysis/keyframe.hpp"
+#include "analysis/surface_pool.hpp"
+
+namespace meshlog {
+
+// A keyframe and what its reader said of the file.
+struct StoredKeyframe {
+  Keyframe keyframe;
+  std::string format;   // the reader's format name
+  std::string warning;  // what the reader tolerated, or empty
+};
+
+// "MLK1", a byte-order mark, the record's key, then the record, then a hash of all before it.
+// Native byte order: a record written on a machine of the other order is refused, not misread.
+std::string encode_keyframe(std::string_view key, const StoredKeyframe& stored);
+
+// The inverse, when `bytes` are exactly one well-formed record for `key`; nothing otherwise. The
+// bytes may come from another machine (a note): every count is checked against the bytes left
+// before anything is allocated, every index against its array, every number for finiteness.
+// Surfaces go through `pool` when given, to be shared with equal ones.
+std::optional<StoredKeyframe> decode_keyframe(std::string_view bytes, std::string_view key,
+                                              SurfacePool* pool = nullptr);
+
+}  // namespace meshlog

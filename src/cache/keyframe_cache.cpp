@@ -1,0 +1,193 @@
+#include "cache/keyframe_cache.hpp"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <thread>
+#include <vector>
+
+#include "analysis/engine_id.hpp"
+#include "util/sha256.hpp"
+
+namespace meshlog {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr std::string_view kTemporaryPrefix = ".tmp-";
+constexpr int64_t kStaleTemporarySeconds = 3600;
+
+// The whole file, or nothing when it cannot be read.
+std::optional<std::string> read_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  std::optional<std::string> out;
+  struct stat st;
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+    std::string bytes(size_t(st.st_size), '\0');
+    size_t done = 0;
+    while (done < bytes.size()) {
+      const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      done += size_t(n);
+    }
+    if (done == bytes.size()) out = std::move(bytes);
+  }
+  ::close(fd);
+  return out;
+}
+
+bool write_all(int fd, std::string_view bytes) {
+  while (!bytes.empty()) {
+    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    bytes.remove_prefix(size_t(n));
+  }
+  return true;
+}
+
+std::string extension_of(std::string_view file_name) {
+  const size_t slash = file_name.find_last_of('/');
+  const size_t dot = file_name.find_last_of('.');
+  if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) return {};
+  std::string ext(file_name.substr(dot + 1));
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+}  // namespace
+
+KeyframeCache::KeyframeCache(std::string dir, uint64_t max_bytes, bool writable)
+    : dir_(std::move(dir)), max_bytes_(max_bytes), writable_(writable) {
+  if (!dir_.empty() && dir_.back() != '/') dir_ += '/';
+}
+
+KeyframeCache::~KeyframeCache() {
+  if (stored_) trim();
+}
+
+std::string KeyframeCache::key(std::string_view blob_id, std::string_view file_name,
+                               const ReadLimits& limits, const AnalysisOptions& options) {
+  // Of the options, only epsilon reaches make_keyframe (hierarchy and groups); %a is exact.
+  char epsilon[64];
+  std::snprintf(epsilon, sizeof epsilon, "%a", options.epsilon);
+  std::string key = "blob ";
+  key += blob_id;
+  key += "\nreader ";
+  key += extension_of(file_name);
+  key += "\nlimits " + std::to_string(limits.max_bytes) + " " +
+         std::to_string(limits.max_triangles) + " " + std::to_string(limits.importer_memory) +
+         " " + std::to_string(limits.importer_cpu_seconds) + " " +
+         std::to_string(limits.importer_wall_seconds);
+  key += "\nepsilon ";
+  key += epsilon;
+  key += "\nengine ";
+  key += engine_id();
+  key += '\n';
+  return key;
+}
+
+std::string KeyframeCache::path_of(const std::string& key) const {
+  const std::string h = sha256_hex(key);
+  return dir_ + h.substr(0, 2) + "/" + h.substr(2);
+}
+
+std::optional<StoredKeyframe> KeyframeCache::find(const std::string& key, SurfacePool* pool) {
+  std::optional<std::string> bytes = read(key);
+  if (!bytes) return std::nullopt;
+  std::optional<StoredKeyframe> stored = decode_keyframe(*bytes, key, pool);
+  if (!stored) erase(key);  // corrupt or from a colliding key: it would never be read
+  return stored;
+}
+
+void KeyframeCache::store(const std::string& key, const StoredKeyframe& stored) {
+  if (writable_) write(key, encode_keyframe(key, stored));
+}
+
+std::optional<std::string> KeyframeCache::read(const std::string& key) {
+  const std::string path = path_of(key);
+  std::optional<std::string> bytes = read_file(path);
+  if (bytes && writable_) ::utimensat(AT_FDCWD, path.c_str(), nullptr, 0);  // recently used
+  return bytes;
+}
+
+void KeyframeCache::erase(const std::string& key) {
+  if (writable_) ::unlink(path_of(key).c_str());
+}
+
+void KeyframeCache::write(const std::string& key, std::string_view bytes) {
+  if (!writable_) return;
+  if (bytes.size() > max_bytes_ / 4) return;  // one entry must not empty the cache
+  const std::string path = path_of(key);
+  const std::string folder = path.substr(0, path.rfind('/'));
+  std::error_code ec;
+  fs::create_directories(folder, ec);
+  if (ec) {
+    writable_ = false;  // read-only: say nothing, run without storing
+    return;
+  }
+  const std::string temporary =
+      folder + "/" + std::string(kTemporaryPrefix) + std::to_string(::getpid()) + "-" +
+      std::to_string(counter_.fetch_add(1)) + "-" +
+      std::to_string(std::hash<std::thread::id>{}(std::this_thread::get_id()));
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+  if (fd < 0) {
+    writable_ = false;
+    return;
+  }
+  const bool written = write_all(fd, bytes);
+  const bool closed = ::close(fd) == 0;
+  if (!written || !closed || ::rename(temporary.c_str(), path.c_str()) != 0) {
+    ::unlink(temporary.c_str());
+    return;
+  }
+  stored_ = true;
+}
+
+void KeyframeCache::trim() {
+  struct Entry {
+    int64_t mtime;
+    uint64_t bytes;
+    std::string path;
+  };
+  std::vector<Entry> entries;
+  uint64_t total = 0;
+  const int64_t now = int64_t(std::time(nullptr));
+  std::error_code ec;
+  for (fs::directory_iterator folder(dir_, ec), end; !ec && folder != end; folder.increment(ec)) {
+    if (!folder->is_directory(ec)) continue;
+    std::error_code inner;
+    for (fs::directory_iterator it(folder->path(), inner); !inner && it != end;
+         it.increment(inner)) {
+      struct stat st;
+      const std::string path = it->path().string();
+      if (::lstat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) continue;
+      if (it->path().filename().string().starts_with(kTemporaryPrefix)) {
+        if (now - int64_t(st.st_mtime) > kStaleTemporarySeconds) ::unlink(path.c_str());
+        continue;
+      }
+      entries.push_back({int64_t(st.st_mtime), uint64_t(st.st_size), path});
+      total += uint64_t(st.st_size);
+    }
+  }
+  if (total <= max_bytes_) return;
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.mtime != b.mtime ? a.mtime < b.mtime : a.path < b.path;
+  });
+  for (const Entry& e : entries) {
+    if (total <= max_bytes_) break;
+    if (::unlink(e.path.c_str()) == 0) total -= e.bytes;
+  }
+}
+
+}  // namespace meshlog

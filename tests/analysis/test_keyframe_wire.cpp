@@ -1,0 +1,164 @@
+// keyframe_wire and ComparisonMemo's bytes: what the cache and the notes that share it hold must
+// come back exactly, and anything else — cut short, a byte changed, numbers that lie — must be
+// refused without a crash or an allocation sized by the bytes.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <limits>
+
+#include "analysis/comparison_memo.hpp"
+#include "analysis/keyframe_wire.hpp"
+#include "analysis/make_keyframe.hpp"
+#include "support/table_model.hpp"
+
+using namespace meshlog;
+
+namespace {
+
+StoredKeyframe table_keyframe(SurfacePool& pool) {
+  return {make_keyframe(test::table_model({.lamp = true}), {}, &pool), "obj", "padded"};
+}
+
+void check_same(const Keyframe& a, const Keyframe& b) {
+  REQUIRE(a.components.size() == b.components.size());
+  CHECK(a.names == b.names);
+  CHECK(a.polygons == b.polygons);
+  CHECK(a.groups == b.groups);
+  CHECK(a.scale == b.scale);
+  CHECK(a.geometry_hash == b.geometry_hash);
+  for (size_t c = 0; c < a.components.size(); ++c) {
+    const Component &x = a.components[c], &y = b.components[c];
+    CHECK(x.centroid == y.centroid);
+    CHECK(x.axes == y.axes);
+    CHECK(x.extents == y.extents);
+    CHECK(x.parent == y.parent);
+    CHECK(x.group == y.group);
+    CHECK(x.name == y.name);
+    CHECK(x.hash == y.hash);
+    const PartSurface s = a.surface(uint32_t(c)), t = b.surface(uint32_t(c));
+    CHECK(std::equal(s.positions.begin(), s.positions.end(), t.positions.begin(),
+                     t.positions.end()));
+    CHECK(std::equal(s.triangles.begin(), s.triangles.end(), t.triangles.begin(),
+                     t.triangles.end()));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("keyframe_wire: a keyframe comes back exactly, its surfaces shared", "[analysis][cache]") {
+  SurfacePool pool;
+  const StoredKeyframe stored = table_keyframe(pool);
+  const std::string bytes = encode_keyframe("key", stored);
+  std::optional<StoredKeyframe> back = decode_keyframe(bytes, "key", &pool);
+  REQUIRE(back);
+  CHECK(back->format == "obj");
+  CHECK(back->warning == "padded");
+  check_same(stored.keyframe, back->keyframe);
+  // Through the same pool, the decoded surfaces are the very ones already there.
+  for (size_t c = 0; c < stored.keyframe.surfaces.size(); ++c) {
+    CHECK(back->keyframe.surfaces[c] == stored.keyframe.surfaces[c]);
+    CHECK(back->keyframe.surfaces[c]->content != 0);
+  }
+  CHECK(!decode_keyframe(bytes, "another key", &pool));
+}
+
+TEST_CASE("keyframe_wire: cut short or changed anywhere, a record is refused", "[analysis][cache]") {
+  SurfacePool pool;
+  const std::string bytes = encode_keyframe("key", table_keyframe(pool));
+  for (size_t n = 0; n < bytes.size(); ++n) {
+    INFO(n);
+    REQUIRE(!decode_keyframe(std::string_view(bytes).substr(0, n), "key"));
+  }
+  for (size_t at = 0; at < bytes.size(); at += 7) {
+    std::string changed = bytes;
+    changed[at] = char(changed[at] ^ 0x10);
+    INFO(at);
+    REQUIRE(!decode_keyframe(changed, "key"));
+  }
+  CHECK(!decode_keyframe(bytes + "x", "key"));
+}
+
+TEST_CASE("keyframe_wire: a well-formed record whose numbers lie is refused", "[analysis][cache]") {
+  SurfacePool pool;
+  const StoredKeyframe good = table_keyframe(pool);
+  REQUIRE(decode_keyframe(encode_keyframe("k", good), "k"));
+  auto refused = [&](auto&& spoil) {
+    StoredKeyframe bad = good;
+    spoil(bad.keyframe);
+    return !decode_keyframe(encode_keyframe("k", bad), "k");  // the checksum is right
+  };
+  auto surface_of = [](Keyframe& k, size_t c) {
+    auto copy = std::make_shared<SurfaceData>(*k.surfaces[c]);
+    k.surfaces[c] = copy;
+    return copy;
+  };
+  CHECK(refused([&](Keyframe& k) { surface_of(k, 0)->triangles[0][1] = 1u << 30; }));
+  CHECK(refused([&](Keyframe& k) {
+    surface_of(k, 1)->positions[0].x() = std::numeric_limits<double>::quiet_NaN();
+  }));
+  CHECK(refused([&](Keyframe& k) { surface_of(k, 0)->triangles.pop_back(); }));
+  CHECK(refused([](Keyframe& k) { k.components[0].parent = int32_t(k.components.size()); }));
+  CHECK(refused([](Keyframe& k) { k.components[0].group = k.groups; }));
+  CHECK(refused([](Keyframe& k) { k.components[0].name = int32_t(k.names.size()); }));
+  CHECK(refused([](Keyframe& k) { k.components[1].centroid.y() = INFINITY; }));
+  CHECK(refused([](Keyframe& k) { k.polygons += 1; }));
+  CHECK(refused([](Keyframe& k) { k.surfaces.pop_back(); }));
+}
+
+TEST_CASE("comparison memo: entries come back exactly, and only whole lists", "[analysis][cache]") {
+  PartComparison c;
+  c.motion.rotation << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  c.motion.translation = Vec3(1, 2, 3);
+  c.translation = Vec3(0.5, 0, 0);
+  c.degrees = 90;
+  c.distance = std::numeric_limits<double>::infinity();  // a motion-only result
+  c.same_shape = false;
+  c.size_before = Vec3(1, 2, 3);
+  c.size_after = Vec3(1, 2, 4);
+  c.regions.push_back({Vec3(0, 0, 0), Vec3(1, 1, 1), Vec3(0.5, 0.5, 0.5), 2, 1, 0.25});
+  ComparisonMemo memo;
+  memo.insert({1, 2}, 77, c);
+  memo.insert({3, 4}, 78, PartComparison{});
+  CHECK(!memo.encode({77}, false).value().empty());
+  const std::string bytes = memo.encode({77, 78}, true).value();
+
+  ComparisonMemo back;
+  REQUIRE(back.decode(bytes));
+  CHECK(back.size() == 2);
+  const PartComparison got = back.find({1, 2}).value();
+  CHECK(got.motion.rotation == c.motion.rotation);
+  CHECK(got.motion.translation == c.motion.translation);
+  CHECK(got.degrees == 90);
+  CHECK(std::isinf(got.distance));
+  CHECK(!got.same_shape);
+  CHECK(got.size_after == c.size_after);
+  REQUIRE(got.regions.size() == 1);
+  CHECK(got.regions[0].max_deviation == 0.25);
+  CHECK(!back.find({1, 3}));
+  // Entries read back are not new: nothing to store again.
+  CHECK(!back.encode({77, 78}, true));
+
+  for (size_t n = 0; n < bytes.size(); ++n) REQUIRE(!ComparisonMemo().decode(bytes.substr(0, n)));
+  std::string changed = bytes;
+  changed[changed.size() / 2] ^= 1;
+  CHECK(!ComparisonMemo().decode(changed));
+}
+
+TEST_CASE("comparison memo: a key changes with anything compare_parts reads", "[analysis][cache]") {
+  SurfacePool pool;
+  const Keyframe k = table_keyframe(pool).keyframe;
+  const PartSurface a = k.surface(0), b = k.surface(1);
+  const Component &p = k.components[0], &q = k.components[1];
+  const MemoKey base = memo_key(a, p, b, q, {}, {}).value();
+  CHECK(memo_key(a, p, b, q, {}, {}).value() == base);
+  CHECK(!(memo_key(b, p, b, q, {}, {}).value() == base));
+  CHECK(!(memo_key(a, q, b, q, {}, {}).value() == base));
+  CHECK(!(memo_key(a, p, b, q, {.tolerance = 1e-3}, {}).value() == base));
+  CHECK(!(memo_key(a, p, b, q, {.motion_only = true}, {}).value() == base));
+  Similarity turned;
+  turned.scale = 2;
+  CHECK(!(memo_key(a, p, b, q, {}, turned).value() == base));
+  // A surface nobody hashed (not built through a pool) is not remembered.
+  PartSurface unhashed = a;
+  unhashed.content = 0;
+  CHECK(!memo_key(unhashed, p, b, q, {}, {}));
+}
