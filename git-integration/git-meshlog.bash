@@ -9,7 +9,7 @@
 
 # Option lists, kept next to each command's usage text (src/cli/command.cpp kUsage and the
 # usage of each src/cli/run_<sub>.cpp).
-__git_meshlog_subcommands="diff summary blame check setup"
+__git_meshlog_subcommands="diff summary blame check setup cache"
 __git_meshlog_log_opts="
 	--max-count= --skip= --since= --until= --after= --before=
 	--reverse --no-reverse --full-history --no-full-history --first-parent --no-first-parent
@@ -27,6 +27,7 @@ __git_meshlog_blame_opts="--format= --color --color= --no-color --lfs-fetch --no
 __git_meshlog_check_opts="--part= --against= --rev= --tolerance= --polygons= --quiet
 	--lfs-fetch --no-lfs-fetch --cache --no-cache"
 __git_meshlog_setup_opts="--global --no-global"
+__git_meshlog_cache_opts="--export --import"
 
 # Adds the model files (by extension, any case) and directories that start with $cur to
 # COMPREPLY, in file mode so bash quotes them and ends directories with '/'.
@@ -145,6 +146,10 @@ _git_meshlog ()
 		;;
 	setup)
 		COMPREPLY=()
+		;;
+	cache)
+		COMPREPLY=()
+		__git_meshlog_models
 		;;
 	esac
 }

@@ -20,6 +20,8 @@ git-meshlog - the part-level history of a 3D model in git
 
 *git meshlog setup* [*--global*]
 
+*git meshlog cache* (*--export* [_revision_] [*--*] _path_ | *--import*)
+
 # DESCRIPTION
 
 *git meshlog* walks the commits that changed a model file, reads every version straight from
@@ -277,8 +279,24 @@ git bisect run git meshlog check model.obj --part leg --against good
 	*--global* into the user's config and attributes file; prints every line it adds and adds
 	nothing twice. Both files are staged beside themselves and renamed over only when both
 	were staged, so a failure half way writes neither. A pattern the user already gave an
-	attribute of their own (*\*.obj -diff*) is left alone, with a warning. The only command
-	that writes outside the keyframe cache.
+	attribute of their own (*\*.obj -diff*) is left alone, with a warning. With
+	*cache --export*, the only command that writes outside the keyframe cache.
+
+*cache --export* [_revision_] [*--*] _path_
+	Analyses _path_'s history up to _revision_ (default HEAD) as the log does, which fills the
+	keyframe cache, and writes the cache entries of its versions as notes on
+	*refs/notes/meshlog*: one note per blob, text (base64 of the entries), in one commit on
+	that ref, which moves only if nothing else moved it meanwhile. Entries of other builds
+	already in a note are kept. Writes objects and that ref, nothing else; nothing when the
+	notes already hold the entries.
+
+*cache --import*
+	Takes the entries of *refs/notes/meshlog* that this build can use into the keyframe
+	cache, each checked as a cache read checks it and against the blob its note is on. A CI
+	job that runs *cache --export* and pushes *refs/notes/meshlog* lets everyone who fetches
+	it (*git fetch origin refs/notes/meshlog:refs/notes/meshlog*) and imports it run warm.
+	Import notes only from where you would take the model's history itself: an entry is
+	believed, not recomputed.
 
 # CONFIGURATION
 

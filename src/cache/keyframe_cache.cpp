@@ -97,6 +97,10 @@ std::string KeyframeCache::key(std::string_view blob_id, std::string_view file_n
   return key;
 }
 
+bool KeyframeCache::ours(std::string_view key) {
+  return key.find("\nengine " + std::string(engine_id()) + "\n") != std::string_view::npos;
+}
+
 std::string KeyframeCache::path_of(const std::string& key) const {
   const std::string h = sha256_hex(key);
   return dir_ + h.substr(0, 2) + "/" + h.substr(2);

@@ -38,6 +38,11 @@ class KeyframeCache {
   static std::string key(std::string_view blob_id, std::string_view file_name,
                          const ReadLimits& limits, const AnalysisOptions& options);
 
+  // The key of the comparisons into the parts of the keyframe with key `key` (analyze_report).
+  static std::string comparisons_key(const std::string& key) { return key + "comparisons\n"; }
+  // Whether `key` is one of this build's (its engine line is engine_id()).
+  static bool ours(std::string_view key);
+
   // All four safe from several threads at once.
   std::optional<StoredKeyframe> find(const std::string& key, SurfacePool* pool);
   void store(const std::string& key, const StoredKeyframe& stored);

@@ -4,6 +4,7 @@
 #include <cassert>
 #include <iterator>
 #include <map>
+#include <unordered_map>
 #include <unordered_set>
 
 #include "analysis/analyze.hpp"
@@ -194,9 +195,6 @@ void analyze_graph(Report& report, const AnalysisOptions& options) {
   report.timeline = join_chains(report.keyframes, chains, parts, links);
 }
 
-// The cache entry of the comparisons into the parts of the keyframe with cache key `key`.
-std::string comparisons_key(const std::string& key) { return key + "comparisons\n"; }
-
 }  // namespace
 
 void analyze_report(Report& report, const AnalysisOptions& options, KeyframeCache* cache) {
@@ -204,20 +202,29 @@ void analyze_report(Report& report, const AnalysisOptions& options, KeyframeCach
   ComparisonMemo memo;
   for (const std::string& key : report.cache_keys) {
     if (key.empty()) continue;
-    std::optional<std::string> bytes = cache->read(comparisons_key(key));
-    if (bytes && !memo.decode(*bytes)) cache->erase(comparisons_key(key));
+    const std::string comparisons = KeyframeCache::comparisons_key(key);
+    std::optional<std::string> bytes = cache->read(comparisons);
+    if (bytes && !memo.decode(*bytes)) cache->erase(comparisons);
   }
   {
     UseComparisonMemo use(&memo);
     analyze_graph(report, options);
   }
-  for (size_t k = 0; k < report.keyframes.size() && k < report.cache_keys.size(); ++k) {
-    if (report.cache_keys[k].empty()) continue;
-    std::unordered_set<uint64_t> contents;
-    for (const auto& surface : report.keyframes[k].surfaces)
-      if (surface->content) contents.insert(surface->content);
-    if (std::optional<std::string> bytes = memo.encode(contents, true))
-      cache->write(comparisons_key(report.cache_keys[k]), *bytes);
+  // Each comparison is kept once, with the newest keyframe that has its new surface (an
+  // unchanged part's surface is in many): a full run reads each once, and the newest version,
+  // in every window of the log (-n), has it. A file is rewritten only when it gains something.
+  const size_t n = std::min(report.keyframes.size(), report.cache_keys.size());
+  std::unordered_map<uint64_t, size_t> owner;
+  for (size_t k = 0; k < n; ++k)
+    if (!report.cache_keys[k].empty())
+      for (const auto& surface : report.keyframes[k].surfaces)
+        if (surface->content) owner[surface->content] = k;
+  std::vector<std::unordered_set<uint64_t>> owned(n);
+  for (const auto& [content, k] : owner) owned[k].insert(content);
+  for (size_t k = 0; k < n; ++k) {
+    if (owned[k].empty()) continue;
+    if (std::optional<std::string> bytes = memo.encode(owned[k], true))
+      cache->write(KeyframeCache::comparisons_key(report.cache_keys[k]), *bytes);
   }
 }
 

@@ -18,7 +18,7 @@ namespace meshlog {
 const char* const kUsage =
     "usage: git meshlog [<options>] [<revision-range>] [--] <path>\n"
     "   or: git meshlog --no-index [<options>] <file>...\n"
-    "   or: git meshlog (diff | summary | blame | check | setup) ...   (each with -h)\n"
+    "   or: git meshlog (diff | summary | blame | check | setup | cache) ...   (each with -h)\n"
     "\n"
     "    -n, --max-count=<n>   show at most the <n> newest versions\n"
     "    --skip=<n>            skip the <n> newest versions\n"

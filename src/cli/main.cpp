@@ -11,6 +11,7 @@
 
 #include "cli/command.hpp"
 #include "cli/run_blame.hpp"
+#include "cli/run_cache.hpp"
 #include "cli/run_check.hpp"
 #include "cli/run_diff.hpp"
 #include "cli/run_log.hpp"
@@ -31,7 +32,7 @@ struct Subcommand {
 constexpr Subcommand kSubcommands[] = {
     {"diff", meshlog::run_diff},   {"summary", meshlog::run_summary},
     {"blame", meshlog::run_blame}, {"check", meshlog::run_check},
-    {"setup", meshlog::run_setup},
+    {"setup", meshlog::run_setup}, {"cache", meshlog::run_cache},
 };
 
 // Whether `man -w git-meshlog` finds the page (its output and errors go to /dev/null).

@@ -84,7 +84,7 @@ int run_log(Command cmd) {
     if (cmd.revisions.empty() || what.find("bad revision '" + cmd.revisions[0] + "'") ==
                                      std::string_view::npos)
       throw;
-    for (const char* sub : {"diff", "summary", "blame", "check", "setup"}) {
+    for (const char* sub : {"diff", "summary", "blame", "check", "setup", "cache"}) {
       if (edit_distance(cmd.revisions[0], sub, 2) <= 2)
         throw FatalError(fmt::format("{}\nhint: did you mean 'git meshlog {}'?", what, sub),
                          e.exit_code);

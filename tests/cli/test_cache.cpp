@@ -12,6 +12,7 @@
 #include "generate_sequence.hpp"
 #include "support/git_repo.hpp"
 #include "support/meshlog_runner.hpp"
+#include "support/run_process.hpp"
 #include "write_mesh.hpp"
 
 using namespace meshlog;
@@ -187,4 +188,89 @@ TEST_CASE("cache: meshlog.cacheSize bounds it, the least recently used entries g
       git_unchanged(repo.dir(), {"-c", "meshlog.cacheSize=lots", "meshlog", "model.obj"});
   CHECK(bad.exit_code == 128);
   CHECK(contains(bad.err, "bad config value 'lots' for 'meshlog.cacheSize'"));
+}
+
+namespace {
+
+// `git meshlog cache <args>`, which may write (notes, the cache): no unchanged-tree check.
+ProcessResult cache_command(const GitRepo& repo, std::vector<std::string> args) {
+  args.insert(args.begin(), {"git", "meshlog", "cache"});
+  return run_process(args, repo.dir(), git_env(repo.dir()));
+}
+
+size_t count_after(const std::string& text, const std::string& before_number) {
+  const size_t at = text.find(before_number);
+  return at == std::string::npos ? SIZE_MAX : std::stoul(text.substr(at + before_number.size()));
+}
+
+}  // namespace
+
+TEST_CASE("cache: --export writes only notes, --import makes a clone warm", "[cli][cache]") {
+  GitRepo origin;
+  commit_sequence(origin, 10);
+  const std::string uncached = json_log(origin, {"--no-cache"});
+  const std::string refs = origin.git("for-each-ref");
+  const std::string index = origin.git("ls-files --stage");
+  const auto tree = hash_tree(origin.dir() + "/.git/refs/heads");
+
+  ProcessResult exported = cache_command(origin, {"--export", "model.obj"});
+  INFO(exported.err);
+  REQUIRE(exported.exit_code == 0);
+  CHECK(split_lines(origin.git("notes --ref meshlog list")).size() == 5);  // one per version
+  std::string refs_after;
+  for (const std::string& line : split_lines(origin.git("for-each-ref")))
+    if (!contains(line, "refs/notes/meshlog")) refs_after += line + "\n";
+  CHECK(refs_after == refs);
+  CHECK(origin.git("ls-files --stage") == index);
+  CHECK(origin.git("status --porcelain").empty());
+  CHECK(hash_tree(origin.dir() + "/.git/refs/heads") == tree);
+  const size_t entries = cache_files(origin).size();
+  CHECK(count_after(exported.err, "exported ") == entries);
+  // Again: the notes hold it all already, no new commit.
+  const std::string notes_commit = origin.git("rev-parse refs/notes/meshlog");
+  REQUIRE(cache_command(origin, {"--export", "model.obj"}).exit_code == 0);
+  CHECK(origin.git("rev-parse refs/notes/meshlog") == notes_commit);
+
+  GitRepo clone(origin.dir());
+  clone.git("fetch -q origin refs/notes/meshlog:refs/notes/meshlog");
+  ProcessResult imported = cache_command(clone, {"--import"});
+  INFO(imported.err);
+  REQUIRE(imported.exit_code == 0);
+  CHECK(count_after(imported.err, "imported ") == entries);
+  CHECK(cache_files(clone).size() == entries);
+  // Warm from the first run: the same log, and nothing left to compute and store.
+  CHECK(json_log(clone) == uncached);
+  CHECK(cache_files(clone).size() == entries);
+
+  SECTION("notes that lie are left out") {
+    fs::remove_all(clone.dir() + "/.git/meshlog");
+    const std::vector<std::string> annotated = split_lines(clone.git("notes --ref meshlog list"));
+    REQUIRE(annotated.size() == 5);
+    auto field = [](const std::string& line, int n) {
+      return n == 0 ? line.substr(0, line.find(' ')) : line.substr(line.find(' ') + 1);
+    };
+    // One version's note put on another blob, and garbage on a third.
+    clone.git("notes --ref meshlog add -f -C " + field(annotated[0], 0) + " " +
+              field(annotated[1], 1));
+    clone.git("notes --ref meshlog add -f -m garbage " + field(annotated[2], 1));
+    ProcessResult r = cache_command(clone, {"--import"});
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(count_after(r.err, "other builds or settings left out, ") >= 2);
+    CHECK(json_log(clone) == uncached);
+  }
+}
+
+TEST_CASE("cache: bad usage is a usage error", "[cli][cache]") {
+  GitRepo repo;
+  commit_sequence(repo, 8);
+  CHECK(cache_command(repo, {}).exit_code == 129);
+  CHECK(cache_command(repo, {"--export"}).exit_code == 129);
+  CHECK(cache_command(repo, {"--export", "--import", "model.obj"}).exit_code == 129);
+  CHECK(cache_command(repo, {"--import", "model.obj"}).exit_code == 129);
+  ProcessResult off = run_process({"git", "-c", "meshlog.cache=false", "meshlog", "cache", "--import"},
+                                  repo.dir(), git_env(repo.dir()));
+  CHECK(off.exit_code == 128);
+  CHECK(contains(off.err, "the keyframe cache is off"));
+  CHECK(!fs::exists(repo.dir() + "/.git/refs/notes/meshlog"));
 }
