@@ -6,6 +6,8 @@
 //   --scale           also a history of 10 versions of a ~1.5M-triangle, ~2,000-part OBJ (one
 //                     part edited per commit), with peak memory against the newest version alone
 //                     (--no-index) and that version's Assimp import alone (issue 9's evidence)
+//   --bisect          also `git bisect run git meshlog check` on the generated history, for the
+//                     first commit that moved a part: with the keyframe cache off, cold and warm
 //   <git-meshlog>     the binary to time; default: the git-meshlog next to this program
 //   <histories-dir>   folder of *.bundle histories; default: shared/data/histories beside the
 //                     checkout (found from this source file's path); skipped when absent
@@ -32,6 +34,7 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -337,12 +340,65 @@ Timing bench(const Context& ctx, const Repo& repo) {
   return meshlog;
 }
 
+// The first commit of the generated history that edits a part which was there from the start:
+// `git bisect run git meshlog check` must find it. Timed with the cache off (meshlog.cache=false
+// reaches every check through GIT_CONFIG_PARAMETERS), cold (cache removed) and warm.
+void bench_bisect(const Context& ctx, const Repo& repo, const meshlog::GenerateOptions& options) {
+  const meshlog::GeneratedSequence sequence = meshlog::generate_sequence(options);
+  const size_t frames = sequence.frames.size();
+  std::vector<uint32_t> first_edit(sequence.part_names.size(), UINT32_MAX);
+  for (const meshlog::TruthEvent& e : sequence.truth)
+    if (e.part < first_edit.size()) first_edit[e.part] = std::min(first_edit[e.part], e.frame);
+  // A part of frame 0 with a unique name, first edited nearest the middle of the history.
+  std::map<std::string, int> names;
+  for (const meshlog::FramePart& p : sequence.parts[0]) ++names[sequence.part_names[p.part]];
+  int64_t part = -1;
+  for (const meshlog::FramePart& p : sequence.parts[0]) {
+    const uint32_t f = first_edit[p.part];
+    if (f == UINT32_MAX || names[sequence.part_names[p.part]] != 1) continue;
+    if (part < 0 || std::abs(int64_t(f) - int64_t(frames / 2)) <
+                        std::abs(int64_t(first_edit[part]) - int64_t(frames / 2)))
+      part = p.part;
+  }
+  if (part < 0) {
+    fmt::print("\nbisect: skipped, no part of frame 0 is edited later\n");
+    return;
+  }
+  const std::string name = sequence.part_names[size_t(part)];
+  const std::vector<std::string> commits =
+      split_lines(git(ctx, repo.dir, {"rev-list", "--reverse", "HEAD"}));
+  const std::string expected = commits.at(first_edit[size_t(part)]);
+  auto run_bisect = [&](bool cache_on) {
+    git(ctx, repo.dir, {"bisect", "start", commits.back(), commits.front()});
+    std::vector<std::string> argv = {"git"};
+    if (!cache_on) argv.insert(argv.end(), {"-c", "meshlog.cache=false"});
+    argv.insert(argv.end(), {"bisect", "run", ctx.meshlog.string(), "check", "-q", repo.file,
+                             "--part", name});
+    ProcessResult r = run(argv, repo.dir, Out::capture, ctx.err_file);
+    git(ctx, repo.dir, {"bisect", "reset"});
+    const bool found = r.out.find(expected + " is the first bad commit") != std::string::npos;
+    return std::make_pair(r.wall_ms, found);
+  };
+  const fs::path cache = repo.dir / ".git" / "meshlog";
+  fs::remove_all(cache);
+  auto [off_ms, off_found] = run_bisect(false);
+  fs::remove_all(cache);
+  auto [cold_ms, cold_found] = run_bisect(true);
+  auto [warm_ms, warm_found] = run_bisect(true);
+  fmt::print("\nbisect over {} commits for the first edit of \"{}\" (frame {}): cache off "
+             "{:.0f} ms, cold {:.0f} ms, warm {:.0f} ms ({:.2f}x of off); found it: {}\n",
+             commits.size(), name, first_edit[size_t(part)], off_ms, cold_ms, warm_ms,
+             warm_ms / std::max(off_ms, 1e-3),
+             off_found && cold_found && warm_found ? "yes" : "NO");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
     const bool scale = std::erase(args, "--scale") > 0;
+    const bool bisect = std::erase(args, "--bisect") > 0;
     fs::path meshlog = args.size() > 0 ? fs::path(args[0])
                                 : fs::canonical("/proc/self/exe").parent_path() / "git-meshlog";
     if (!fs::exists(meshlog)) throw std::runtime_error("no git-meshlog at " + meshlog.string());
@@ -409,6 +465,7 @@ int main(int argc, char** argv) {
       Timing history = bench(ctx, repo);
       if (repo.name == "generated-2000x10") bench_alone(ctx, repo, history);
     }
+    if (bisect) bench_bisect(ctx, repos.front(), generated);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fatal: %s\n", e.what());
     return 128;

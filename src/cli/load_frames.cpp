@@ -100,6 +100,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       f.format = loaded.mesh.format;
       f.warning = loaded.warning;
       Keyframe k = make_keyframe(loaded.mesh, options, &pool);
+      loaded = LoadResult{};  // the mesh goes before the cache's copy of the keyframe is made
       if (!cache_key.empty() && !read_siblings)
         cache->store(cache_key, {k, f.format, f.warning});
       f.components = uint32_t(k.components.size());
