@@ -16,17 +16,28 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(OpenMesh REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Catch2 REQUIRED)
+find_package(PNG REQUIRED)
 
 # Everything under src/ but the entry point is one library, so tests and benchmarks link the
 # same code the tool runs.
 file(GLOB_RECURSE MESHLOG_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM MESHLOG_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
-add_library(meshlog STATIC ${MESHLOG_SOURCES})
+# The HTML page's scripts and style sheet are ordinary files, copied into the binary as byte
+# arrays when they change.
+set(MESHLOG_HTML_FILES page.html page.css viewer.js timeline.js page.js)
+list(TRANSFORM MESHLOG_HTML_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/src/render/html/
+     OUTPUT_VARIABLE MESHLOG_HTML_PATHS)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/src/render/html
+          "-DFILES=${MESHLOG_HTML_FILES}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}/html_assets.cpp
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${MESHLOG_HTML_PATHS} cmake/embed_files.cmake VERBATIM)
+add_library(meshlog STATIC ${MESHLOG_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/html_assets.cpp)
 target_include_directories(meshlog PUBLIC src)
 target_compile_options(meshlog PRIVATE -Wall -Wextra)
 target_compile_definitions(meshlog PUBLIC MESHLOG_VERSION="${PROJECT_VERSION}")
 target_link_libraries(meshlog PUBLIC PkgConfig::LIBGIT2 assimp::assimp Eigen3::Eigen
-                      OpenMeshCore fmt::fmt)
+                      OpenMeshCore fmt::fmt PNG::PNG)
 
 add_executable(git-meshlog src/cli/main.cpp)
 target_link_libraries(git-meshlog PRIVATE meshlog)
@@ -61,6 +72,13 @@ target_compile_definitions(meshlog_tests PRIVATE
 add_dependencies(meshlog_tests git-meshlog)
 include(Catch)
 catch_discover_tests(meshlog_tests)
+
+# The HTML page in headless chromium (tests/browser/): puppeteer-core is installed from npm into
+# build/browser on the first run, at the version tests/browser/package-lock.json pins.
+add_test(NAME browser.page
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tests/browser/run.sh $<TARGET_FILE:git-meshlog>
+          ${CMAKE_CURRENT_BINARY_DIR}/browser page.test.cjs)
+set_tests_properties(browser.page PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 install(TARGETS git-meshlog RUNTIME DESTINATION bin)
 

@@ -15,12 +15,12 @@ __git_meshlog_log_opts="
 	--reverse --no-reverse --full-history --no-full-history --first-parent --no-first-parent
 	--graph --no-graph
 	--follow --no-follow --oneline --stat --timeline --part= --no-index
-	--format= --compress --no-compress --color --color= --no-color
+	--format= --html --html= --png= --up= --compress --no-compress --color --color= --no-color
 	--no-pager --paginate --quiet --no-quiet --verbose --no-verbose
 	--lfs-fetch --no-lfs-fetch --alpha= --sigma= --tolerance= --version
 "
-__git_meshlog_diff_opts="--format= --color --color= --no-color --exit-code --no-exit-code
-	--lfs-fetch --no-lfs-fetch"
+__git_meshlog_diff_opts="--format= --html --html= --color --color= --no-color --exit-code
+	--no-exit-code --lfs-fetch --no-lfs-fetch"
 __git_meshlog_summary_opts=""
 __git_meshlog_blame_opts="--format= --color --color= --no-color --lfs-fetch --no-lfs-fetch"
 __git_meshlog_check_opts="--part= --against= --rev= --tolerance= --polygons= --quiet
@@ -55,9 +55,14 @@ __git_meshlog_option_value ()
 {
 	case "$cur" in
 	--format=*)  __gitcomp "text json" "" "${cur##--format=}"; return 0 ;;
+	--up=*)      __gitcomp "y z" "" "${cur##--up=}"; return 0 ;;
 	--color=*)   __gitcomp "always never auto" "" "${cur##--color=}"; return 0 ;;
 	--against=*|--rev=*)
 		__git_complete_refs --cur="${cur#*=}"; return 0 ;;
+	--html=*|--png=*)
+		local value=${cur#*=}
+		COMPREPLY=($(compgen -f -P "${cur%%=*}=" -- "$value")); compopt -o filenames +o nospace 2>/dev/null
+		return 0 ;;
 	--part=*|--tolerance=*|--polygons=*|--alpha=*|--sigma=*|--max-count=*|--skip=*|\
 	--since=*|--until=*|--after=*|--before=*)
 		return 0 ;;
@@ -66,7 +71,7 @@ __git_meshlog_option_value ()
 	--format)    __gitcomp "text json"; return 0 ;;
 	--against|--rev)
 		__git_complete_refs; return 0 ;;
-	-C)          COMPREPLY=($(compgen -d -- "$cur")); compopt -o filenames +o nospace 2>/dev/null; return 0 ;;
+	-C|--png)    COMPREPLY=($(compgen -d -- "$cur")); compopt -o filenames +o nospace 2>/dev/null; return 0 ;;
 	--part|--tolerance|--polygons|-n|--max-count|--skip|--alpha|--sigma)
 		return 0 ;;
 	esac

@@ -117,6 +117,36 @@ _revision-range_
 	commit, blob, path, author, date, subject, parents and the frame each step is from), flows (tracked parts) and events
 	(operations); the README documents the contract.
 
+*--html*[=_file_]
+	The history as one self-contained HTML page, written to _file_ (or to standard output,
+	never to a terminal): the timeline of §6.1 in SVG (one row per flow, compressed as
+	*--timeline* is with a button for every row, one column per version with its commit,
+	subject, author and date, the op glyphs, a curve from a template to each copy), a WebGL2
+	view of the selected version in the flows' colours with the step's changes on the model
+	(added and copied parts boxed, deleted ones as a red ghost of the version before, moved and
+	turned ones with a ghost at the old place, reshaped regions boxed; drag to turn, shift-drag
+	to pan, wheel to zoom, *fit*), a slider over the versions and a play button that blends
+	each version into the next as §6 does (moves and turns carried along, added parts fading
+	in, deleted ones out). A click on a part or a row highlights that flow in both, with its
+	blame beside the view. Everything is in the file (no network, opens from _file://_);
+	each distinct part surface is stored once, its points quantized to 16 bits, and past
+	400,000 distinct triangles the stored copy is coarsened by vertex clustering, which the
+	page says. With *--no-index* too.
+
+*--png*=_dir_
+	One PNG per shown step into _dir_ (made when missing), named _NNN-commit.png_
+	(_NNN.png_ with *--no-index*), each path printed on a line: the version before and the
+	version after side by side, the parts the step changed in the colour of their operation
+	(green added, red deleted, blue copied, cyan moved or turned, yellow resized or reshaped,
+	magenta refined or coarsened), the others grey, under one fixed camera that frames the
+	model over the whole history. Drawn by a software rasterizer: no GPU, no browser.
+
+*--up*=_y_|_z_
+	The axis *--html* and *--png* stand the model on. By default the one of the planes
+	y = 0 and z = 0 the model's box sits on (on both, the axis it is flattest along); on
+	neither, z for an STL (3D printing's axes) and y for the other formats. The page has a
+	button to switch.
+
 *--compress*, *--no-compress*
 	With *--no-index*, print the compressed log (§5.3). With *--timeline*, compress the
 	timeline (the default) or not.
@@ -230,7 +260,10 @@ _commit_)" where it went and "◌ part N back, after K versions without it" wher
 *diff* _old_ _new_
 	The part operations between two versions, each a file or _rev_:_path_, in the log's
 	style. *--format=json* prints the JSON document with two frames; *--exit-code* exits 1
-	when any part changed. Also accepts git's 7-argument external-diff call (_path_
+	when any part changed; *--html*[=_file_] writes the page of *--html* for the two versions,
+	with a button between the two drawn over each other and side by side (*git difftool -t
+	meshlog-html*, which *setup* configures, writes it to a new folder under *TMPDIR*, prints
+	its path and opens it with *BROWSER* or *xdg-open*). Also accepts git's 7-argument external-diff call (_path_
 	_old-file_ _old-hex_ _old-mode_ _new-file_ _new-hex_ _new-mode_, with /dev/null for an
 	added or deleted file), so it serves as *diff.external*, *GIT_EXTERNAL_DIFF* and, with
 	*difftool.meshlog.cmd = git-meshlog diff "$LOCAL" "$REMOTE"*, as *git difftool -t meshlog*.
@@ -267,7 +300,8 @@ _commit_)" where it went and "◌ part N back, after K versions without it" wher
 git bisect run git meshlog check model.obj --part leg --against good
 
 *setup* [*--global*]
-	Writes the textconv, cachetextconv and difftool settings into the repository's config and
+	Writes the textconv, cachetextconv and difftool settings (*meshlog* and *meshlog-html*)
+	into the repository's config and
 	the model patterns (*\*.obj diff=mesh*, ...) into *.git/info/attributes*, or with
 	*--global* into the user's config and attributes file; prints every line it adds and adds
 	nothing twice. Both files are staged beside themselves and renamed over only when both

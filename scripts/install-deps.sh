@@ -3,7 +3,10 @@
 # Idempotent: packages already present are left alone and apt-get is not called.
 set -euo pipefail
 packages=(build-essential cmake git libgit2-dev libassimp-dev libeigen3-dev libopenmesh-dev
-          libfmt-dev catch2 scdoc bash-completion zsh git-lfs)
+          libfmt-dev libpng-dev catch2 scdoc bash-completion zsh git-lfs chromium)
+# The browser tests drive chromium with puppeteer-core from npm; Node (18 or newer) and npm come
+# from Debian's archive unless some Node is there already.
+command -v node >/dev/null && command -v npm >/dev/null || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -35,6 +35,10 @@ const char* const kUsage =
     "    --part=<selector>     only one part: flow id, source name, or @x,y,z\n"
     "    --no-index            analyse the given files as keyframes, oldest first\n"
     "    --format=<text|json>  output format (default text)\n"
+    "    --html[=<file>]       the history as one HTML page (timeline, 3D view, playback),\n"
+    "                          to <file> or stdout\n"
+    "    --png=<dir>           one PNG per step in <dir>: before | after, changes in colour\n"
+    "    --up=<y|z>            the up axis of the page and the PNGs (default: guessed)\n"
     "    --compress            compress the timeline (§5.3); --no-compress for every step\n"
     "    --color[=<when>]      colour: always, never or auto (default); --no-color\n"
     "    --no-pager            do not pipe the output into a pager\n"
@@ -202,6 +206,20 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.color_set = cmd.color_set || a.starts_with("--color") || a == "--no-color";
     } else if (parse_switch(a, cmd)) {
       // --reverse, --graph, -q ... or their --no- forms, already applied
+    } else if (a == "--html" || a.starts_with("--html=")) {
+      // `--html` alone is stdout; the file only as `--html=<file>`, since the word after a bare
+      // `--html` is the model's path.
+      cmd.html = a == "--html" ? "" : std::string(a.substr(7));
+      if (a != "--html" && cmd.html->empty()) throw usage_error("--html= needs a file name");
+    } else if (a == "--no-html") {
+      cmd.html.reset();
+    } else if (auto v = value_of("--png")) {
+      if (v->empty()) throw usage_error("--png needs a folder");
+      cmd.png_dir = *v;
+    } else if (auto v = value_of("--up")) {
+      // --up=y or --up=z: the axis the pictures stand the model on.
+      if (*v != "y" && *v != "z") throw usage_error(fmt::format("--up expects y or z, got '{}'", *v));
+      cmd.z_up = *v == "z";
     } else if (a == "--oneline") {
       cmd.view = LogView::oneline;
     } else if (a == "--stat") {

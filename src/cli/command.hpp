@@ -25,6 +25,11 @@ struct Command {
   ColorWhen color = ColorWhen::auto_;
   bool color_set = false;
   std::optional<bool> compress;  // unset: the view's default
+  // --html[=<file>]: the history as one HTML page, in <file> ("" for stdout); --png <dir>: one
+  // picture per step in <dir> (empty: none).
+  std::optional<std::string> html;
+  std::string png_dir;
+  std::optional<bool> z_up;  // --up=<y|z> for the pictures; unset: Report::z_up's guess
 
   // --no-index: the keyframes, oldest first.
   std::vector<std::string> files;

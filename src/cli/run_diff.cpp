@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -18,6 +19,7 @@
 #include "cli/read_config.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/read_history.hpp"
+#include "cli/write_pictures.hpp"
 #include "git/read_file_at.hpp"
 #include "git/repository.hpp"
 #include "render/format_number.hpp"
@@ -41,11 +43,13 @@ struct DiffArgs {
   bool exit_code = false;
   bool help = false;
   std::optional<bool> lfs_fetch;  // unset: meshlog.lfsFetch
+  std::optional<std::string> html;  // --html[=<file>]: "" for stdout
   std::vector<std::string> operands;
 };
 
 // Accepted spellings: --format=text|json (also `--format json`), --color, --color=<when>,
-// --no-color, --exit-code, --no-exit-code, --lfs-fetch, --no-lfs-fetch, -h/--help, and `--`
+// --no-color, --exit-code, --no-exit-code, --lfs-fetch, --no-lfs-fetch, --html (stdout),
+// --html=<file>, --no-html, -h/--help, and `--`
 // before operands that start with '-'. Options may come anywhere before `--`; git's
 // external-diff call passes none.
 DiffArgs parse_diff_args(const std::vector<std::string>& args) {
@@ -67,6 +71,11 @@ DiffArgs parse_diff_args(const std::vector<std::string>& args) {
       d.exit_code = false;
     } else if (parse_lfs_option(a, d.lfs_fetch)) {
       // --lfs-fetch or --no-lfs-fetch, already applied
+    } else if (a == "--html" || a.starts_with("--html=")) {
+      d.html = a.substr(std::min<size_t>(a.size(), 7));
+      if (a != "--html" && d.html->empty()) throw diff_usage("--html= needs a file name");
+    } else if (a == "--no-html") {
+      d.html.reset();
     } else {
       throw diff_usage(fmt::format("unknown option '{}'", a));
     }
@@ -261,7 +270,14 @@ int run_diff(const std::vector<std::string>& args) {
 
   std::string out;
   bool changed = true;  // git calls an external diff only for files that differ
-  if (d.format == OutputFormat::json) {
+  PictureRequest pictures;
+  pictures.html = d.html;
+  pictures.title = external ? ops[0] : ops[0] + " → " + ops[1];
+  pictures.diff = true;
+  if (d.html && all_ok && report.keyframes.size() == 2) {
+    write_pictures(report, pictures, out);
+    render_step(report, style, changed);
+  } else if (d.format == OutputFormat::json) {
     out = render_json(report);
     if (all_ok && report.keyframes.size() == 2) render_step(report, style, changed);
   } else {

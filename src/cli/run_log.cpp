@@ -14,6 +14,7 @@
 #include "cli/read_config.hpp"
 #include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
+#include "cli/write_pictures.hpp"
 #include "git/history_graph.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
@@ -51,8 +52,10 @@ int run_log(Command cmd) {
   }
   // As in git: the graph is drawn newest first only.
   if (cmd.graph && cmd.reverse) throw usage_error("options '--reverse' and '--graph' cannot be used together");
-  if (cmd.graph && (cmd.view == LogView::timeline || cmd.format == OutputFormat::json))
-    throw usage_error("--graph draws beside the log; it takes no --timeline or --format=json");
+  if (cmd.graph && (cmd.view == LogView::timeline || cmd.format == OutputFormat::json ||
+                    cmd.html || !cmd.png_dir.empty()))
+    throw usage_error(
+        "--graph draws beside the log; it takes no --timeline, --format=json, --html or --png");
   Repository& repo = *opened;
   Config config = read_config(&repo);
   apply_config(cmd, config);
@@ -121,7 +124,10 @@ int run_log(Command cmd) {
 
   Style style{use_color(cmd.color)};
   std::string out;
-  if (cmd.format == OutputFormat::json) {
+  bool pictures = write_pictures(report, {cmd.html, cmd.png_dir, walk.path, false, cmd.compress.value_or(true), cmd.z_up}, out);
+  if (pictures) {
+    // The page or the picture files were written; `out` names them.
+  } else if (cmd.format == OutputFormat::json) {
     out = render_json(report);
   } else if (cmd.view == LogView::timeline) {
     TimelineViewOptions t;
@@ -158,7 +164,7 @@ int run_log(Command cmd) {
     else if (v != "true" && v != "yes" && v != "on" && v != "1")
       pager_program = v;
   }
-  bool page = cmd.pager.value_or(page_default) && cmd.format == OutputFormat::text;
+  bool page = cmd.pager.value_or(page_default) && cmd.format == OutputFormat::text && !pictures;
   Pager pager(page ? choose_pager(pager_program) : "");
   std::fwrite(out.data(), 1, out.size(), stdout);
   return 0;

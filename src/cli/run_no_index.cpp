@@ -11,6 +11,7 @@
 #include "cli/read_config.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/select_part.hpp"
+#include "cli/write_pictures.hpp"
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"
 #include "render/render_log.hpp"
@@ -58,7 +59,9 @@ int run_no_index(const Command& given) {
 
   Style style{use_color(cmd.color)};
   std::string out;
-  if (cmd.format == OutputFormat::json) {
+  if (write_pictures(report, {cmd.html, cmd.png_dir, cmd.files.back(), false, cmd.compress.value_or(true), cmd.z_up}, out)) {
+    // The page or the picture files were written; `out` names them.
+  } else if (cmd.format == OutputFormat::json) {
     out = render_json(report);
   } else if (cmd.view == LogView::timeline) {
     out = render_timeline(report, {cmd.compress.value_or(true), terminal_width()}, style);

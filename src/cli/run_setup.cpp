@@ -40,6 +40,13 @@ const std::vector<ConfigSetting>& mesh_config_settings() {
       // git substitutes $LOCAL and $REMOTE in the shell command; the quotes keep paths with
       // spaces in one word.
       {"difftool.meshlog.cmd", "git-meshlog diff \"$LOCAL\" \"$REMOTE\""},
+      // The page goes to a folder of its own under $TMPDIR (git removes $LOCAL and $REMOTE
+      // afterwards, the page stays); its path is printed, and $BROWSER or xdg-open opens it
+      // where there is a desktop.
+      {"difftool.meshlog-html.cmd",
+       "d=$(mktemp -d -t meshlog-XXXXXX) && git-meshlog diff "
+       "--html=\"$d/diff.html\" \"$LOCAL\" \"$REMOTE\" && { ${BROWSER:-xdg-open} \"$d/diff.html\" "
+       ">/dev/null 2>&1 || true; }"},
   };
   return settings;
 }

@@ -28,6 +28,10 @@ struct BlamedPart {
   std::vector<Op> changed_ops;
 };
 
+// Where flow `id` came from and its last change. Precondition: the report is analysed and the
+// flow exists (1 <= id <= flows.size()) with at least one component.
+BlamedPart blame_flow(const Report& report, uint32_t id);
+
 // The parts (flows) of the newest keyframe, by ascending flow id.
 // Precondition: the report is analysed (analyze_report) and has at least one keyframe.
 std::vector<BlamedPart> blame_parts(const Report& report);

@@ -57,6 +57,10 @@ struct Report {
   // The model's size, for rounding printed coordinates: the largest keyframe scale, with the
   // keyframes' common unit (analyze_report brings them to one).
   Scale scale() const;
+  // Whether pictures stand the model on z rather than y: the one of the planes y = 0 and z = 0
+  // its box sits on (on both: the axis it is flatter along); on neither, z for an STL (3D
+  // printing's axes, as slicers show them), y for the other formats.
+  bool z_up() const;
 };
 
 }  // namespace meshlog

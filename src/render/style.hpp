@@ -22,6 +22,11 @@ struct Style {
   std::string bold(std::string_view text) const { return paint(text, "1"); }
 };
 
+// The same colours as 0xRRGGBB for pictures (the HTML page, the PNGs): a flow's 256-colour entry
+// as xterm draws it, and an operation's colour in the hue its terminal colour names.
+uint32_t flow_rgb(uint32_t flow_id);
+uint32_t op_rgb(Op op);
+
 // The glyph printed before an operation in the log: "+" added, "-" deleted, ...
 std::string_view op_glyph(Op op);
 

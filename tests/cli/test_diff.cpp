@@ -29,16 +29,6 @@ ProcessResult diff(const std::string& cwd, const std::vector<std::string>& args)
   return r;
 }
 
-// A repository with three commits of model.obj: a table, then a leg removed, then a lamp added.
-void table_history(GitRepo& repo) {
-  repo.write("model.obj", table_obj());
-  repo.commit("A table");
-  repo.write("model.obj", table_obj({.drop_leg = true}));
-  repo.commit("Remove a leg");
-  repo.write("model.obj", table_obj({.drop_leg = true, .lamp = true}));
-  repo.commit("Add a lamp");
-}
-
 }  // namespace
 
 TEST_CASE("diff: two files print the part operations between them", "[cli]") {

@@ -1,5 +1,7 @@
 #include "support/table_model.hpp"
 
+#include "support/git_repo.hpp"
+
 #include "support/mesh_builders.hpp"
 #include "write_mesh.hpp"
 
@@ -36,6 +38,15 @@ Mesh table_model(const TableEdits& edits) {
     }
   if (edits.lamp) append(m, icosphere(Vec3(0, 0, 1.6), 0.2, 2), "lamp");
   return m;
+}
+
+void table_history(GitRepo& repo, const std::string& lamp_subject) {
+  repo.write("model.obj", table_obj());
+  repo.commit("A table");
+  repo.write("model.obj", table_obj({.drop_leg = true}));
+  repo.commit("Remove a leg");
+  repo.write("model.obj", table_obj({.drop_leg = true, .lamp = true}));
+  repo.commit(lamp_subject);
 }
 
 std::string table_obj(const TableEdits& edits) { return write_mesh(table_model(edits), "obj"); }

@@ -23,4 +23,10 @@ Mesh table_model(const TableEdits& edits = {});
 // table_model as OBJ text with an `o` line per part ("top", "leg", "lamp").
 std::string table_obj(const TableEdits& edits = {});
 
+class GitRepo;
+
+// Three commits of model.obj in `repo`: "A table", "Remove a leg", then the lamp added under
+// `lamp_subject`.
+void table_history(GitRepo& repo, const std::string& lamp_subject = "Add a lamp");
+
 }  // namespace meshlog::test
