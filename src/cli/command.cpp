@@ -218,7 +218,8 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.png_dir = *v;
     } else if (auto v = value_of("--up")) {
       // --up=y or --up=z: the axis the pictures stand the model on.
-      if (*v != "y" && *v != "z") throw usage_error(fmt::format("--up expects y or z, got '{}'", *v));
+      if (*v != "y" && *v != "z")
+        throw usage_error(fmt::format("--up expects y or z, got '{}'", *v));
       cmd.z_up = *v == "z";
     } else if (a == "--oneline") {
       cmd.view = LogView::oneline;

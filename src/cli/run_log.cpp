@@ -124,7 +124,9 @@ int run_log(Command cmd) {
 
   Style style{use_color(cmd.color)};
   std::string out;
-  bool pictures = write_pictures(report, {cmd.html, cmd.png_dir, walk.path, false, cmd.compress.value_or(true), cmd.z_up}, out);
+  bool pictures = write_pictures(
+      report, {cmd.html, cmd.png_dir, walk.path, false, cmd.compress.value_or(true), cmd.z_up},
+      out);
   if (pictures) {
     // The page or the picture files were written; `out` names them.
   } else if (cmd.format == OutputFormat::json) {

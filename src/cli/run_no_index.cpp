@@ -59,7 +59,9 @@ int run_no_index(const Command& given) {
 
   Style style{use_color(cmd.color)};
   std::string out;
-  if (write_pictures(report, {cmd.html, cmd.png_dir, cmd.files.back(), false, cmd.compress.value_or(true), cmd.z_up}, out)) {
+  PictureRequest pictures{cmd.html, cmd.png_dir, cmd.files.back(), false,
+                          cmd.compress.value_or(true), cmd.z_up};
+  if (write_pictures(report, pictures, out)) {
     // The page or the picture files were written; `out` names them.
   } else if (cmd.format == OutputFormat::json) {
     out = render_json(report);

@@ -23,8 +23,9 @@ bool write_pictures(const Report& report, const PictureRequest& request, std::st
   if (!request.html && request.png_dir.empty()) return false;
   if (request.html) {
     if (request.html->empty() && isatty(STDOUT_FILENO))
-      throw fatal("refusing to write the HTML page to a terminal\nhint: use --html=<file>, or "
-                  "redirect stdout to a file");
+      throw fatal(
+          "refusing to write the HTML page to a terminal\nhint: use --html=<file>, or "
+          "redirect stdout to a file");
     HtmlOptions h;
     h.title = request.title;
     h.diff = request.diff;

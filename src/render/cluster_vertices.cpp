@@ -47,8 +47,7 @@ ClusteredSurface cluster_vertices(std::span<const Vec3> positions,
     out.triangles.push_back(m);
   }
   std::sort(out.triangles.begin(), out.triangles.end());
-  out.triangles.erase(std::unique(out.triangles.begin(), out.triangles.end()),
-                      out.triangles.end());
+  out.triangles.erase(std::unique(out.triangles.begin(), out.triangles.end()), out.triangles.end());
   return out;
 }
 

@@ -59,7 +59,8 @@ PageGeometry page_geometry(const Report& report, uint64_t triangle_budget) {
   for (const Source& s : sources) {
     PartSurface surface = report.keyframes[s.keyframe].surface(s.component);
     // A few triangles at least, so that a small part stays a shape rather than vanishing.
-    size_t budget = std::max<size_t>(12, size_t(std::floor(double(surface.triangles.size()) * share)));
+    size_t budget =
+        std::max<size_t>(12, size_t(std::floor(double(surface.triangles.size()) * share)));
     ClusteredSurface shown = decimate_to(surface.positions, surface.triangles, budget);
     g.triangles += shown.triangles.size();
     g.surfaces.push_back(quantize(shown, surface.triangles.size()));

@@ -23,9 +23,9 @@ struct PageSurface {
 struct PageGeometry {
   std::vector<PageSurface> surfaces;
   std::vector<std::vector<uint32_t>> parts;  // [keyframe][component]: index into surfaces
-  uint64_t source_triangles = 0;  // of the distinct surfaces, before decimation
-  uint64_t triangles = 0;         // of the distinct surfaces as stored
-  bool decimated = false;         // the budget was passed: the stored copy is coarser
+  uint64_t source_triangles = 0;             // of the distinct surfaces, before decimation
+  uint64_t triangles = 0;                    // of the distinct surfaces as stored
+  bool decimated = false;                    // the budget was passed: the stored copy is coarser
 };
 
 // report: analysed (keyframes share one unit). triangle_budget: the most triangles stored over

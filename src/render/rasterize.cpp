@@ -8,7 +8,9 @@
 namespace meshlog {
 
 Image::Image(int w, int h, uint32_t background)
-    : width(w), height(h), rgb(size_t(w) * size_t(h) * 3),
+    : width(w),
+      height(h),
+      rgb(size_t(w) * size_t(h) * 3),
       depth(size_t(w) * size_t(h), -std::numeric_limits<float>::infinity()) {
   for (size_t i = 0; i < rgb.size(); i += 3) {
     rgb[i] = uint8_t(background >> 16);
@@ -77,8 +79,8 @@ void draw_triangles(Image& image, const OrthoView& view, std::span<const Vec3> p
                  .cross(view.rotation * (positions[t[2]] - positions[t[0]]));
     if (!(n.norm() > 0)) continue;
     double shade = 0.45 + 0.55 * std::abs(n.normalized().dot(light));
-    uint8_t rgb[3] = {uint8_t(((colour >> 16) & 255) * shade), uint8_t(((colour >> 8) & 255) * shade),
-                      uint8_t((colour & 255) * shade)};
+    uint8_t rgb[3] = {uint8_t(((colour >> 16) & 255) * shade),
+                      uint8_t(((colour >> 8) & 255) * shade), uint8_t((colour & 255) * shade)};
     double area = (v[1].x() - v[0].x()) * (v[2].y() - v[0].y()) -
                   (v[2].x() - v[0].x()) * (v[1].y() - v[0].y());
     if (area == 0) continue;

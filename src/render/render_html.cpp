@@ -35,7 +35,9 @@ void write_vec(JsonWriter& w, const Vec3& v, int exponent) {
   w.end_array();
 }
 
-std::string hex_colour(uint32_t rgb) { return fmt::format("#{:06x}", rgb); }
+std::string hex_colour(uint32_t rgb) {
+  return fmt::format("#{:06x}", rgb);
+}
 
 // What the scripts need beside the log's JSON: the geometry, the rows of the compressed
 // timeline, each part's blame and the colours. Lengths in the file's units, as in the log's JSON.
@@ -122,9 +124,15 @@ std::string page_data(const Report& report, const HtmlOptions& options) {
     w.key("added").value(b.added_frame);
     w.key("op").value(op_name(b.added_op));
     w.key("template");
-    if (b.template_flow < 0) w.null(); else w.value(b.template_flow);
+    if (b.template_flow < 0)
+      w.null();
+    else
+      w.value(b.template_flow);
     w.key("changed");
-    if (b.changed_frame) w.value(*b.changed_frame); else w.null();
+    if (b.changed_frame)
+      w.value(*b.changed_frame);
+    else
+      w.null();
     w.key("ops").begin_array();
     for (Op op : b.changed_ops) w.value(op_name(op));
     w.end_array();
@@ -151,10 +159,14 @@ std::string page_data(const Report& report, const HtmlOptions& options) {
 std::string html_text(std::string_view s) {
   std::string out;
   for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else
+      out += c;
   }
   return out;
 }
@@ -165,8 +177,10 @@ std::string script_safe(std::string_view json) {
   std::string out;
   out.reserve(json.size());
   for (char c : json) {
-    if (c == '<') out += "\\u003c";
-    else out += c;
+    if (c == '<')
+      out += "\\u003c";
+    else
+      out += c;
   }
   return out;
 }
@@ -183,8 +197,8 @@ void fill(std::string& page, std::string_view name, std::string_view text) {
 
 std::string render_html(const Report& report, const HtmlOptions& options) {
   std::string page(html_asset("page.html"));
-  std::string data = "{\"log\":" + render_json(report) + ",\"page\":" +
-                     page_data(report, options) + "}";
+  std::string data =
+      "{\"log\":" + render_json(report) + ",\"page\":" + page_data(report, options) + "}";
   std::string scripts;
   for (const char* name : {"viewer.js", "timeline.js", "page.js"})
     scripts += std::string(html_asset(name)) + "\n";

@@ -12,10 +12,10 @@
 namespace meshlog {
 
 struct HtmlOptions {
-  std::string title;         // the model's path, shown as the page's heading
-  bool diff = false;         // two versions: the view offers overlay and side by side
-  bool compress = true;      // rows as --timeline shows them (instances folded, unchanged hidden)
-  bool z_up = false;         // the view stands the model on z rather than y (Report::z_up)
+  std::string title;     // the model's path, shown as the page's heading
+  bool diff = false;     // two versions: the view offers overlay and side by side
+  bool compress = true;  // rows as --timeline shows them (instances folded, unchanged hidden)
+  bool z_up = false;     // the view stands the model on z rather than y (Report::z_up)
   uint64_t triangle_budget = 400000;  // distinct triangles stored before decimating (page_geometry)
 };
 

@@ -17,8 +17,7 @@ OrthoView step_view(const Report& report, const StepImageOptions& options) {
     hi = hi.cwiseMax(k.bbox_max);
   }
   if (!(lo.x() <= hi.x())) lo = hi = Vec3::Zero();
-  return frame_box(lo, hi, options.z_up, 0, 0, options.panel_width, options.height,
-                   options.margin);
+  return frame_box(lo, hi, options.z_up, 0, 0, options.panel_width, options.height, options.margin);
 }
 
 // The op a part is drawn in: the most telling of its step's events (a birth or death over a
@@ -26,18 +25,24 @@ OrthoView step_view(const Report& report, const StepImageOptions& options) {
 static int rank(Op op) {
   switch (op) {
     case Op::added:
-    case Op::deleted: return 5;
+    case Op::deleted:
+      return 5;
     case Op::duplicated:
     case Op::instanced:
-    case Op::repeated_copy: return 4;
+    case Op::repeated_copy:
+      return 4;
     case Op::size_increased:
     case Op::size_decreased:
-    case Op::reshaped: return 3;
+    case Op::reshaped:
+      return 3;
     case Op::polycount_increased:
-    case Op::polycount_decreased: return 2;
+    case Op::polycount_decreased:
+      return 2;
     case Op::rotated:
-    case Op::translated: return 1;
-    case Op::model_transformed: return 0;
+    case Op::translated:
+      return 1;
+    case Op::model_transformed:
+      return 0;
   }
   return 0;
 }
@@ -66,8 +71,7 @@ Image render_step_image(const Report& report, uint32_t k, const StepImageOptions
       // The old side shows what goes (deleted) and what changes; an addition is only on the
       // new side.
       uint32_t colour = kUnchangedPart;
-      if (it != op_of.end() && !(side == 0 && it->second == Op::added))
-        colour = op_rgb(it->second);
+      if (it != op_of.end() && !(side == 0 && it->second == Op::added)) colour = op_rgb(it->second);
       PartSurface s = keyframe.surface(c);
       draw_triangles(image, v, s.positions, s.triangles, colour, side * options.panel_width,
                      (side + 1) * options.panel_width);
@@ -75,7 +79,8 @@ Image render_step_image(const Report& report, uint32_t k, const StepImageOptions
   }
   // A thin line between the panels.
   for (int y = 0; y < image.height; ++y)
-    for (int c = 0; c < 3; ++c) image.rgb[(size_t(y) * image.width + options.panel_width) * 3 + c] = 0xd0;
+    for (int c = 0; c < 3; ++c)
+      image.rgb[(size_t(y) * image.width + options.panel_width) * 3 + c] = 0xd0;
   return image;
 }
 

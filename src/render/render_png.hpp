@@ -16,8 +16,8 @@ namespace meshlog {
 struct StepImageOptions {
   int panel_width = 480;  // each of the two panels
   int height = 360;
-  int margin = 16;        // pixels kept free around the model in each panel
-  bool z_up = false;      // stand the model on z rather than y (Report::z_up)
+  int margin = 16;    // pixels kept free around the model in each panel
+  bool z_up = false;  // stand the model on z rather than y (Report::z_up)
 };
 
 inline constexpr uint32_t kPictureBackground = 0xffffff;

@@ -28,8 +28,7 @@ void hostile_table_history(GitRepo& repo) {
 
 }  // namespace
 
-TEST_CASE("log --html: one page with everything inside, written outside the repository",
-          "[cli]") {
+TEST_CASE("log --html: one page with everything inside, written outside the repository", "[cli]") {
   GitRepo repo;
   hostile_table_history(repo);
   TempDir out;
@@ -86,7 +85,8 @@ TEST_CASE("log --png: one picture per step, named by step and commit, listed on 
   }
   // -n 1: only the newest step, against the version before it.
   TempDir one;
-  ProcessResult newest = git_meshlog(repo.dir(), {"-q", "-n", "1", "--png=" + one.dir(), "model.obj"});
+  ProcessResult newest =
+      git_meshlog(repo.dir(), {"-q", "-n", "1", "--png=" + one.dir(), "model.obj"});
   REQUIRE(newest.exit_code == 0);
   CHECK(split_lines(newest.out) == std::vector<std::string>{one.dir() + "/001-" + third + ".png"});
   // A folder that cannot be made is a fatal error.
@@ -102,11 +102,13 @@ TEST_CASE("pictures: --no-index --html and diff --html make pages of files on di
   std::string a = write_file(dir, "a.obj", table_obj());
   std::string b = write_file(dir, "b.obj", table_obj({.lamp = true}));
   TempDir out;
-  ProcessResult files = run_process({MESHLOG_BINARY, "--no-index", "-q", "--html=" + out.dir() + "/f.html", a, b});
+  ProcessResult files =
+      run_process({MESHLOG_BINARY, "--no-index", "-q", "--html=" + out.dir() + "/f.html", a, b});
   INFO(files.err);
   CHECK(files.exit_code == 0);
   CHECK(contains(read_text(out.dir() + "/f.html"), "\"diff\": false"));
-  ProcessResult diff = run_process({MESHLOG_BINARY, "diff", "--html=" + out.dir() + "/d.html", a, b});
+  ProcessResult diff =
+      run_process({MESHLOG_BINARY, "diff", "--html=" + out.dir() + "/d.html", a, b});
   INFO(diff.err);
   CHECK(diff.exit_code == 0);
   CHECK(diff.out == out.dir() + "/d.html\n");

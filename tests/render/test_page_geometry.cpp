@@ -50,19 +50,24 @@ TEST_CASE("page_geometry: past the budget every surface gets a coarser copy", "[
   Mesh m = test::icosphere(Vec3::Zero(), 1, 4);  // 5,120 triangles
   test::append(m, test::box(Vec3(3, 0, 0), Vec3(1, 1, 1)));
   std::string obj;
-  for (const Vec3& p : m.positions) obj += "v " + std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) + "\n";
+  for (const Vec3& p : m.positions)
+    obj += "v " + std::to_string(p.x()) + " " + std::to_string(p.y()) + " " +
+           std::to_string(p.z()) + "\n";
   for (const auto& t : m.triangles)
-    obj += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " + std::to_string(t[2] + 1) + "\n";
+    obj += "f " + std::to_string(t[0] + 1) + " " + std::to_string(t[1] + 1) + " " +
+           std::to_string(t[2] + 1) + "\n";
   Report report = test::report_of({{"a.obj", obj}});
   PageGeometry g = page_geometry(report, 1000);
   CHECK(g.decimated);
   CHECK(g.source_triangles == 5120 + 12);
   CHECK(g.triangles > 100);
   CHECK(g.triangles <= 1000 + 12);
-  for (const PageSurface& s : g.surfaces) CHECK(s.triangles.size() / 3 >= 12);  // the box stays a box
+  for (const PageSurface& s : g.surfaces)
+    CHECK(s.triangles.size() / 3 >= 12);  // the box stays a box
 }
 
-TEST_CASE("cluster_vertices: a fine grid keeps the surface, a coarse one merges it away", "[render]") {
+TEST_CASE("cluster_vertices: a fine grid keeps the surface, a coarse one merges it away",
+          "[render]") {
   Mesh grid = test::grid(1, 1, 8, 8);  // 128 triangles on 81 points
   ClusteredSurface fine = cluster_vertices(grid.positions, grid.triangles, 64);
   CHECK(fine.positions.size() == 81);

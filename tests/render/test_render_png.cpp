@@ -1,9 +1,8 @@
 // render_step_image and encode_png: the step of a table to the same table with a lamp added
 // (tests/support/table_model: the lamp is a sphere of radius 0.2 at (0, 0, 1.6)), drawn and read
 // back from its PNG bytes with libpng.
-#include <png.h>
-
 #include <fmt/format.h>
+#include <png.h>
 
 #include <catch2/catch.hpp>
 #include <cstring>
@@ -67,8 +66,8 @@ Count count(const Image& image, int left, int right) {
 
 TEST_CASE("render_step_image: before | after, the added lamp green where the camera puts it",
           "[render]") {
-  Report report = test::report_of({{"a.obj", test::table_obj()},
-                                   {"b.obj", test::table_obj({.lamp = true})}});
+  Report report =
+      test::report_of({{"a.obj", test::table_obj()}, {"b.obj", test::table_obj({.lamp = true})}});
   REQUIRE(report.keyframes.size() == 2);
   StepImageOptions options;
   options.z_up = report.z_up();
@@ -152,8 +151,8 @@ TEST_CASE("Report::z_up: the plane the model stands on, else the format's habit"
   turn << 1, 0, 0, 0, 0, 1, 0, -1, 0;
   Mesh standing = test::transform(test::table_model(), turn);
   std::string obj;
-  for (const Vec3& p : standing.positions)
-    obj += fmt::format("v {} {} {}\n", p.x(), p.y(), p.z());
-  for (const auto& t : standing.triangles) obj += fmt::format("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
+  for (const Vec3& p : standing.positions) obj += fmt::format("v {} {} {}\n", p.x(), p.y(), p.z());
+  for (const auto& t : standing.triangles)
+    obj += fmt::format("f {} {} {}\n", t[0] + 1, t[1] + 1, t[2] + 1);
   CHECK_FALSE(test::report_of({{"a.obj", obj}}).z_up());
 }

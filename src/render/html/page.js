@@ -280,8 +280,12 @@ function main() {
     const v = h.versions[state.version];
     element('div', commitText(v.frame), box);
     const ops = element('div', undefined, box, 'ops');
-    const counts = new Map();
-    for (const e of h.stepEventsOf[v.k]) counts.set(e.op, (counts.get(e.op) || 0) + 1);
+    // As the log counts them: a copy's `translated` is its offset from the template, no move.
+    const counts = new Map(), copies = new Set();
+    for (const e of h.stepEventsOf[v.k]) if (kCopyOps.has(e.op)) copies.add(e.flow);
+    for (const e of h.stepEventsOf[v.k])
+      if (!(e.op === 'translated' && copies.has(e.flow)))
+        counts.set(e.op, (counts.get(e.op) || 0) + 1);
     if (h.stepFrom(v.k) < 0) element('span', 'first version', ops);
     else if (!counts.size) element('span', 'no part changed', ops);
     for (const [op, n] of counts) {
@@ -317,7 +321,9 @@ function main() {
     }
     if (h.versions.length) {
       const k = h.versions[state.version].k;
-      const ops = h.stepEventsOf[k].filter(e => e.flow === f).map(e => kOpWords[e.op]);
+      const mine = h.stepEventsOf[k].filter(e => e.flow === f);
+      const copied = mine.some(e => kCopyOps.has(e.op));
+      const ops = mine.filter(e => !(copied && e.op === 'translated')).map(e => kOpWords[e.op]);
       element('dt', 'in this step', dl);
       element('dd', !h.componentOf[k].has(f) && !ops.length ? 'not in this version' : ops.length ? ops.join(', ') : 'unchanged', dl);
     }

@@ -171,9 +171,12 @@ class Viewer {
 
   matrices(aspect) {
     const c = this.camera;
+    // A view narrower than it is high (side by side) keeps the horizontal angle of a square
+    // one, so that what fit() framed stays whole.
+    const fovy = aspect >= 1 ? this.fov : 2 * Math.atan(Math.tan(this.fov / 2) / aspect);
     return {
       view: Mat4.lookAt(this.eye(), c.target, this.upVector()),
-      projection: Mat4.perspective(this.fov, aspect, c.distance / 100, c.distance * 10),
+      projection: Mat4.perspective(fovy, aspect, c.distance / 100, c.distance * 10),
     };
   }
 
