@@ -50,7 +50,7 @@ std::string encode_note(const Entries& entries) {
     put<uint64_t>(bundle, bytes.size());
     bundle += bytes;
   }
-  return std::string(kNoteHeader) + base64_encode(bundle);
+  return std::string(kNoteHeader) + base64_lines(bundle);
 }
 
 // Nothing when the text is not a whole note of ours.

@@ -18,16 +18,15 @@ constexpr std::array<int8_t, 256> kValue = [] {
   return v;
 }();
 
-}  // namespace
-
-std::string base64_encode(std::string_view bytes) {
+// `line` characters a line, each line ended by '\n'; 0: one line without a break.
+std::string encode(std::string_view bytes, size_t line) {
   std::string out;
   const size_t chars = (bytes.size() + 2) / 3 * 4;
-  out.reserve(chars + chars / kLine + 1);
+  out.reserve(chars + (line ? chars / line + 1 : 0));
   size_t column = 0;
   auto emit = [&](char c) {
     out += c;
-    if (++column == kLine) {
+    if (line && ++column == line) {
       out += '\n';
       column = 0;
     }
@@ -45,6 +44,12 @@ std::string base64_encode(std::string_view bytes) {
   if (column != 0) out += '\n';
   return out;
 }
+
+}  // namespace
+
+std::string base64(std::string_view bytes) { return encode(bytes, 0); }
+
+std::string base64_lines(std::string_view bytes) { return encode(bytes, kLine); }
 
 std::optional<std::string> base64_decode(std::string_view text) {
   std::string out;
