@@ -90,7 +90,8 @@ const repo = t.makeRepository([
 
     // Playback: from version 2 the blend runs into version 3 and stops there.
     await page.click('#play');
-    await new Promise(r => setTimeout(r, 500));
+    // The blend takes 1.2 s: caught half way, whatever the machine's frame rate.
+    await page.waitForFunction(() => window.meshlog.state.t > 0 || !window.meshlog.state.playing, { timeout: 10000 });
     const mid = await page.evaluate(() => ({ ...window.meshlog.state }));
     t.check(mid.playing && mid.t > 0 && mid.t < 1, 'playing blends between two versions', mid);
     await page.waitForFunction(() => !window.meshlog.state.playing, { timeout: 10000 });
