@@ -29,10 +29,17 @@ const repo = t.makeRepository([
   const browser = await t.launch();
   try {
     const { page, problems } = await t.openPage(browser, file);
-    const colour = await page.evaluate(f => window.meshlog.history.flowColour(f), 0);
-    const colourOf = f => page.evaluate(f => window.meshlog.history.flowColour(f), f);
-    const [ca, cb, cc] = [await colourOf(fa), await colourOf(fb), await colourOf(fc)];
-    t.check(new Set([ca, cb, cc]).size === 3, 'the three flows have three colours', [ca, cb, cc, colour]);
+    // Each flow's colour as the terminal draws it: the 256-colour entry of its row label in
+    // `--timeline --color=always`, turned into RGB as xterm does.
+    const terminal = t.meshlog(repo.dir, ['--timeline', '--no-compress', '--color=always', 'model.obj']);
+    const level = [0, 95, 135, 175, 215, 255], hex = v => v.toString(16).padStart(2, '0');
+    const termColour = new Map();
+    for (const [, n, f] of terminal.matchAll(/\x1b\[38;5;(\d+)mpart (\d+)/g)) {
+      const i = Number(n) - 16;
+      termColour.set(Number(f), '#' + [level[Math.floor(i / 36)], level[Math.floor(i / 6) % 6], level[i % 6]].map(hex).join(''));
+    }
+    const [ca, cb, cc] = [fa, fb, fc].map(f => termColour.get(f));
+    t.check(new Set([ca, cb, cc]).size === 3 && !!ca, 'the three flows have three colours in the terminal', [ca, cb, cc]);
     // A box's pixel: the middle of its top face (seen from above; the corner nearest the camera,
     // which the middle of the box projects onto, is where the change boxes draw their lines).
     const top = box => [box.centre[0], box.centre[1] + 0.5, box.centre[2]];
