@@ -131,7 +131,8 @@ _revision-range_
 	blame beside the view. Everything is in the file (no network, opens from _file://_);
 	each distinct part surface is stored once, its points quantized to 16 bits, and past
 	400,000 distinct triangles the stored copy is coarsened by vertex clustering, which the
-	page says. With *--no-index* too.
+	page says. A version that cannot be read is named in the heading. With *--no-index*
+	too.
 
 *--png*=_dir_
 	One PNG per shown step into _dir_ (made when missing), named _NNN-commit.png_

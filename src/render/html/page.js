@@ -222,6 +222,10 @@ function main() {
   document.getElementById('title').textContent = page.title || 'git meshlog';
   document.title = (page.title || 'git meshlog') + ' — git meshlog';
   const note = [`${h.versions.length} version${h.versions.length === 1 ? '' : 's'}`, `${h.flows.length} parts`];
+  // Versions that could not be read are in the log's frames but not on the slider: say so.
+  const unread = h.frames.filter(f => f.status !== 'ok' && f.status !== 'deleted' && !f.context);
+  if (unread.length)
+    note.push(`not shown, not readable: ${unread.map(f => `${f.commit ? f.commit.slice(0, 7) : f.name} (${f.status})`).join(', ')}`);
   if (page.decimated)
     note.push(`display copy decimated: ${page.triangles.toLocaleString('en')} of ${page.source_triangles.toLocaleString('en')} distinct triangles shown`);
   document.getElementById('note').textContent = note.join(' · ');
