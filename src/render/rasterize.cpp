@@ -77,7 +77,10 @@ void draw_triangles(Image& image, const OrthoView& view, std::span<const Vec3> p
     }
     Vec3 n = (view.rotation * (positions[t[1]] - positions[t[0]]))
                  .cross(view.rotation * (positions[t[2]] - positions[t[0]]));
-    if (!(n.norm() > 0)) continue;
+    // A degenerate triangle has no face to draw; a point that is not finite has no pixel.
+    if (!(n.norm() > 0) || !std::isfinite(n.norm()) || !v[0].allFinite() || !v[1].allFinite() ||
+        !v[2].allFinite())
+      continue;
     double shade = 0.45 + 0.55 * std::abs(n.normalized().dot(light));
     uint8_t rgb[3] = {uint8_t(((colour >> 16) & 255) * shade),
                       uint8_t(((colour >> 8) & 255) * shade), uint8_t((colour & 255) * shade)};
