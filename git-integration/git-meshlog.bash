@@ -10,24 +10,25 @@
 # Option lists: each is the option table of its command (src/cli/command.cpp kOptions for the
 # log, src/cli/run_<sub>.cpp for the others), as tests/cli/test_subcommands.cpp checks; --help is
 # added to every list below.
-__git_meshlog_subcommands="diff summary blame check setup"
+__git_meshlog_subcommands="diff summary blame check setup cache"
 __git_meshlog_log_opts="
 	--max-count= --skip= --since= --until= --after= --before=
 	--reverse --no-reverse --full-history --no-full-history --first-parent --no-first-parent
 	--graph --no-graph
 	--follow --no-follow --oneline --stat --timeline --part= --no-index
-	--format= --compress --no-compress --color --color= --no-color
+	--format= --html --html= --no-html --png= --up= --compress --no-compress --color --color= --no-color
 	--no-pager --paginate --quiet --no-quiet --verbose --no-verbose
-	--lfs-fetch --no-lfs-fetch --alpha= --sigma= --tolerance= --version
+	--lfs-fetch --no-lfs-fetch --cache --no-cache --alpha= --sigma= --tolerance= --version
 "
-__git_meshlog_diff_opts="--format= --color --color= --no-color --exit-code --no-exit-code
-	--lfs-fetch --no-lfs-fetch --no-pager --paginate"
+__git_meshlog_diff_opts="--format= --html --html= --no-html --color --color= --no-color
+	--exit-code --no-exit-code --lfs-fetch --no-lfs-fetch --no-pager --paginate"
 __git_meshlog_summary_opts=""
 __git_meshlog_blame_opts="--format= --color --color= --no-color --lfs-fetch --no-lfs-fetch
-	--no-pager --paginate"
+	--cache --no-cache --no-pager --paginate"
 __git_meshlog_check_opts="--part= --against= --rev= --tolerance= --polygons= --quiet
-	--lfs-fetch --no-lfs-fetch"
+	--lfs-fetch --no-lfs-fetch --cache --no-cache"
 __git_meshlog_setup_opts="--global --no-global"
+__git_meshlog_cache_opts="--export --import"
 
 # Adds the model files (by extension, any case) and directories that start with $cur to
 # COMPREPLY, in file mode so bash quotes them and ends directories with '/'.
@@ -57,9 +58,14 @@ __git_meshlog_option_value ()
 {
 	case "$cur" in
 	--format=*)  __gitcomp "text json" "" "${cur##--format=}"; return 0 ;;
+	--up=*)      __gitcomp "y z" "" "${cur##--up=}"; return 0 ;;
 	--color=*)   __gitcomp "always never auto" "" "${cur##--color=}"; return 0 ;;
 	--against=*|--rev=*)
 		__git_complete_refs --cur="${cur#*=}"; return 0 ;;
+	--html=*|--png=*)
+		local value=${cur#*=}
+		COMPREPLY=($(compgen -f -P "${cur%%=*}=" -- "$value")); compopt -o filenames +o nospace 2>/dev/null
+		return 0 ;;
 	--part=*|--tolerance=*|--polygons=*|--alpha=*|--sigma=*|--max-count=*|--skip=*|\
 	--since=*|--until=*|--after=*|--before=*)
 		return 0 ;;
@@ -68,7 +74,7 @@ __git_meshlog_option_value ()
 	--format)    __gitcomp "text json"; return 0 ;;
 	--against|--rev)
 		__git_complete_refs; return 0 ;;
-	-C)          COMPREPLY=($(compgen -d -- "$cur")); compopt -o filenames +o nospace 2>/dev/null; return 0 ;;
+	-C|--png)    COMPREPLY=($(compgen -d -- "$cur")); compopt -o filenames +o nospace 2>/dev/null; return 0 ;;
 	--part|--tolerance|--polygons|-n|--max-count|--skip|--alpha|--sigma)
 		return 0 ;;
 	esac
@@ -146,6 +152,10 @@ _git_meshlog ()
 		;;
 	setup)
 		COMPREPLY=()
+		;;
+	cache)
+		COMPREPLY=()
+		__git_meshlog_models
 		;;
 	esac
 }

@@ -20,14 +20,16 @@ git-meshlog - the part-level history of a 3D model in git
 
 *git meshlog setup* [*--global*]
 
+*git meshlog cache* (*--export* [_revision_] [*--*] _path_ | *--import*)
+
 # DESCRIPTION
 
 *git meshlog* walks the commits that changed a model file, reads every version straight from
-the object database (no checkout, nothing written), splits each version into parts (connected
-components after joining exactly-equal positions), tracks every part across the versions, and
-prints, commit by commit, what happened to which part: added, deleted, duplicated, instanced,
-copied in a row, moved, turned, resized, reshaped, refined or coarsened, and when the whole
-model was turned, scaled or shifted. It is a *git log* for parts.
+the object database (no checkout; nothing written but its own cache, see KEYFRAME CACHE),
+splits each version into parts (connected components after joining exactly-equal positions),
+tracks every part across the versions, and prints, commit by commit, what happened to which
+part: added, deleted, duplicated, instanced, copied in a row, moved, turned, resized, reshaped,
+refined or coarsened, and when the whole model was turned, scaled or shifted. It is a *git log* for parts.
 
 The versions are the commits *git log -- *_path_ lists: git's history simplification, merged
 branches included (see *--first-parent* and *--full-history*). Each version's step is computed
@@ -117,6 +119,37 @@ _revision-range_
 	commit, blob, path, author, date, subject, parents and the frame each step is from), flows (tracked parts) and events
 	(operations); the README documents the contract.
 
+*--html*[=_file_]
+	The history as one self-contained HTML page, written to _file_ (or to standard output,
+	never to a terminal): the timeline of §6.1 in SVG (one row per flow, compressed as
+	*--timeline* is with a button for every row, one column per version with its commit,
+	subject, author and date, the op glyphs, a curve from a template to each copy), a WebGL2
+	view of the selected version in the flows' colours with the step's changes on the model
+	(added and copied parts boxed, deleted ones as a red ghost of the version before, moved and
+	turned ones with a ghost at the old place, reshaped regions boxed; drag to turn, shift-drag
+	to pan, wheel to zoom, *fit*), a slider over the versions and a play button that blends
+	each version into the next as §6 does (moves and turns carried along, added parts fading
+	in, deleted ones out). A click on a part or a row highlights that flow in both, with its
+	blame beside the view. Everything is in the file (no network, opens from _file://_);
+	each distinct part surface is stored once, its points quantized to 16 bits, and past
+	400,000 distinct triangles the stored copy is coarsened by vertex clustering, which the
+	page says. A version that cannot be read is named in the heading. With *--no-index*
+	too.
+
+*--png*=_dir_
+	One PNG per shown step into _dir_ (made when missing), named _NNN-commit.png_
+	(_NNN.png_ with *--no-index*), each path printed on a line: the version before and the
+	version after side by side, the parts the step changed in the colour of their operation
+	(green added, red deleted, blue copied, cyan moved or turned, yellow resized or reshaped,
+	magenta refined or coarsened), the others grey, under one fixed camera that frames the
+	model over the whole history. Drawn by a software rasterizer: no GPU, no browser.
+
+*--up*=_y_|_z_
+	The axis *--html* and *--png* stand the model on. By default the one of the planes
+	y = 0 and z = 0 the model's box sits on (on both, the axis it is flattest along); on
+	neither, z for an STL (3D printing's axes) and y for the other formats. The page has a
+	button to switch.
+
 *--compress*, *--no-compress*
 	With *--no-index*, print the compressed log (§5.3). With *--timeline*, compress the
 	timeline (the default) or not.
@@ -144,6 +177,11 @@ _revision-range_
 	Before reading, fetch the Git LFS objects that the versions to be read need and the local
 	LFS store lacks, with *git lfs fetch* (see GIT LFS). Also taken by *diff*, *blame* and
 	*check*. Default: *meshlog.lfsFetch*, else off.
+
+*--cache*, *--no-cache*
+	Read and store each version's keyframe and the comparisons into its parts in the keyframe
+	cache (see KEYFRAME CACHE), or neither read nor store them. Also taken by *blame* and
+	*check*. Default: *meshlog.cache*, else on.
 
 *--alpha*=_a_
 	Weight of the shape error against the location error when matching parts, between 0 and
@@ -232,7 +270,10 @@ _commit_)" where it went and "◌ part N back, after K versions without it" wher
 *diff* _old_ _new_
 	The part operations between two versions, each a file or _rev_:_path_, in the log's
 	style. *--format=json* prints the JSON document with two frames; *--exit-code* exits 1
-	when any part changed. Also accepts git's 7-argument external-diff call (_path_
+	when any part changed; *--html*[=_file_] writes the page of *--html* for the two versions,
+	with a button between the two drawn over each other and side by side (*git difftool -t
+	meshlog-html*, which *setup* configures, writes it to a new folder under *TMPDIR*, prints
+	its path and opens it with *BROWSER* or *xdg-open*). Also accepts git's 7-argument external-diff call (_path_
 	_old-file_ _old-hex_ _old-mode_ _new-file_ _new-hex_ _new-mode_, with /dev/null for an
 	added or deleted file), so it serves as *diff.external*, *GIT_EXTERNAL_DIFF* and, with
 	*difftool.meshlog.cmd = git-meshlog diff "$LOCAL" "$REMOTE"*, as *git difftool -t meshlog*.
@@ -269,13 +310,30 @@ _commit_)" where it went and "◌ part N back, after K versions without it" wher
 git bisect run git meshlog check model.obj --part leg --against good
 
 *setup* [*--global*]
-	Writes the textconv, cachetextconv and difftool settings into the repository's config and
+	Writes the textconv, cachetextconv and difftool settings (*meshlog* and *meshlog-html*)
+	into the repository's config and
 	the model patterns (*\*.obj diff=mesh*, ...) into *.git/info/attributes*, or with
 	*--global* into the user's config and attributes file; prints every line it adds and adds
 	nothing twice. Both files are staged beside themselves and renamed over only when both
 	were staged, so a failure half way writes neither. A pattern the user already gave an
-	attribute of their own (*\*.obj -diff*) is left alone, with a warning. The only command
-	that writes.
+	attribute of their own (*\*.obj -diff*) is left alone, with a warning. With
+	*cache --export*, the only command that writes outside the keyframe cache.
+
+*cache --export* [_revision_] [*--*] _path_
+	Analyses _path_'s history up to _revision_ (default HEAD) as the log does, which fills the
+	keyframe cache, and writes the cache entries of its versions as notes on
+	*refs/notes/meshlog*: one note per blob, text (base64 of the entries), in one commit on
+	that ref, which moves only if nothing else moved it meanwhile. Entries of other builds
+	already in a note are kept. Writes objects and that ref, nothing else; nothing when the
+	notes already hold the entries.
+
+*cache --import*
+	Takes the entries of *refs/notes/meshlog* that this build can use into the keyframe
+	cache, each checked as a cache read checks it and against the blob its note is on. A CI
+	job that runs *cache --export* and pushes *refs/notes/meshlog* lets everyone who fetches
+	it (*git fetch origin refs/notes/meshlog:refs/notes/meshlog*) and imports it run warm.
+	Import notes only from where you would take the model's history itself: an entry is
+	believed, not recomputed.
 
 # CONFIGURATION
 
@@ -287,6 +345,12 @@ git bisect run git meshlog check model.obj --part leg --against good
 
 *meshlog.lfsFetch*
 	Default for *--lfs-fetch* (a boolean), for every subcommand that takes it.
+
+*meshlog.cache*
+	Default for *--cache* (a boolean; default true).
+
+*meshlog.cacheSize*
+	The keyframe cache's size bound, in git's spelling (default 512m).
 
 *lfs.storage*
 	Where git-lfs keeps its store, as git-lfs reads it (see GIT LFS).
@@ -308,6 +372,27 @@ git bisect run git meshlog check model.obj --part leg --against good
 
 Settings given as *git -c* _key_=_value_ (GIT_CONFIG_PARAMETERS, and *git --config-env*'s
 GIT_CONFIG_COUNT) win over the config files and are checked the same way.
+
+# KEYFRAME CACHE
+
+The log, *blame* and *check* keep what they computed from each version in
+_common git dir_*/meshlog/cache/*: its keyframe (the parts' descriptors, names, hierarchy and
+groups, and each part's welded surface, which the comparison of matched parts measures
+distances to; never the file's mesh) and the comparisons of matched parts that lead into it. A
+later run takes them from there instead of reading the blob and registering the parts again,
+and prints exactly what it would have printed without the cache. It is the only place
+*git meshlog* writes in a repository, and it may be deleted at any time.
+
+A keyframe is keyed by the blob id, the reader the file's extension picks, the read limits
+(*meshlog.maxSize*) and a hash of the sources that build keyframes, so another build or other
+limits never read it; a comparison by everything it is computed from (both surfaces, both
+parts, the tolerance, the model's transform). A version
+stored in Git LFS is taken from the cache only while its object is in the local LFS store. A
+model made of several files (a glTF and its buffers) is not cached. Entries are written to a
+temporary file and renamed into place, and the least recently used go when the cache is over
+*meshlog.cacheSize*. A corrupt entry is a miss. Where the git directory is read-only or belongs
+to another user, the cache is only read, and nothing is said. *--no-cache* or
+*meshlog.cache* = false turn it off.
 
 # GIT LFS
 

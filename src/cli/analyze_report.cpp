@@ -4,8 +4,11 @@
 #include <cassert>
 #include <iterator>
 #include <map>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "analysis/analyze.hpp"
+#include "analysis/comparison_memo.hpp"
 #include "analysis/correspond.hpp"
 #include "analysis/unit_exponent.hpp"
 #include "util/union_find.hpp"
@@ -126,9 +129,8 @@ Timeline join_chains(const std::vector<Keyframe>& keyframes, const std::vector<C
   return whole;
 }
 
-}  // namespace
-
-void analyze_report(Report& report, const AnalysisOptions& options) {
+// analyze_report without the cache.
+void analyze_graph(Report& report, const AnalysisOptions& options) {
   report.timeline = Timeline{};
   // Versions compared in different units would read as scaled by a power of two.
   express_in_common_unit(report.keyframes);
@@ -191,6 +193,39 @@ void analyze_report(Report& report, const AnalysisOptions& options) {
     }
   }
   report.timeline = join_chains(report.keyframes, chains, parts, links);
+}
+
+}  // namespace
+
+void analyze_report(Report& report, const AnalysisOptions& options, KeyframeCache* cache) {
+  if (!cache) return analyze_graph(report, options);
+  ComparisonMemo memo;
+  for (const std::string& key : report.cache_keys) {
+    if (key.empty()) continue;
+    const std::string comparisons = KeyframeCache::comparisons_key(key);
+    std::optional<std::string> bytes = cache->read(comparisons);
+    if (bytes && !memo.decode(*bytes)) cache->erase(comparisons);
+  }
+  {
+    UseComparisonMemo use(&memo);
+    analyze_graph(report, options);
+  }
+  // Each comparison is kept once, with the newest keyframe that has its new surface (an
+  // unchanged part's surface is in many): a full run reads each once, and the newest version,
+  // in every window of the log (-n), has it. A file is rewritten only when it gains something.
+  const size_t n = std::min(report.keyframes.size(), report.cache_keys.size());
+  std::unordered_map<uint64_t, size_t> owner;
+  for (size_t k = 0; k < n; ++k)
+    if (!report.cache_keys[k].empty())
+      for (const auto& surface : report.keyframes[k].surfaces)
+        if (surface->content) owner[surface->content] = k;
+  std::vector<std::unordered_set<uint64_t>> owned(n);
+  for (const auto& [content, k] : owner) owned[k].insert(content);
+  for (size_t k = 0; k < n; ++k) {
+    if (owned[k].empty()) continue;
+    if (std::optional<std::string> bytes = memo.encode(owned[k], true))
+      cache->write(KeyframeCache::comparisons_key(report.cache_keys[k]), *bytes);
+  }
 }
 
 }  // namespace meshlog

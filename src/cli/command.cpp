@@ -15,7 +15,7 @@ namespace meshlog {
 const char* const kUsage =
     "usage: git meshlog [<options>] [<revision-range>] [--] <path>\n"
     "   or: git meshlog --no-index [<options>] <file>...\n"
-    "   or: git meshlog (diff | summary | blame | check | setup) ...   (each with -h)\n"
+    "   or: git meshlog (diff | summary | blame | check | setup | cache) ...   (each with -h)\n"
     "\n"
     "    -n, --max-count=<n>   show at most the <n> newest versions\n"
     "    --skip=<n>            skip the <n> newest versions\n"
@@ -32,6 +32,10 @@ const char* const kUsage =
     "    --part=<selector>     only one part: flow id, source name, or @x,y,z\n"
     "    --no-index            analyse the given files as keyframes, oldest first\n"
     "    --format=<text|json>  output format (default text)\n"
+    "    --html[=<file>]       the history as one HTML page (timeline, 3D view, playback),\n"
+    "                          to <file> or stdout\n"
+    "    --png=<dir>           one PNG per step in <dir>: before | after, changes in colour\n"
+    "    --up=<y|z>            the up axis of the page and the PNGs (default: guessed)\n"
     "    --compress            compress the timeline (§5.3); --no-compress for every step\n"
     "    --color[=<when>]      colour: always, never or auto (default); --no-color\n"
     "    --no-pager            do not pipe the output into a pager (--paginate: do)\n"
@@ -39,6 +43,8 @@ const char* const kUsage =
     "    -v, --verbose         what a reader tolerated (an STL's padding) on stderr\n"
     "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
     "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
+    "    --no-cache            neither read nor store keyframes in .git/meshlog/cache;\n"
+    "                          also meshlog.cache=false\n"
     "    --alpha=<a>           weight of shape against location in matching, 0..1 (0.3)\n"
     "    --sigma=<s>           repeated-copy tolerance, relative to model size (0.0001)\n"
     "    --tolerance=<t>       same shape, no move, no turn below this, relative to model size\n"
@@ -126,6 +132,9 @@ constexpr Option kOptions[] = {
     value_option("part"),
     flag_option("no-index"),
     kFormatOption,
+    optional_value_option("html", true),
+    value_option("png"),
+    value_option("up"),
     flag_option("compress", true),
     kColorOption,
     kNoPagerOption,
@@ -133,6 +142,7 @@ constexpr Option kOptions[] = {
     flag_option("quiet", true, 'q'),
     flag_option("verbose", true, 'v'),
     kLfsFetchOption,
+    kCacheOption,
     value_option("alpha"),
     value_option("sigma"),
     value_option("tolerance"),
@@ -174,6 +184,23 @@ Command parse_command(const std::vector<std::string>& args) {
       // --format, --color or --no-color, already applied
     } else if (read_pager_option(*a, cmd.pager)) {
       // --no-pager or --paginate, already applied
+    } else if (a->is("html")) {
+      // `--html` alone is stdout; the file only as `--html=<file>`, since the word after a bare
+      // `--html` is the model's path. `--no-html` takes it back.
+      if (a->negated) {
+        cmd.html.reset();
+      } else {
+        if (a->value && a->value->empty()) throw usage_error("--html= needs a file name");
+        cmd.html = std::string(a->value.value_or(""));
+      }
+    } else if (a->is("png")) {
+      if (a->value->empty()) throw usage_error("--png needs a folder");
+      cmd.png_dir = *a->value;
+    } else if (a->is("up")) {
+      // --up=y or --up=z: the axis the pictures stand the model on.
+      if (*a->value != "y" && *a->value != "z")
+        throw usage_error(fmt::format("--up expects y or z, got '{}'", *a->value));
+      cmd.z_up = *a->value == "z";
     } else if (a->is("oneline")) {
       cmd.view = LogView::oneline;
     } else if (a->is("stat")) {
@@ -182,6 +209,8 @@ Command parse_command(const std::vector<std::string>& args) {
       cmd.view = LogView::timeline;
     } else if (a->is("lfs-fetch")) {
       cmd.lfs_fetch = !a->negated;
+    } else if (a->is("cache")) {
+      cmd.cache = !a->negated;
     } else if (a->is("alpha")) {
       cmd.analysis.alpha = a->number(0, 1);
       cmd.alpha_set = true;

@@ -27,6 +27,11 @@ struct Command {
   ColorWhen color = ColorWhen::auto_;
   bool color_set = false;
   std::optional<bool> compress;  // unset: the view's default
+  // --html[=<file>]: the history as one HTML page, in <file> ("" for stdout); --png <dir>: one
+  // picture per step in <dir> (empty: none).
+  std::optional<std::string> html;
+  std::string png_dir;
+  std::optional<bool> z_up;  // --up=<y|z> for the pictures; unset: Report::z_up's guess
 
   // --no-index: the keyframes, oldest first.
   std::vector<std::string> files;
@@ -49,6 +54,7 @@ struct Command {
   bool quiet = false;
   bool verbose = false;           // -v: the readers' warnings (an STL's padding) on stderr
   std::optional<bool> lfs_fetch;  // --lfs-fetch / --no-lfs-fetch; unset: meshlog.lfsFetch
+  std::optional<bool> cache;      // --cache / --no-cache; unset: meshlog.cache
 };
 
 // The log's options (also --no-index's, -h, --help and --version), for read_args.
@@ -61,6 +67,9 @@ Command parse_command(const std::vector<std::string>& args);
 inline constexpr Option kFormatOption = value_option("format");
 inline constexpr Option kColorOption = optional_value_option("color", true);
 inline constexpr Option kLfsFetchOption = flag_option("lfs-fetch", true);
+// --cache / --no-cache: taken by every command that reads versions from a repository (the log,
+// blame and check).
+inline constexpr Option kCacheOption = flag_option("cache", true);
 inline constexpr Option kNoPagerOption = flag_option("no-pager");
 inline constexpr Option kPaginateOption = flag_option("paginate");
 inline constexpr Option kHelpOption = flag_option("help");

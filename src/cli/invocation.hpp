@@ -10,6 +10,7 @@
 
 #include "cli/command.hpp"
 #include "cli/configured_read_limits.hpp"
+#include "cli/open_cache.hpp"
 #include "cli/pager.hpp"
 #include "cli/read_config.hpp"
 #include "git/repository.hpp"
@@ -41,6 +42,11 @@ class Invocation {
   const Config& config();
   ReadLimits read_limits() { return configured_read_limits(config()); }  // meshlog.maxSize
   bool lfs_fetch(std::optional<bool> flag) { return lfs_fetch_wanted(config(), flag); }
+  // The keyframe cache of repo(), or null when --cache / --no-cache (`flag`), else meshlog.cache,
+  // turns it off (open_keyframe_cache; meshlog.cacheSize bounds it).
+  std::unique_ptr<KeyframeCache> cache(std::optional<bool> flag) {
+    return open_keyframe_cache(repo(), config(), flag);
+  }
   // Whether to colour stdout: the command line's choice when `given_set`, else `key`'s config
   // (color.meshlog, or color.diff for diff), then color.ui; then NO_COLOR, TERM and the terminal.
   enum class ColorKey { meshlog, diff };

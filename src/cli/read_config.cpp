@@ -43,6 +43,8 @@ Config read_config(const Repository* repo, const std::string& dir) {
   c.compress = config_string(raw, "meshlog.compress");
   c.max_size = config_string(raw, "meshlog.maxSize");
   c.lfs_fetch = config_string(raw, "meshlog.lfsFetch");
+  c.cache = config_string(raw, "meshlog.cache");
+  c.cache_size = config_string(raw, "meshlog.cacheSize");
   c.color_meshlog = config_string(raw, "color.meshlog");
   c.color_diff = config_string(raw, "color.diff");
   c.color_ui = config_string(raw, "color.ui");

@@ -20,6 +20,7 @@ namespace meshlog {
 
 struct Config {
   std::optional<std::string> alpha, sigma, tolerance, compress, max_size, lfs_fetch;  // meshlog.*
+  std::optional<std::string> cache, cache_size;  // meshlog.cache, meshlog.cacheSize (open_cache)
   std::optional<std::string> color_meshlog, color_diff, color_ui, core_pager, pager_meshlog;
 };
 

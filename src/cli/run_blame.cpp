@@ -22,11 +22,13 @@ const char* const kBlameUsage =
     "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
     "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
     "    --no-pager            do not pipe the text into a pager (--paginate: do)\n"
+    "    --no-cache            neither read nor store keyframes in .git/meshlog/cache;\n"
+    "                          also meshlog.cache=false\n"
     "    -h                    show this help\n";
 
 static constexpr Option kOptions[] = {
-    kFormatOption,   kColorOption,     kLfsFetchOption, kNoPagerOption,
-    kPaginateOption, kShortHelpOption, kHelpOption,
+    kFormatOption,   kColorOption,     kLfsFetchOption, kCacheOption,
+    kNoPagerOption,  kPaginateOption,  kShortHelpOption, kHelpOption,
 };
 const std::span<const Option> kBlameOptions = kOptions;
 
@@ -34,7 +36,7 @@ int run_blame(Invocation& inv) {
   OutputFormat format = OutputFormat::text;
   ColorWhen color = ColorWhen::auto_;
   bool color_set = false;
-  std::optional<bool> lfs_fetch, pager;
+  std::optional<bool> lfs_fetch, cache, pager;
   std::vector<std::string> positional;
   // The options of kOptions in read_args' spellings, and `--` before a path that starts with '-'.
   ArgReader reader(inv.args(), kBlameOptions);
@@ -46,6 +48,8 @@ int run_blame(Invocation& inv) {
       return 0;
     } else if (a->is("lfs-fetch")) {
       lfs_fetch = !a->negated;
+    } else if (a->is("cache")) {
+      cache = !a->negated;
     } else if (!read_output_option(*a, format, color, color_set)) {
       read_pager_option(*a, pager);
     }
@@ -66,8 +70,9 @@ int run_blame(Invocation& inv) {
   const bool colored = inv.color(color, color_set);
   AnalysisOptions analysis;
   apply_analysis_config(inv.config(), analysis);
-  Report report =
-      read_history(repo, walk, analysis, inv.lfs_fetch(lfs_fetch), nullptr, inv.read_limits());
+  std::unique_ptr<KeyframeCache> keyframes = inv.cache(cache);
+  Report report = read_history(repo, walk, analysis, inv.lfs_fetch(lfs_fetch), nullptr,
+                               inv.read_limits(), keyframes.get());
   if (report.frames.empty() || report.frames.back().status.deleted())
     throw fatal(fmt::format("path '{}' does not exist in '{}'", walk.path, rev));
   const FrameInfo& newest = report.frames.back();

@@ -44,13 +44,16 @@ const char* const kCheckUsage =
     "    --polygons <n>        allowed change of the polygon count; default 0\n"
     "    --lfs-fetch           fetch the Git LFS objects missing for these versions first\n"
     "                          (with `git lfs fetch`); also meshlog.lfsFetch\n"
+    "    --no-cache            neither read nor store keyframes in .git/meshlog/cache;\n"
+    "                          also meshlog.cache=false\n"
     "    -q, --quiet           print nothing, only exit\n"
     "    -h                    show this help\n";
 
 static constexpr Option kOptions[] = {
     value_option("part"),      value_option("against"),  value_option("rev"),
     value_option("tolerance"), value_option("polygons"), flag_option("quiet", false, 'q'),
-    kLfsFetchOption,           kShortHelpOption,         kHelpOption,
+    kLfsFetchOption,           kCacheOption,             kShortHelpOption,
+    kHelpOption,
 };
 const std::span<const Option> kCheckOptions = kOptions;
 
@@ -60,6 +63,7 @@ struct CheckOptions {
   uint64_t polygons = 0;
   bool quiet = false;
   std::optional<bool> lfs_fetch;  // unset: meshlog.lfsFetch
+  std::optional<bool> cache;      // unset: meshlog.cache
 };
 
 // The options of kOptions in read_args' spellings; `--` before a path that starts with '-'.
@@ -77,6 +81,8 @@ static CheckOptions parse_check(const std::vector<std::string>& args, bool& help
       o.quiet = true;
     } else if (a->is("lfs-fetch")) {
       o.lfs_fetch = !a->negated;
+    } else if (a->is("cache")) {
+      o.cache = !a->negated;
     } else if (a->is("part")) {
       o.selector = a->text();
     } else if (a->is("against")) {
@@ -144,7 +150,8 @@ static std::string component_label(const Keyframe& k, uint32_t c, const Scale& s
 static std::vector<Selected> select_components(Invocation& inv, const std::string& path,
                                                const CheckOptions& o, const Keyframe& good,
                                                const std::string& good_blob,
-                                               const AnalysisOptions& analysis, bool lfs_fetch) {
+                                               const AnalysisOptions& analysis, bool lfs_fetch,
+                                               KeyframeCache* cache) {
   std::vector<Selected> out;
   const Scale scale(good.scale, good.unit_exponent);
   if (o.selector.starts_with("@")) {
@@ -165,7 +172,7 @@ static std::vector<Selected> select_components(Invocation& inv, const std::strin
     walk.revisions = {o.against};
     walk.path = path;
     Report history =
-        read_history(inv.repo(), walk, analysis, lfs_fetch, nullptr, inv.read_limits());
+        read_history(inv.repo(), walk, analysis, lfs_fetch, nullptr, inv.read_limits(), cache);
     // The newest keyframe must be the known-good version itself for its component indices to
     // be those of `good`.
     if (history.keyframes.empty() || !history.frames.back().status.ok() ||
@@ -274,6 +281,7 @@ int run_check(Invocation& inv) {
                        {{tested->commit_id, path}, parse_lfs_pointer(tested->bytes)}});
   }
   std::mutex git_lock;  // load_frames runs each version on its own thread
+  const ReadLimits limits = inv.read_limits();
   std::vector<FrameSource> sources;
   for (const FileAtRevision* f : {&*good, &*tested}) {
     FrameSource src;
@@ -282,11 +290,16 @@ int run_check(Invocation& inv) {
     src.key = f->blob_id;
     // The bytes are already here; libgit2 is touched only for files the model refers to.
     src.read = [f, &store] { return resolve_lfs(f->bytes, store); };
+    src.cacheable = [f, &store] {
+      std::optional<LfsPointer> pointer = parse_lfs_pointer(f->bytes);
+      return !pointer || lfs_object_present(store, *pointer);
+    };
     src.read_sibling = tree_siblings(repo, git_lock, f->commit_id, path);
     sources.push_back(std::move(src));
   }
   Report report;
-  load_frames(sources, analysis, report, nullptr, inv.read_limits());
+  std::unique_ptr<KeyframeCache> cache = inv.cache(o.cache);
+  load_frames(sources, analysis, report, nullptr, limits, cache.get());
   if (!report.frames[0].status.ok())
     throw fatal(
         fmt::format("cannot read '{}' at {}: {}", path, o.against, report.frames[0].status.reason));
@@ -295,10 +308,10 @@ int run_check(Invocation& inv) {
                             report.frames[1].status.reason));
   const Keyframe& kg = report.keyframes[0];
   std::vector<Selected> selected =
-      select_components(inv, path, o, kg, good->blob_id, analysis, lfs_fetch);
+      select_components(inv, path, o, kg, good->blob_id, analysis, lfs_fetch, cache.get());
 
   // The two versions as one sequence, so correspondence finds the part even where it moved.
-  analyze_report(report, analysis);
+  analyze_report(report, analysis, cache.get());
   const Timeline& t = report.timeline;
   const Keyframe& kt = report.keyframes[1];
   const Scale scale(kg.scale, kg.unit_exponent);

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -15,6 +16,7 @@
 #include "cli/load_frames.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/read_history.hpp"
+#include "cli/write_pictures.hpp"
 #include "git/read_file_at.hpp"
 #include "git/repository.hpp"
 #include "render/format_number.hpp"
@@ -28,9 +30,10 @@ namespace meshlog {
 namespace {
 
 constexpr Option kOptions[] = {
-    kFormatOption,    kColorOption,   flag_option("exit-code", true),
-    kLfsFetchOption,  kNoPagerOption, kPaginateOption,
-    kShortHelpOption, kHelpOption,
+    kFormatOption,    kColorOption,   optional_value_option("html", true),
+    flag_option("exit-code", true),   kLfsFetchOption,
+    kNoPagerOption,   kPaginateOption, kShortHelpOption,
+    kHelpOption,
 };
 
 struct DiffArgs {
@@ -41,11 +44,12 @@ struct DiffArgs {
   bool help = false;
   std::optional<bool> lfs_fetch;  // unset: meshlog.lfsFetch
   std::optional<bool> pager;      // --paginate / --no-pager; unset: pager.meshlog
+  std::optional<std::string> html;  // --html[=<file>]: "" for stdout
   std::vector<std::string> operands;
 };
 
 // The options of kOptions in read_args' spellings, anywhere before `--`; git's external-diff
-// call passes none.
+// call passes none. `--html` alone is stdout, `--html=<file>` a file, `--no-html` none.
 DiffArgs parse_diff_args(const std::vector<std::string>& args) {
   DiffArgs d;
   ArgReader reader(args, kDiffOptions);
@@ -58,6 +62,13 @@ DiffArgs parse_diff_args(const std::vector<std::string>& args) {
       d.exit_code = !a->negated;
     } else if (a->is("lfs-fetch")) {
       d.lfs_fetch = !a->negated;
+    } else if (a->is("html")) {
+      if (a->negated) {
+        d.html.reset();
+      } else {
+        if (a->value && a->value->empty()) throw usage_error("--html= needs a file name");
+        d.html = std::string(a->value.value_or(""));
+      }
     } else if (!read_output_option(*a, d.format, d.color, d.color_set)) {
       read_pager_option(*a, d.pager);
     }
@@ -246,7 +257,14 @@ int run_diff(Invocation& inv) {
 
   std::string out;
   bool changed = true;  // git calls an external diff only for files that differ
-  if (d.format == OutputFormat::json) {
+  PictureRequest pictures;
+  pictures.html = d.html;
+  pictures.title = external ? ops[0] : ops[0] + " → " + ops[1];
+  pictures.diff = true;
+  if (d.html && all_ok && report.keyframes.size() == 2) {
+    write_pictures(report, pictures, out);
+    render_step(report, style, changed);
+  } else if (d.format == OutputFormat::json) {
     out = render_json(report);
     if (all_ok && report.keyframes.size() == 2) render_step(report, style, changed);
   } else {
@@ -272,8 +290,9 @@ int run_diff(Invocation& inv) {
       out += render_step(report, style, changed);
     }
   }
+  // The page, or the name of its file, is not paged.
   std::unique_ptr<Pager> pager;
-  if (d.format == OutputFormat::text) pager = inv.page(d.pager);
+  if (d.format == OutputFormat::text && !d.html) pager = inv.page(d.pager);
   std::fwrite(out.data(), 1, out.size(), stdout);
   return d.exit_code && changed ? 1 : 0;
 }

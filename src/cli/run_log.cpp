@@ -14,6 +14,7 @@
 #include "cli/run_no_index.hpp"
 #include "cli/select_part.hpp"
 #include "cli/subcommands.hpp"
+#include "cli/write_pictures.hpp"
 #include "git/history_graph.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
@@ -56,8 +57,10 @@ int log(Command cmd, Invocation& inv) {
   }
   // As in git: the graph is drawn newest first only.
   if (cmd.graph && cmd.reverse) throw usage_error("options '--reverse' and '--graph' cannot be used together");
-  if (cmd.graph && (cmd.view == LogView::timeline || cmd.format == OutputFormat::json))
-    throw usage_error("--graph draws beside the log; it takes no --timeline or --format=json");
+  if (cmd.graph && (cmd.view == LogView::timeline || cmd.format == OutputFormat::json ||
+                    cmd.html || !cmd.png_dir.empty()))
+    throw usage_error(
+        "--graph draws beside the log; it takes no --timeline, --format=json, --html or --png");
   Repository& repo = inv.repo();
   apply_config(cmd, inv.config());
 
@@ -76,10 +79,11 @@ int log(Command cmd, Invocation& inv) {
   walk.until = cmd.until;
   ReadLimits limits = inv.read_limits();
   bool lfs_fetch = inv.lfs_fetch(cmd.lfs_fetch);
+  std::unique_ptr<KeyframeCache> cache = inv.cache(cmd.cache);
   Report report;
   try {
     Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
-    report = read_history(repo, walk, cmd.analysis, lfs_fetch, &progress, limits);
+    report = read_history(repo, walk, cmd.analysis, lfs_fetch, &progress, limits, cache.get());
   } catch (const FatalError& e) {
     // `git meshlog blam model.obj` reads "blam" as a revision: suggest the subcommand.
     const std::string_view what = e.what();
@@ -111,7 +115,7 @@ int log(Command cmd, Invocation& inv) {
     } else {
       break;  // the history starts within what was read
     }
-    report = read_history(repo, walk, cmd.analysis, lfs_fetch, nullptr, limits);
+    report = read_history(repo, walk, cmd.analysis, lfs_fetch, nullptr, limits, cache.get());
     if (readable < before) break;
   }
   bool has_context = cmd.max_count && report.frames.size() > *cmd.max_count;
@@ -122,7 +126,12 @@ int log(Command cmd, Invocation& inv) {
 
   Style style{use_color(cmd.color)};
   std::string out;
-  if (cmd.format == OutputFormat::json) {
+  bool pictures = write_pictures(
+      report, {cmd.html, cmd.png_dir, walk.path, false, cmd.compress.value_or(true), cmd.z_up},
+      out);
+  if (pictures) {
+    // The page or the picture files were written; `out` names them.
+  } else if (cmd.format == OutputFormat::json) {
     out = render_json(report);
   } else if (cmd.view == LogView::timeline) {
     TimelineViewOptions t;
@@ -149,8 +158,9 @@ int log(Command cmd, Invocation& inv) {
     }
     out = render_history(report, h, style);
   }
+  // The page or the pictures' names are not paged.
   std::unique_ptr<Pager> pager;
-  if (cmd.format == OutputFormat::text) pager = inv.page(cmd.pager);
+  if (cmd.format == OutputFormat::text && !pictures) pager = inv.page(cmd.pager);
   std::fwrite(out.data(), 1, out.size(), stdout);
   return 0;
 }

@@ -9,6 +9,7 @@
 #include "cli/progress.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/select_part.hpp"
+#include "cli/write_pictures.hpp"
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"
 #include "render/render_log.hpp"
@@ -56,7 +57,11 @@ int run_no_index(const Command& given, Invocation& inv) {
 
   Style style{use_color(cmd.color)};
   std::string out;
-  if (cmd.format == OutputFormat::json) {
+  PictureRequest pictures{cmd.html, cmd.png_dir, cmd.files.back(), false,
+                          cmd.compress.value_or(true), cmd.z_up};
+  if (write_pictures(report, pictures, out)) {
+    // The page or the picture files were written; `out` names them.
+  } else if (cmd.format == OutputFormat::json) {
     out = render_json(report);
   } else if (cmd.view == LogView::timeline) {
     out = render_timeline(report, {cmd.compress.value_or(true), terminal_width()}, style);

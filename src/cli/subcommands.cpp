@@ -2,6 +2,7 @@
 
 #include "cli/command.hpp"
 #include "cli/run_blame.hpp"
+#include "cli/run_cache.hpp"
 #include "cli/run_check.hpp"
 #include "cli/run_diff.hpp"
 #include "cli/run_log.hpp"
@@ -23,6 +24,8 @@ std::span<const Subcommand> subcommands() {
        kCheckUsage},
       {"setup", "write the git integration into the repository or user config", run_setup,
        kSetupOptions, kSetupUsage},
+      {"cache", "share the keyframe cache as notes on refs/notes/meshlog", run_cache,
+       kCacheOptions, kCacheUsage},
   };
   return table;
 }

@@ -145,7 +145,7 @@ TEST_CASE("completion: the zsh specs are the option tables", "[cli]") {
   // The shared arrays (`name=(…)` on one line, or up to a line of its own `)`), spliced in where
   // a block names them.
   std::map<std::string, std::string> arrays;
-  for (std::string name : {"color_opts", "help_opts", "lfs_opts", "pager_opts"}) {
+  for (std::string name : {"cache_opts", "color_opts", "help_opts", "lfs_opts", "pager_opts"}) {
     size_t from = zsh.find(name + "=(");
     INFO(name);
     REQUIRE(from != std::string::npos);
