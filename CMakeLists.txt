@@ -9,6 +9,25 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# MESHLOG_SANITIZE: every target built with AddressSanitizer and UndefinedBehaviorSanitizer (a UB
+# report aborts, as an ASan one does), for scripts/test-sanitizers.sh. MESHLOG_FUZZ (Clang only,
+# implies MESHLOG_SANITIZE): all code also gets libFuzzer's coverage instrumentation, and each
+# fuzz/*.cpp becomes a libFuzzer target fuzz-<name>.
+option(MESHLOG_SANITIZE "Build with ASan and UBSan" OFF)
+option(MESHLOG_FUZZ "Build the libFuzzer targets (Clang)" OFF)
+if(MESHLOG_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MESHLOG_FUZZ needs Clang (-DCMAKE_CXX_COMPILER=clang++)")
+  endif()
+  set(MESHLOG_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(MESHLOG_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -gline-tables-only)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBGIT2 REQUIRED IMPORTED_TARGET libgit2)
 find_package(assimp REQUIRED)
@@ -48,6 +67,23 @@ foreach(src ${MESHLOG_BENCH_SOURCES})
   add_executable(bench-${name} ${src})
   target_link_libraries(bench-${name} PRIVATE meshlog_fixtures)
 endforeach()
+
+# The seed corpus of the fuzz targets (tests/fuzz/) is written by this program, from the test
+# suite's model builders and the Assimp seeds.
+add_executable(meshlog-fuzz-seeds fuzz/seeds/write_seeds.cpp)
+target_include_directories(meshlog-fuzz-seeds PRIVATE tests)
+target_link_libraries(meshlog-fuzz-seeds PRIVATE meshlog_fixtures)
+
+# Fuzz targets: each fuzz/*.cpp is one libFuzzer target; its seeds are tests/fuzz/<name>/.
+if(MESHLOG_FUZZ)
+  file(GLOB MESHLOG_FUZZ_SOURCES CONFIGURE_DEPENDS fuzz/*.cpp)
+  foreach(src ${MESHLOG_FUZZ_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(fuzz-${name} ${src})
+    target_link_libraries(fuzz-${name} PRIVATE meshlog_fixtures)
+    target_link_options(fuzz-${name} PRIVATE -fsanitize=fuzzer)
+  endforeach()
+endif()
 
 enable_testing()
 file(GLOB_RECURSE MESHLOG_TEST_SOURCES CONFIGURE_DEPENDS tests/*.cpp)

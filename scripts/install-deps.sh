@@ -1,9 +1,12 @@
 #!/usr/bin/env bash
 # Installs the build and test dependencies of git-meshlog from Debian's archive.
 # Idempotent: packages already present are left alone and apt-get is not called.
+#   --sanitizers  also Debian's clang 14 and its runtimes (ASan, UBSan, libFuzzer), for
+#                 scripts/test-sanitizers.sh and scripts/fuzz.sh
 set -euo pipefail
 packages=(build-essential cmake git libgit2-dev libassimp-dev libeigen3-dev libopenmesh-dev
           libfmt-dev catch2 scdoc bash-completion zsh git-lfs)
+if [ "${1:-}" = "--sanitizers" ]; then packages+=(clang-14 libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -24,11 +24,27 @@
 #include "io/read_assimp.hpp"
 #include "util/format_bytes.hpp"
 
+// A build with AddressSanitizer (scripts/test-sanitizers.sh, the fuzz targets): Clang says so
+// with __has_feature, GCC with __SANITIZE_ADDRESS__.
+#if defined(__SANITIZE_ADDRESS__)
+#define MESHLOG_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MESHLOG_ASAN 1
+#endif
+#endif
+#ifdef MESHLOG_ASAN
+#include <sanitizer/common_interface_defs.h>
+#endif
+
 namespace meshlog {
 namespace {
 
 // The child's exit code when operator new failed: the address-space limit was reached.
 constexpr int kExitOutOfMemory = 3;
+// The child's exit code when a sanitizer runtime stopped it (a memory error or undefined
+// behaviour, in the importer or in read_assimp); only a sanitizer build has one.
+constexpr int kExitSanitizer = 4;
 constexpr size_t kHeaderBytes = 9;  // type byte, uint64 payload length
 constexpr size_t kMaxPathBytes = 4096;
 
@@ -78,18 +94,40 @@ void exit_out_of_memory() {
   _exit(kExitOutOfMemory);
 }
 
-// The address space the process has mapped now (the fork copied the parent's).
-// field 0 of /proc/self/statm: the address space mapped now (the fork copied the parent's);
-// field 1: the resident part of it.
+// Field 0 of /proc/self/statm: the address space mapped now (the fork copied the parent's);
+// field 1: the resident part of it. Plain system calls, no allocation: a sanitizer's death
+// callback reads it when the allocator has just failed.
 uint64_t statm_bytes(int field) {
-  FILE* f = std::fopen("/proc/self/statm", "r");
-  unsigned long long pages[2] = {0, 0};
-  if (f) {
-    if (std::fscanf(f, "%llu %llu", &pages[0], &pages[1]) != 2) pages[0] = pages[1] = 0;
-    std::fclose(f);
+  char text[128];
+  ssize_t n = -1;
+  int fd = open("/proc/self/statm", O_RDONLY | O_CLOEXEC);
+  if (fd >= 0) {
+    n = read(fd, text, sizeof text - 1);
+    close(fd);
   }
+  if (n <= 0) return 0;
+  text[n] = '\0';
+  unsigned long long pages[2] = {0, 0};
+  if (std::sscanf(text, "%llu %llu", &pages[0], &pages[1]) != 2) return 0;
   return uint64_t(pages[field]) * uint64_t(sysconf(_SC_PAGESIZE));
 }
+
+#ifdef MESHLOG_ASAN
+// The child's address space when it started and the limit it may grow by: a sanitizer's death
+// callback takes no arguments, so child_main leaves them here (the child's own copy).
+uint64_t sanitized_child_base = 0, sanitized_child_limit = 0;
+
+// Runs when the sanitizer runtime has printed its report (to the child's /dev/null) and would
+// end the process: exits with a code the parent knows, instead of the runtime's own or a host's
+// death callback (libFuzzer's would write the input out as a crash of its target). At the
+// address-space limit ASan's allocator dies too ("Failed to mmap", or an out-of-memory report)
+// instead of returning null; a runaway import that doubles its buffers has used more than a
+// third of the limit when the next request fails, so past a quarter it is the limit.
+void exit_sanitizer_report() {
+  const bool exhausted = statm_bytes(0) > sanitized_child_base + sanitized_child_limit / 4;
+  _exit(exhausted ? kExitOutOfMemory : kExitSanitizer);
+}
+#endif
 
 [[noreturn]] void child_main(int fd, std::string_view bytes, std::string_view hint,
                              const ReadLimits& limits) {
@@ -99,11 +137,21 @@ uint64_t statm_bytes(int field) {
   // Descriptors of other threads' children and of the parent's files are not ours to hold.
   if (fd > 3) close_range(3, unsigned(fd) - 1, 0);
   close_range(unsigned(fd) + 1, ~0u, 0);
+  // A crash of the importer kills the child with its signal, whatever handlers the parent had
+  // (a sanitizer runtime's or libFuzzer's would report and exit instead).
+  for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) std::signal(sig, SIG_DFL);
+#ifdef MESHLOG_ASAN
+  __sanitizer_set_death_callback(exit_sanitizer_report);
+#endif
   rlimit none{0, 0};
   setrlimit(RLIMIT_CORE, &none);
   rlimit cpu{limits.importer_cpu_seconds, limits.importer_cpu_seconds + 1};
   setrlimit(RLIMIT_CPU, &cpu);
-  uint64_t as = statm_bytes(0) + limits.importer_memory;
+  const uint64_t base = statm_bytes(0), as = base + limits.importer_memory;
+#ifdef MESHLOG_ASAN
+  sanitized_child_base = base;
+  sanitized_child_limit = limits.importer_memory;
+#endif
   rlimit memory{as, as};
   setrlimit(RLIMIT_AS, &memory);
   std::set_new_handler(exit_out_of_memory);
@@ -244,6 +292,9 @@ LoadResult read_assimp_guarded(std::string_view bytes, std::string_view hint,
   if (too_big) return fail("sent back a malformed or oversized reply for this file");
   if (WIFEXITED(status) && WEXITSTATUS(status) == kExitOutOfMemory)
     return fail(fmt::format("needed more than {} on this file", memory));
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kExitSanitizer)
+    return fail(
+        "made a memory error or undefined behaviour on this file (stopped by the sanitizer)");
   if (WIFSIGNALED(status)) {
     int sig = WTERMSIG(status);
     if (sig == SIGXCPU)

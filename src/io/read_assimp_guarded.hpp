@@ -19,7 +19,10 @@ namespace meshlog {
 //     and served here by read_sibling, so the child touches neither git nor the file system;
 //   - the child's stdin, stdout and stderr are /dev/null, and it makes no core dump.
 // A crash, abort, exhausted limit or malformed reply becomes the error, in plain words:
-// "dae: the COLLADA importer crashed on this file (SIGSEGV)", "...needed more than 2 GiB...".
+// "dae: the COLLADA importer crashed on this file (SIGSEGV)", "...needed more than 2 GiB...";
+// in a sanitizer build, a report of ASan or UBSan in the child too ("...made a memory error or
+// undefined behaviour on this file (stopped by the sanitizer)"); crash signals kill the child
+// whatever handlers this process installed.
 // Safe to call from several threads at once. Never throws for bad input.
 LoadResult read_assimp_guarded(std::string_view bytes, std::string_view hint,
                                const SiblingReader& read_sibling, const ReadLimits& limits);

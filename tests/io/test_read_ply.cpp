@@ -10,73 +10,11 @@ namespace {
 
 using test::put;
 
-// Writes values either as ascii words or as binary in one byte order, so one description of a
-// file produces all three encodings.
-struct PlyWriter {
-  std::string encoding;  // "ascii", "binary_little_endian", "binary_big_endian"
-  std::string out;
-
-  template <typename T>
-  void value(T v) {
-    if (encoding == "ascii") {
-      out += fmt::format("{} ", +v);  // + prints uchar as a number
-    } else {
-      put<T>(out, v, encoding == "binary_big_endian");
-    }
-  }
-  void end_record() {
-    if (encoding == "ascii") out += "\n";
-  }
-};
-
-// The box cube with everything a reader must skip around the geometry: an element before the
-// vertices holding a list (one record with an empty list), x/y/z of three different types
-// interleaved with other properties, a float list before the face indices and a scalar after,
-// and a trailing element.
-std::string cube_ply(const std::string& encoding) {
-  test::Cube cube = test::box_cube();
-  PlyWriter w{encoding, {}};
-  w.out = fmt::format(
-      "ply\nformat {} 1.0\ncomment made by meshlog tests\n"
-      "element info 2\nproperty list uchar int tags\n"
-      "element vertex 8\nproperty double x\nproperty float nx\nproperty float32 y\n"
-      "property short z\nproperty uchar red\n"
-      "element face 6\nproperty list uchar float texcoord\n"
-      "property list uint int vertex_indices\nproperty uint8 flags\n"
-      "element edge 1\nproperty int vertex1\nproperty int32 vertex2\nend_header\n",
-      encoding);
-  w.value<uint8_t>(3);
-  for (int32_t t : {7, 8, 9}) w.value(t);
-  w.end_record();
-  w.value<uint8_t>(0);
-  w.end_record();
-  for (const Vec3& v : cube.corners) {
-    w.value<double>(v.x());
-    w.value<float>(0.5f);
-    w.value<float>(static_cast<float>(v.y()));
-    w.value<int16_t>(static_cast<int16_t>(v.z()));
-    w.value<uint8_t>(200);
-    w.end_record();
-  }
-  for (const auto& q : cube.quads) {
-    w.value<uint8_t>(8);
-    for (int k = 0; k < 8; ++k) w.value<float>(0.25f * k);
-    w.value<uint32_t>(4);
-    for (uint32_t i : q) w.value<int32_t>(static_cast<int32_t>(i));
-    w.value<uint8_t>(7);
-    w.end_record();
-  }
-  w.value<int32_t>(0);
-  w.value<int32_t>(1);
-  w.end_record();
-  return w.out;
-}
-
 TEST_CASE("read_ply: cube reads the same in all three encodings", "[io]") {
   test::Cube cube = test::box_cube();
   for (std::string encoding : {"ascii", "binary_little_endian", "binary_big_endian"}) {
     INFO(encoding);
-    LoadResult r = read_ply(cube_ply(encoding));
+    LoadResult r = read_ply(test::cube_ply(encoding));
     REQUIRE(r.ok());
     CHECK(r.mesh.format == "ply");
     CHECK(r.mesh.positions == cube.corners);
@@ -140,7 +78,7 @@ TEST_CASE("read_ply: huge list count in binary fails, not loops", "[io]") {
 }
 
 TEST_CASE("read_ply: truncated binary body names the byte offset", "[io]") {
-  std::string bytes = cube_ply("binary_little_endian");
+  std::string bytes = test::cube_ply("binary_little_endian");
   bytes.resize(bytes.size() - 40);  // cuts into the face records
   LoadResult r = read_ply(bytes);
   REQUIRE_FALSE(r.ok());
