@@ -9,15 +9,16 @@
 
 namespace meshlog {
 
-ConfigHandle open_config(const Repository* repo) {
-  Libgit2Session session;
+OpenConfig open_config(const Repository* repo) {
+  OpenConfig config;
   git_repository* found = nullptr;
   if (!repo && git_repository_open_ext(&found, ".", 0, nullptr) < 0) found = nullptr;
   RepositoryHandle around(found);
   git_repository* r = repo ? repo->get() : found;
   git_config* raw = nullptr;
   int rc = r ? git_repository_config_snapshot(&raw, r) : git_config_open_default(&raw);
-  return ConfigHandle(rc < 0 ? nullptr : raw);
+  config.handle.reset(rc < 0 ? nullptr : raw);
+  return config;
 }
 
 std::optional<std::string> config_string(git_config* config, const char* name) {
@@ -31,7 +32,7 @@ std::optional<std::string> config_string(git_config* config, const char* name) {
 }
 
 Config read_config(const Repository* repo) {
-  ConfigHandle config = open_config(repo);
+  OpenConfig config = open_config(repo);
   git_config* raw = config.get();
   Config c;
   c.alpha = config_string(raw, "meshlog.alpha");

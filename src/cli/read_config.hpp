@@ -23,10 +23,18 @@ struct Config {
   std::optional<std::string> color_meshlog, color_diff, color_ui, core_pager, pager_meshlog;
 };
 
+// A config with the libgit2 session it is read in: libgit2 has to stay initialised while the
+// config is used (a lookup after git_libgit2_shutdown leaks its error state, and is not allowed).
+struct OpenConfig {
+  Libgit2Session session;  // declared first: freed after the handle
+  ConfigHandle handle;
+  git_config* get() const { return handle.get(); }
+};
+
 // The config of `repo`; with `repo` null, of the repository around the current directory (git
-// runs a textconv and an external diff there), else the user's and the system's. Nothing when
-// no config can be opened.
-ConfigHandle open_config(const Repository* repo);
+// runs a textconv and an external diff there), else the user's and the system's. A null handle
+// when no config can be opened.
+OpenConfig open_config(const Repository* repo);
 
 // `git -c name=value` first, as git reads it, then `config` (may be null).
 std::optional<std::string> config_string(git_config* config, const char* name);
