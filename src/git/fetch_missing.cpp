@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <string_view>
 
 #include "util/run_child.hpp"
 
@@ -29,14 +30,17 @@ std::vector<std::string> promisor_remotes(const Repository& repo) {
   if (git_repository_config_snapshot(&raw, repo.get()) < 0) return {};
   ConfigHandle config(raw);
   std::vector<std::string> remotes;
+  // Every entry, matched here: Debian's libgit2 1.5 leaks the match data of each entry that a
+  // glob iterator's regular expression does not match (libgit2 PR 6382, in 1.6).
   git_config_iterator* it = nullptr;
-  if (git_config_iterator_glob_new(&it, config.get(), "^remote\\..*\\.promisor$") == 0) {
+  if (git_config_iterator_new(&it, config.get()) == 0) {
     git_config_entry* entry = nullptr;
     while (git_config_next(&entry, it) == 0) {
       int on = 0;
-      std::string name = entry->name;  // remote.<name>.promisor
-      if (git_config_parse_bool(&on, entry->value) == 0 && on)
-        remotes.push_back(name.substr(7, name.size() - 7 - 9));
+      std::string_view name = entry->name;  // remote.<name>.promisor, the name itself any text
+      if (name.size() > 16 && name.starts_with("remote.") && name.ends_with(".promisor") &&
+          git_config_parse_bool(&on, entry->value) == 0 && on)
+        remotes.emplace_back(name.substr(7, name.size() - 7 - 9));
     }
     git_config_iterator_free(it);
   }
