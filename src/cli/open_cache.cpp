@@ -12,7 +12,7 @@ namespace meshlog {
 
 std::unique_ptr<KeyframeCache> open_keyframe_cache(const Repository& repo,
                                                    std::optional<bool> flag) {
-  ConfigHandle config = open_config(&repo);
+  OpenConfig config = open_config(&repo);
   if (std::optional<std::string> on = config_string(config.get(), "meshlog.cache")) {
     int value = 0;
     if (git_config_parse_bool(&value, on->c_str()) != 0)
