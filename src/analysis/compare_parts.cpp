@@ -50,8 +50,10 @@ double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 // Deterministic area-weighted points on a surface: stratified over the cumulative area, with
 // barycentric coordinates from two golden-ratio sequences.
+// faces: the face of each sample.
 std::vector<Vec3> area_samples(std::span<const Vec3> positions,
-                               std::span<const std::array<uint32_t, 3>> triangles, uint32_t n) {
+                               std::span<const std::array<uint32_t, 3>> triangles, uint32_t n,
+                               std::vector<uint32_t>& faces) {
   std::vector<double> cumulative(triangles.size());
   double total = 0;
   for (size_t f = 0; f < triangles.size(); ++f) {
@@ -76,13 +78,18 @@ std::vector<Vec3> area_samples(std::span<const Vec3> positions,
     const auto& t = triangles[f];
     out.push_back(positions[t[0]] + u * (positions[t[1]] - positions[t[0]]) +
                   v * (positions[t[2]] - positions[t[0]]));
+    faces.push_back(uint32_t(f));
   }
   return out;
 }
 
+size_t vertex_stride(size_t vertices) {
+  return std::max<size_t>(1, (vertices + kVertexSamples - 1) / kVertexSamples);
+}
+
 std::vector<Vec3> vertex_samples(std::span<const Vec3> positions) {
   std::vector<Vec3> out;
-  const size_t stride = std::max<size_t>(1, (positions.size() + kVertexSamples - 1) / kVertexSamples);
+  const size_t stride = vertex_stride(positions.size());
   for (size_t i = 0; i < positions.size(); i += stride) out.push_back(positions[i]);
   return out;
 }
@@ -106,8 +113,17 @@ struct Side {
   Eigen::Matrix3d axes = Eigen::Matrix3d::Identity();
   Vec3 extents = Vec3::Zero();  // PCA box side lengths along `axes`, longest first
   TriangleTree tree;
-  std::vector<Vec3> samples;   // area samples
-  std::vector<Vec3> vertices;  // vertex samples
+  std::vector<Vec3> samples;          // area samples
+  std::vector<uint32_t> sample_faces;  // the face of each
+  std::vector<Vec3> vertices;         // vertex samples: every vertex_stride()th position
+};
+
+// Which faces of one side the other side has too, corner for corner, in the same frame: a CAD
+// re-export keeps every face an edit did not touch, and such a face lies on both surfaces, so it
+// needs no search. `shared` (#F of the side) and `on_shared` (#V: a corner of a shared face).
+struct SharedFaces {
+  std::vector<uint8_t> shared;
+  std::vector<uint8_t> on_shared;
 };
 
 Side make_side(std::vector<Vec3> positions, const PartSurface& surface, const Vec3& centroid,
@@ -119,9 +135,30 @@ Side make_side(std::vector<Vec3> positions, const PartSurface& surface, const Ve
   side.axes = axes;
   side.extents = extents;
   side.tree = TriangleTree(side.positions, side.triangles);
-  side.samples = area_samples(side.positions, side.triangles, kFitSamples);
+  side.samples = area_samples(side.positions, side.triangles, kFitSamples, side.sample_faces);
   side.vertices = vertex_samples(side.positions);
   return side;
+}
+
+SharedFaces shared_faces(const Side& side, const Side& other) {
+  const PartSurface mine{side.positions, side.triangles};
+  const PartSurface theirs{other.positions, other.triangles};
+  std::vector<std::array<double, 9>> known(theirs.triangles.size());
+  for (size_t t = 0; t < known.size(); ++t) known[t] = canonical_triangle(theirs, t);
+  std::sort(known.begin(), known.end());
+  SharedFaces out;
+  out.shared.assign(mine.triangles.size(), 0);
+  out.on_shared.assign(mine.positions.size(), 0);
+  for (size_t t = 0; t < mine.triangles.size(); ++t) {
+    if (!std::binary_search(known.begin(), known.end(), canonical_triangle(mine, t))) continue;
+    out.shared[t] = 1;
+    for (uint32_t v : mine.triangles[t]) out.on_shared[v] = 1;
+  }
+  return out;
+}
+
+bool is_identity(const RigidMotion& m) {
+  return m.rotation == Eigen::Matrix3d::Identity() && m.translation == Vec3::Zero();
 }
 
 RigidMotion inverse(const RigidMotion& m) {
@@ -294,28 +331,34 @@ double motion_size(const RigidMotion& m, const Vec3& centre, double radius) {
 
 // The largest distance of any sample to the other surface, both ways (a sampled Hausdorff
 // distance). A point within the largest distance found so far cannot raise it, and the tree says
-// so without searching for its closest point.
-double largest_distance(const Side& from, const Side& to, const RigidMotion& motion) {
+// so without searching for its closest point; nor can a point on a face both sides share
+// (`shared_*`, when the motion is the identity; else empty).
+double largest_distance(const Side& from, const Side& to, const RigidMotion& motion,
+                        const SharedFaces& shared_from, const SharedFaces& shared_to) {
   const RigidMotion back = inverse(motion);
   double worst = 0;
-  auto run = [&worst](const std::vector<Vec3>& points, const TriangleTree& tree,
-                      const RigidMotion& m) {
-    for (const Vec3& p : points) {
+  auto run = [&worst](const Side& side, const TriangleTree& tree, const RigidMotion& m,
+                      const SharedFaces& shared) {
+    auto measure = [&](const Vec3& p) {
       const Vec3 q = m.apply(p);
       if (!tree.within(q, worst)) worst = std::max(worst, tree.closest(q).distance);
-    }
+    };
+    for (size_t i = 0; i < side.samples.size(); ++i)
+      if (shared.shared.empty() || !shared.shared[side.sample_faces[i]]) measure(side.samples[i]);
+    const size_t stride = vertex_stride(side.positions.size());
+    for (size_t i = 0; i < side.vertices.size(); ++i)
+      if (shared.on_shared.empty() || !shared.on_shared[i * stride]) measure(side.vertices[i]);
   };
-  run(from.samples, to.tree, motion);
-  run(from.vertices, to.tree, motion);
-  run(to.samples, from.tree, back);
-  run(to.vertices, from.tree, back);
+  run(from, to.tree, motion, shared_from);
+  run(to, from.tree, back, shared_to);
   return worst;
 }
 
-// The box, area-weighted centre, area (as area_added) and largest deviation of some faces of a
-// surface; face_deviation: #F, how far each face lies from the other version.
+// The box, area-weighted centre and area (as area_added) of some faces of a surface, and their
+// largest deviation when face_deviation (#F, how far each face lies from the other version) is
+// given.
 Region region_of_faces(const PartSurface& surface, const FaceRegion& faces,
-                       const std::vector<double>& face_deviation) {
+                       const std::vector<double>* face_deviation = nullptr) {
   Region r;
   r.box_min = Vec3::Constant(std::numeric_limits<double>::infinity());
   r.box_max = -r.box_min;
@@ -331,7 +374,7 @@ Region region_of_faces(const PartSurface& surface, const FaceRegion& faces,
     }
     weighted += area * (a + b + c) / 3;
     r.area_added += area;
-    r.max_deviation = std::max(r.max_deviation, face_deviation[f]);
+    if (face_deviation) r.max_deviation = std::max(r.max_deviation, (*face_deviation)[f]);
   }
   r.centroid = r.area_added > 0 ? Vec3(weighted / r.area_added) : Vec3((r.box_min + r.box_max) / 2);
   return r;
@@ -339,35 +382,48 @@ Region region_of_faces(const PartSurface& surface, const FaceRegion& faces,
 
 // The changed faces of `side` against `other`, as regions in the new frame. `motion` maps `side`
 // into the new frame, `query` maps new-frame points into `other`'s frame.
+// A face `shared` (when not empty) lies on the other surface and is not searched.
 std::vector<Region> regions_of(const Side& side, const RigidMotion& motion, const Side& other,
-                               const RigidMotion& query, double tolerance, bool added) {
+                               const RigidMotion& query, double tolerance, bool added,
+                               const SharedFaces& shared) {
   std::vector<Region> out;
   if (side.triangles.size() > kRegionFaceBudget) return out;
+  // A face changed when a corner or its centre lies beyond the tolerance from the other version;
+  // whether it does needs no closest point, only the first triangle found within reach.
   std::vector<Vec3> moved(side.positions.size());
-  std::vector<double> deviation(side.positions.size());
-  // Only deviations beyond the tolerance can change a face or a region's largest deviation:
-  // within it, a point counts as 0 and costs no closest-point search.
-  auto deviation_of = [&](const Vec3& p) {
-    const Vec3 q = query.apply(p);
-    return other.tree.within(q, tolerance) ? 0.0 : other.tree.closest(q).distance;
-  };
+  std::vector<uint8_t> off(side.positions.size(), 0);
+  auto beyond = [&](const Vec3& p) { return !other.tree.within(query.apply(p), tolerance); };
   for (size_t v = 0; v < moved.size(); ++v) {
     moved[v] = motion.apply(side.positions[v]);
-    deviation[v] = deviation_of(moved[v]);
+    off[v] = (shared.on_shared.empty() || !shared.on_shared[v]) && beyond(moved[v]);
   }
+  auto centre_of = [&](const std::array<uint32_t, 3>& t) {
+    return Vec3((moved[t[0]] + moved[t[1]] + moved[t[2]]) / 3);
+  };
   std::vector<uint8_t> changed(side.triangles.size(), 0);
-  std::vector<double> face_deviation(side.triangles.size(), 0);
   for (size_t f = 0; f < side.triangles.size(); ++f) {
+    if (!shared.shared.empty() && shared.shared[f]) continue;
     const auto& t = side.triangles[f];
-    const Vec3 centre = (moved[t[0]] + moved[t[1]] + moved[t[2]]) / 3;
-    const double d = std::max({deviation[t[0]], deviation[t[1]], deviation[t[2]],
-                               deviation_of(centre)});
-    face_deviation[f] = d;
-    changed[f] = d > tolerance;
+    changed[f] = off[t[0]] || off[t[1]] || off[t[2]] || beyond(centre_of(t));
   }
   const PartSurface surface{moved, side.triangles};
   for (const FaceRegion& faces : changed_regions(surface, changed)) {
-    Region r = region_of_faces(surface, faces, face_deviation);
+    Region r = region_of_faces(surface, faces);
+    // The largest deviation of the region's corners and centres. Every changed face has a point
+    // beyond the tolerance; a point within the largest found so far cannot raise it, and the
+    // tree says so without a closest-point search.
+    double worst = tolerance;
+    auto measure = [&](const Vec3& p) {
+      const Vec3 q = query.apply(p);
+      if (!other.tree.within(q, worst)) worst = std::max(worst, other.tree.closest(q).distance);
+    };
+    for (uint32_t f : faces.faces) {
+      const auto& t = side.triangles[f];
+      for (uint32_t v : t)
+        if (off[v]) measure(moved[v]);
+      measure(centre_of(t));
+    }
+    r.max_deviation = worst;
     if (!added) std::swap(r.area_added, r.area_removed);
     out.push_back(r);
   }
@@ -467,7 +523,7 @@ std::vector<Region> corresponding_regions(std::span<const Vec3> old_positions,
     changed[f] = face_deviation[f] > tolerance;
   }
   for (const FaceRegion& faces_of : changed_regions(after, changed)) {
-    Region r = region_of_faces(after, faces_of, face_deviation);
+    Region r = region_of_faces(after, faces_of, &face_deviation);
     // The same faces before: what they covered is what was removed.
     for (uint32_t f : faces_of.faces) {
       const auto& t = after.triangles[f];
@@ -745,12 +801,18 @@ static PartComparison compare_uncached(const PartSurface& before, const Componen
       out.regions = merge_regions(corresponding_regions(from.positions, motion, after, tolerance), reach);
     return out;
   }
-  out.distance = largest_distance(from, to, motion);
+  SharedFaces shared_from, shared_to;
+  if (is_identity(motion)) {
+    shared_from = shared_faces(from, to);
+    shared_to = shared_faces(to, from);
+  }
+  out.distance = largest_distance(from, to, motion, shared_from, shared_to);
   out.same_shape = out.distance <= tolerance;
   if (!out.same_shape && options.regions) {
     std::vector<Region> regions =
-        regions_of(to, RigidMotion{}, from, inverse(motion), tolerance, true);
-    std::vector<Region> removed = regions_of(from, motion, to, RigidMotion{}, tolerance, false);
+        regions_of(to, RigidMotion{}, from, inverse(motion), tolerance, true, shared_to);
+    std::vector<Region> removed =
+        regions_of(from, motion, to, RigidMotion{}, tolerance, false, shared_from);
     regions.insert(regions.end(), removed.begin(), removed.end());
     out.regions = merge_regions(std::move(regions), reach);
   }
