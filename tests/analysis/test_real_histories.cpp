@@ -4,6 +4,8 @@
 // cleanly when its bundle is absent.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -184,4 +186,82 @@ TEST_CASE("real histories: prusa 3e2dde5 moves a hole, not the part", "[real]") 
     CHECK(e->regions[0].area_added > 0);
     CHECK(e->regions[0].area_removed > 0);
   }
+}
+
+// The flows present in `frame` (the parts that version has).
+static std::vector<uint32_t> flows_at(const History& h, int frame) {
+  std::vector<uint32_t> out;
+  for (const Flow& f : h.timeline.flows)
+    for (const auto& [at, component] : f.components)
+      if (static_cast<int>(at) == frame) out.push_back(f.id);
+  return out;
+}
+
+TEST_CASE("real histories: mendel90 19631e8 removes the washer and the idler piece, reshapes the block",
+          "[real]") {
+  // Measured on the files: before, the block (96.1 x 56.09 x 26), a 17 x 17 x 6 washer at
+  // (36, 28, 3) and a 26.4 x 37 x 12 piece at (96, 32.5, 5.87) reaching x = 109.2; after, one
+  // part with the block's box and the model's box ending at x = 107.1. Neither small part is on
+  // the new surface (at most 1% of their sampled surface within twice the tolerance): they were
+  // taken out, not merged into the block. dd06aec puts them back.
+  LOAD_OR_SKIP(h, "mendel90-wades", "wades_extruder.stl");
+  const int frame = h->frame_of("19631e8");
+  REQUIRE(frame > 0);
+  REQUIRE(h->frames[frame].components.size() == 1);
+  REQUIRE(h->frames[frame - 1].components.size() == 3);
+  const std::vector<uint32_t> now = flows_at(*h, frame);
+  REQUIRE(now.size() == 1);
+  const auto events = h->events_at(frame);
+  for (const Event* e : events) {
+    if (e->flow != now[0]) continue;
+    CHECK(e->op != Op::translated);
+    CHECK(e->op != Op::rotated);
+  }
+  CHECK(count_op(events, Op::reshaped) == 1);
+  // The two small parts have no part in this version: each flow ends (deleted) or skips it.
+  std::vector<uint32_t> before = flows_at(*h, frame - 1);
+  CHECK(before.size() == 3);
+  std::erase(before, now[0]);
+  CHECK(before.size() == 2);
+}
+
+TEST_CASE("real histories: prusa aa7f08d fills the eleven shells inside the body", "[real]") {
+  // Measured on the files: before, the body and eleven small closed shells at z 1.2 to 7.2
+  // inside its box (the trapezoid nut's pieces, 8 to 92 triangles each); after, the body alone,
+  // its box unchanged (36.125 x 40.1 x 58), none of the shells' surface on it.
+  LOAD_OR_SKIP(h, "prusa-x-end-idler", "x-end-idler.stl");
+  const int frame = h->frame_of("aa7f08d");
+  REQUIRE(frame > 0);
+  REQUIRE(h->frames[frame - 1].components.size() == 12);
+  REQUIRE(h->frames[frame].components.size() == 1);
+  const auto events = h->events_at(frame);
+  CHECK(count_op(events, Op::deleted) == 11);
+  CHECK(count_op(events, Op::translated) == 0);
+  CHECK(count_op(events, Op::rotated) == 0);
+  CHECK(count_op(events, Op::reshaped) == 1);
+}
+
+TEST_CASE("real histories: wine rack 211f742 redraws the bottles 0.016 to 0.022 higher", "[real]") {
+  // Measured on the files: each of the 24 bottles' box went from z -0.2374..0.2461 to
+  // -0.2218..0.2677 (its bottom up 0.016, its top up 0.022), 0.004 towards -y, and from
+  // 0.151 to 0.141 across: the redrawn bottles really were moved up, and made slimmer.
+  LOAD_OR_SKIP(h, "homedecor-wine-rack", "wine_rack.obj");
+  const auto events = h->events_at(h->frame_of("211f742"));
+  // The bottles: the parts 0.4835 high before.
+  std::vector<uint32_t> bottles;
+  for (const Event* e : events)
+    if (e->op == Op::size_decreased && std::abs(e->size[0].z() - 0.4835) < 1e-3)
+      bottles.push_back(e->flow);
+  CHECK(bottles.size() == 24);
+  size_t up = 0;
+  for (const Event* e : events) {
+    if (e->op != Op::translated || std::find(bottles.begin(), bottles.end(), e->flow) == bottles.end())
+      continue;
+    CHECK(e->translation.z() > 0.0156 - 1e-3);
+    CHECK(e->translation.z() < 0.0216 + 1e-3);
+    CHECK(std::abs(e->translation.x()) < 2e-3);
+    up += 1;
+  }
+  CHECK(up == 24);
+  CHECK(count_op(events, Op::rotated) == 0);
 }
