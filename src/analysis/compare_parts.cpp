@@ -212,6 +212,10 @@ RigidMotion icp(const Side& from, const Side& to, RigidMotion motion, double rea
                 double reach_start, double radius, double tolerance) {
   double trim = reach_start;
   std::vector<double> residuals;
+  // Each sample's closest triangle of the last iteration: the motion changes little from one to
+  // the next, so it bounds the next search at once.
+  constexpr uint32_t kNone = std::numeric_limits<uint32_t>::max();
+  std::vector<uint32_t> last_hit(from.samples.size(), kNone);
   // Coarse to fine: every fourth sample until the steps are within `reach`, then all of them.
   size_t stride = from.samples.size() >= 4 * kCoarseSamples ? 4 : 1;
   int fine = 0;  // iterations on all samples
@@ -222,8 +226,10 @@ RigidMotion icp(const Side& from, const Side& to, RigidMotion motion, double rea
     size_t used = 0;
     for (size_t i = 0; i < from.samples.size(); i += stride) {
       const Vec3 p = motion.apply(from.samples[i]);
-      const SurfaceHit hit = to.tree.closest(p, trim);
+      const SurfaceHit hit = last_hit[i] == kNone ? to.tree.closest(p, trim)
+                                                   : to.tree.closest(p, last_hit[i], trim);
       if (!std::isfinite(hit.distance)) continue;
+      last_hit[i] = hit.triangle;
       residuals.push_back(hit.distance);
       Vec3 n = to.tree.normal(hit.triangle);
       if (n.isZero()) continue;
@@ -719,13 +725,14 @@ static PartComparison compare_uncached(const PartSurface& before, const Componen
     }
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const auto& a, const auto& b) { return a.first.mean < b.first.mean; });
-    // The best frame candidates by mean distance, not far behind the best of them, and — when
-    // staying put already overlaps well — only those that overlap better than it (a turn has to
-    // earn its place; a part reshaped in place needs no turned starts).
-    const double stay = overlaps[0];
+    // The best frame candidates by mean distance, not far behind the best of them, and only
+    // those that overlap better, unrefined, than the best motion refined so far: a turn has to
+    // earn its place. A part reshaped in place needs no turned starts, and neither does a
+    // round part remodelled (a redrawn bottle), whose every turn overlaps as little as staying.
+    const double so_far = *std::max_element(overlaps.begin(), overlaps.end());
     for (size_t i = 0; i < std::min<size_t>(3, ranked.size()); ++i) {
       if (i > 0 && ranked[i].first.mean > 2 * ranked[0].first.mean + reach) break;
-      if (stay >= 0.5 && ranked[i].first.overlap <= stay) continue;
+      if (ranked[i].first.overlap <= so_far) continue;
       starts.push_back(ranked[i].second);
     }
     for (const RigidMotion& start : starts) consider(icp(from, to, start, reach, cap, radius, tolerance));

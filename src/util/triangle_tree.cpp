@@ -158,6 +158,15 @@ void TriangleTree::search(const Vec3& query, const double& limit, Leaf&& leaf) c
   }
 }
 
+SurfaceHit TriangleTree::closest(const Vec3& query, uint32_t hint, double max_distance) const {
+  if (nodes_.empty() || hint >= slot_of_.size()) return closest(query, max_distance);
+  const auto& t = triangles_[slot_of_[hint]];
+  const double d = (closest_point_on_triangle(query, t[0], t[1], t[2]) - query).norm();
+  // The hint's own distance, a little widened so that the hint is found again however the
+  // square root rounded.
+  return closest(query, std::min(max_distance, d * (1 + 1e-12)));
+}
+
 SurfaceHit TriangleTree::closest(const Vec3& query, double max_distance) const {
   SurfaceHit hit;
   if (nodes_.empty()) return hit;

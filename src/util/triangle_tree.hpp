@@ -40,6 +40,11 @@ class TriangleTree {
   SurfaceHit closest(const Vec3& query,
                      double max_distance = std::numeric_limits<double>::infinity()) const;
 
+  // closest(query, max_distance) started from a guess: `hint`, an input triangle likely near the
+  // query (the closest one of a nearby query), bounds the search by its own distance at once.
+  // The same answer as closest() up to ties between equally close triangles.
+  SurfaceHit closest(const Vec3& query, uint32_t hint, double max_distance) const;
+
   // Whether some surface point lies within `distance` of `query` (inclusive): stops at the first
   // triangle found, so it is far cheaper than closest() where the answer is mostly yes.
   bool within(const Vec3& query, double distance) const;

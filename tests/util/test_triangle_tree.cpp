@@ -61,6 +61,13 @@ TEST_CASE("TriangleTree: closest and within agree with brute force on a random s
     CHECK(tree.within(q, truth * (1 + 1e-12)));
     CHECK(tree.within(q, 2 * truth + 0.1));
     CHECK(!tree.within(q, 0.99 * truth));
+    // Started from any triangle, near or far, the answer is the same; a bound below it still
+    // finds nothing.
+    for (uint32_t hint : {hit.triangle, uint32_t(i % 300), uint32_t((7 * i + 3) % 300)}) {
+      const SurfaceHit hinted = tree.closest(q, hint, std::numeric_limits<double>::infinity());
+      CHECK(hinted.distance == Approx(truth).margin(1e-12));
+      CHECK(!std::isfinite(tree.closest(q, hint, 0.99 * truth).distance));
+    }
   }
   CHECK(!TriangleTree().within(Vec3::Zero(), 1e9));
   CHECK(!std::isfinite(TriangleTree().closest(Vec3::Zero()).distance));
