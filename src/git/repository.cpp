@@ -1,9 +1,14 @@
 #include "git/repository.hpp"
 
 #include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <system_error>
+#include <vector>
 
 #include "git/read_tree_file.hpp"
 
@@ -55,6 +60,42 @@ bool has_config(git_repository* repo, const char* key) {
   return true;
 }
 
+bool owned_by_someone_else(const fs::path& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && st.st_uid != ::geteuid();
+}
+
+// libgit2 1.5 refuses a repository owned by another user, as git does, but says "not found"
+// (and takes only exact safe.directory paths, not "*"). The repository git would find from
+// `start` when it is owned by someone else: the nearest directory up to the ceilings whose .git
+// (or which, as a git directory itself) another user owns.
+std::optional<fs::path> foreign_repository(const fs::path& start, const GitEnvironment& env) {
+  std::vector<fs::path> ceilings;
+  if (env.ceiling_directories) {
+    std::stringstream list(*env.ceiling_directories);
+    for (std::string item; std::getline(list, item, ':');)
+      if (!item.empty()) ceilings.push_back(fs::path(item).lexically_normal());
+  }
+  for (fs::path dir = start;; dir = dir.parent_path()) {
+    if (dir != start && std::find(ceilings.begin(), ceilings.end(), dir) != ceilings.end())
+      return std::nullopt;
+    std::error_code ec;
+    const fs::path dot_git = dir / ".git";
+    const bool bare = fs::is_regular_file(dir / "HEAD", ec) && fs::is_directory(dir / "objects", ec);
+    if (fs::exists(dot_git, ec) || bare) {
+      if (owned_by_someone_else(dir) || (!bare && owned_by_someone_else(dot_git))) return dir;
+      return std::nullopt;
+    }
+    if (dir == dir.parent_path()) return std::nullopt;
+  }
+}
+
+FatalError dubious_ownership(const fs::path& dir) {
+  return fatal("detected dubious ownership in repository at '" + dir.string() +
+               "'\nTo add an exception for this directory, call:\n\n"
+               "        git config --global --add safe.directory " + dir.string());
+}
+
 }  // namespace
 
 GitEnvironment git_environment_from_process() {
@@ -76,6 +117,8 @@ Repository open_repository(const std::string& start_dir, const GitEnvironment& e
     fs::path git_dir = (base / *env.git_dir).lexically_normal();
     int rc = git_repository_open_ext(&raw, git_dir.c_str(), GIT_REPOSITORY_OPEN_NO_SEARCH, nullptr);
     if (rc == GIT_ENOTFOUND) {
+      if (owned_by_someone_else(git_dir) && fs::exists(git_dir / "HEAD"))
+        throw dubious_ownership(git_dir);
       throw fatal("not a git repository: '" + *env.git_dir + "'");
     }
     check(rc, "opening the repository");
@@ -84,6 +127,8 @@ Repository open_repository(const std::string& start_dir, const GitEnvironment& e
     const char* ceilings = env.ceiling_directories ? env.ceiling_directories->c_str() : nullptr;
     int rc = git_repository_open_ext(&raw, base.c_str(), flags, ceilings);
     if (rc == GIT_ENOTFOUND) {
+      if (std::optional<fs::path> foreign = foreign_repository(base, env))
+        throw dubious_ownership(*foreign);
       throw fatal("not a git repository (or any of the parent directories): .git");
     }
     check(rc, "opening the repository");

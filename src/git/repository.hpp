@@ -33,7 +33,9 @@ struct Repository {
 // Without GIT_DIR, discovers from start_dir upward (a .git directory or file, or a bare
 // repository). With GIT_DIR but neither GIT_WORK_TREE nor core.worktree, start_dir is the top
 // of the work tree (git's rule).
-// Throws FatalError "fatal: not a git repository (or any of the parent directories): .git".
+// Throws FatalError "fatal: not a git repository (or any of the parent directories): .git", or
+// git's "fatal: detected dubious ownership in repository at '<dir>'" with its safe.directory
+// hint when the repository found is another user's and not trusted.
 Repository open_repository(const std::string& start_dir, const GitEnvironment& env);
 
 // Turns a path as typed on the command line, relative to start_dir (or absolute), into a path

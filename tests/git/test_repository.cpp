@@ -1,5 +1,7 @@
 #include "git/repository.hpp"
 
+#include <unistd.h>
+
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <functional>
@@ -43,6 +45,34 @@ TEST_CASE("open_repository: outside any repository fails like git", "[git]") {
   explicit_dir.git_dir = dir.dir();
   CHECK(fatal_message([&] { open_repository(dir.dir(), explicit_dir); }) ==
         "fatal: not a git repository: '" + dir.dir() + "'");
+}
+
+TEST_CASE("open_repository: another user's repository is refused as git refuses it", "[git]") {
+  if (::geteuid() != 0) {
+    WARN("skipped: needs root to give the repository to another user");
+    return;
+  }
+  GitRepo repo;
+  repo.write("models/model.obj", "v 0 0 0\n");
+  repo.commit("add");
+  const std::string top = repo.dir();
+  // The work tree's top and its .git belong to someone else (as after copying a checkout from
+  // another machine's user), and no safe.directory names them. git's own message, with its
+  // hint indented by spaces: a tab would be printed escaped.
+  REQUIRE(::chown(top.c_str(), 4242, 4242) == 0);
+  REQUIRE(::chown((top + "/.git").c_str(), 4242, 4242) == 0);
+  const std::string expected = "fatal: detected dubious ownership in repository at '" + top +
+                               "'\nTo add an exception for this directory, call:\n\n"
+                               "        git config --global --add safe.directory " + top;
+  GitEnvironment env;
+  CHECK(fatal_message([&] { open_repository(top + "/models", env); }) == expected);
+  env.git_dir = top + "/.git";
+  CHECK(fatal_message([&] { open_repository(top, env); })
+            .starts_with("fatal: detected dubious ownership in repository at '" + top + "/.git'"));
+  REQUIRE(::chown((top + "/.git").c_str(), 0, 0) == 0);
+  REQUIRE(::chown(top.c_str(), 0, 0) == 0);
+  // Back to its owner: opened as before.
+  CHECK(open_repository(top + "/models", GitEnvironment{}).workdir == top + "/");
 }
 
 TEST_CASE("open_repository: GIT_DIR and GIT_WORK_TREE are honoured", "[git]") {
