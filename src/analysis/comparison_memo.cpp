@@ -11,85 +11,63 @@ namespace {
 
 std::atomic<ComparisonMemo*> g_active{nullptr};
 
-void put_vec(std::string& out, const Vec3& v) {
-  for (int k = 0; k < 3; ++k) put<double>(out, v[k]);
-}
-
-void put_matrix(std::string& out, const Eigen::Matrix3d& m) {
-  for (int i = 0; i < 9; ++i) put<double>(out, m.data()[i]);
-}
-
 // Every field compare_parts may read, in a fixed order.
 void put_component(std::string& out, const Component& c) {
   put<uint32_t>(out, c.polygons);
   put<double>(out, c.area);
-  put_vec(out, c.centroid);
-  put_matrix(out, c.axes);
-  put_vec(out, c.extents);
-  put_vec(out, c.box_center);
+  put_doubles(out, c.centroid);
+  put_doubles(out, c.axes);
+  put_doubles(out, c.extents);
+  put_doubles(out, c.box_center);
   put<double>(out, c.volume);
-  put_vec(out, c.bounds_min);
-  put_vec(out, c.bounds_max);
+  put_doubles(out, c.bounds_min);
+  put_doubles(out, c.bounds_max);
   put<uint64_t>(out, c.hash);
 }
 
-struct Decoder : ByteReader {
-  bool finite = true;
-  double number() {
-    const double v = get<double>();
-    finite = finite && !std::isnan(v);  // a verdict's distance may be infinite
-    return v;
-  }
-  Vec3 vec() { return {number(), number(), number()}; }
-  Eigen::Matrix3d matrix() {
-    Eigen::Matrix3d m;
-    for (int i = 0; i < 9; ++i) m.data()[i] = number();
-    return m;
-  }
-};
 
 void put_comparison(std::string& out, const PartComparison& c) {
   put<uint8_t>(out, c.identical);
-  put_matrix(out, c.motion.rotation);
-  put_vec(out, c.motion.translation);
-  put_vec(out, c.centre);
-  put_vec(out, c.translation);
-  put_vec(out, c.axis);
+  put_doubles(out, c.motion.rotation);
+  put_doubles(out, c.motion.translation);
+  put_doubles(out, c.centre);
+  put_doubles(out, c.translation);
+  put_doubles(out, c.axis);
   put<double>(out, c.degrees);
   put<double>(out, c.distance);
   put<uint8_t>(out, c.same_shape);
-  put_vec(out, c.size_before);
-  put_vec(out, c.size_after);
+  put_doubles(out, c.size_before);
+  put_doubles(out, c.size_after);
   put<uint64_t>(out, c.regions.size());
   for (const Region& r : c.regions) {
-    put_vec(out, r.box_min);
-    put_vec(out, r.box_max);
-    put_vec(out, r.centroid);
+    put_doubles(out, r.box_min);
+    put_doubles(out, r.box_max);
+    put_doubles(out, r.centroid);
     put<double>(out, r.area_added);
     put<double>(out, r.area_removed);
     put<double>(out, r.max_deviation);
   }
 }
 
-PartComparison get_comparison(Decoder& r) {
+PartComparison get_comparison(NumberReader& r) {
   PartComparison c;
   c.identical = r.get<uint8_t>() != 0;
-  c.motion.rotation = r.matrix();
-  c.motion.translation = r.vec();
-  c.centre = r.vec();
-  c.translation = r.vec();
-  c.axis = r.vec();
+  c.motion.rotation = r.doubles<Eigen::Matrix3d>();
+  c.motion.translation = r.doubles<Vec3>();
+  c.centre = r.doubles<Vec3>();
+  c.translation = r.doubles<Vec3>();
+  c.axis = r.doubles<Vec3>();
   c.degrees = r.number();
   c.distance = r.number();
   c.same_shape = r.get<uint8_t>() != 0;
-  c.size_before = r.vec();
-  c.size_after = r.vec();
+  c.size_before = r.doubles<Vec3>();
+  c.size_after = r.doubles<Vec3>();
   const uint64_t regions = r.count(12 * 8);
   c.regions.resize(regions);
   for (Region& region : c.regions) {
-    region.box_min = r.vec();
-    region.box_max = r.vec();
-    region.centroid = r.vec();
+    region.box_min = r.doubles<Vec3>();
+    region.box_max = r.doubles<Vec3>();
+    region.centroid = r.doubles<Vec3>();
     region.area_added = r.number();
     region.area_removed = r.number();
     region.max_deviation = r.number();
@@ -114,9 +92,9 @@ std::optional<MemoKey> memo_key(const PartSurface& before, const Component& old_
   put<double>(in, options.tolerance);
   put<uint8_t>(in, options.regions);
   put<uint8_t>(in, options.motion_only);
-  put_matrix(in, model.rotation);
+  put_doubles(in, model.rotation);
   put<double>(in, model.scale);
-  put_vec(in, model.translation);
+  put_doubles(in, model.translation);
   return MemoKey{hash_bytes(in.data(), in.size()),
                  hash_bytes(in.data(), in.size(), 0x2545f4914f6cdd1dull)};
 }
@@ -168,7 +146,8 @@ bool ComparisonMemo::decode(std::string_view bytes) {
   uint64_t sum;
   std::memcpy(&sum, bytes.data() + body.size(), 8);
   if (sum != hash_bytes(body.data(), body.size())) return false;
-  Decoder r;
+  NumberReader r;
+  r.allow_infinity = true;  // a verdict's distance may be infinite
   r.in = body.substr(kMagic.size());
   constexpr size_t kLeast = 3 * 8 + 2 + 8 * (9 + 3 * 6 + 2) + 8;  // an entry without regions
   const uint64_t n = r.count(kLeast);
@@ -179,7 +158,7 @@ bool ComparisonMemo::decode(std::string_view bytes) {
     const uint64_t after = r.get<uint64_t>();
     read.push_back({key, Entry{after, get_comparison(r), false}});
   }
-  if (!r.ok || !r.finite || !r.in.empty()) return false;
+  if (!r.ok || !r.numbers_ok || !r.in.empty()) return false;
   std::lock_guard lock(mutex_);
   for (auto& [key, entry] : read) entries_.emplace(key, std::move(entry));
   return true;

@@ -13,40 +13,6 @@ namespace {
 constexpr std::string_view kMagic = "MLK1";
 constexpr uint32_t kByteOrder = 0x01020304;
 
-void put_vec(std::string& out, const Vec3& v) {
-  for (int k = 0; k < 3; ++k) put<double>(out, v[k]);
-}
-
-// A run of trivially copyable elements, count first.
-template <typename T>
-void put_array(std::string& out, const std::vector<T>& v) {
-  put<uint64_t>(out, v.size());
-  out.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-}
-
-struct Decoder : ByteReader {
-  bool finite = true;
-
-  double number() {
-    const double v = get<double>();
-    finite = finite && std::isfinite(v);
-    return v;
-  }
-  Vec3 vec() {
-    Vec3 v;
-    for (int k = 0; k < 3; ++k) v[k] = number();
-    return v;
-  }
-  template <typename T>
-  std::vector<T> array() {
-    const uint64_t n = count(sizeof(T));
-    std::vector<T> v(n);
-    if (n) std::memcpy(v.data(), in.data(), n * sizeof(T));
-    in.remove_prefix(n * sizeof(T));
-    return v;
-  }
-};
-
 }  // namespace
 
 std::string encode_keyframe(std::string_view key, const StoredKeyframe& stored) {
@@ -61,8 +27,8 @@ std::string encode_keyframe(std::string_view key, const StoredKeyframe& stored) 
   put_string(out, stored.warning);
   put<uint64_t>(out, k.polygons);
   put<uint32_t>(out, k.groups);
-  put_vec(out, k.bbox_min);
-  put_vec(out, k.bbox_max);
+  put_doubles(out, k.bbox_min);
+  put_doubles(out, k.bbox_max);
   put<double>(out, k.scale);
   put<int32_t>(out, k.unit_exponent);
   put<uint64_t>(out, k.geometry_hash);
@@ -72,16 +38,16 @@ std::string encode_keyframe(std::string_view key, const StoredKeyframe& stored) 
   for (const Component& c : k.components) {
     put<uint32_t>(out, c.polygons);
     put<double>(out, c.area);
-    put_vec(out, c.centroid);
-    for (int i = 0; i < 9; ++i) put<double>(out, c.axes.data()[i]);
-    put_vec(out, c.extents);
-    put_vec(out, c.box_center);
+    put_doubles(out, c.centroid);
+    put_doubles(out, c.axes);
+    put_doubles(out, c.extents);
+    put_doubles(out, c.box_center);
     put<double>(out, c.volume);
     put<int32_t>(out, c.parent);
     put<uint32_t>(out, c.group);
     put<int32_t>(out, c.name);
-    put_vec(out, c.bounds_min);
-    put_vec(out, c.bounds_max);
+    put_doubles(out, c.bounds_min);
+    put_doubles(out, c.bounds_max);
     put<uint64_t>(out, c.hash);
   }
   put<uint64_t>(out, k.surfaces.size());
@@ -101,7 +67,7 @@ std::optional<StoredKeyframe> decode_keyframe(std::string_view bytes, std::strin
   std::memcpy(&sum, bytes.data() + body.size(), 8);
   if (sum != hash_bytes(body.data(), body.size())) return std::nullopt;
 
-  Decoder r;
+  NumberReader r;
   r.in = body.substr(kMagic.size());
   if (r.get<uint32_t>() != kByteOrder || r.string() != key) return std::nullopt;
   StoredKeyframe out;
@@ -110,8 +76,8 @@ std::optional<StoredKeyframe> decode_keyframe(std::string_view bytes, std::strin
   Keyframe& k = out.keyframe;
   k.polygons = r.get<uint64_t>();
   k.groups = r.get<uint32_t>();
-  k.bbox_min = r.vec();
-  k.bbox_max = r.vec();
+  k.bbox_min = r.doubles<Vec3>();
+  k.bbox_max = r.doubles<Vec3>();
   k.scale = r.number();
   k.unit_exponent = r.get<int32_t>();
   k.geometry_hash = r.get<uint64_t>();
@@ -122,19 +88,19 @@ std::optional<StoredKeyframe> decode_keyframe(std::string_view bytes, std::strin
   for (Component& c : k.components) {
     c.polygons = r.get<uint32_t>();
     c.area = r.number();
-    c.centroid = r.vec();
-    for (int i = 0; i < 9; ++i) c.axes.data()[i] = r.number();
-    c.extents = r.vec();
-    c.box_center = r.vec();
+    c.centroid = r.doubles<Vec3>();
+    c.axes = r.doubles<Eigen::Matrix3d>();
+    c.extents = r.doubles<Vec3>();
+    c.box_center = r.doubles<Vec3>();
     c.volume = r.number();
     c.parent = r.get<int32_t>();
     c.group = r.get<uint32_t>();
     c.name = r.get<int32_t>();
-    c.bounds_min = r.vec();
-    c.bounds_max = r.vec();
+    c.bounds_min = r.doubles<Vec3>();
+    c.bounds_max = r.doubles<Vec3>();
     c.hash = r.get<uint64_t>();
   }
-  if (!r.ok || !r.finite) return std::nullopt;
+  if (!r.ok || !r.numbers_ok) return std::nullopt;
   uint64_t polygons = 0;
   for (const Component& c : k.components) {
     if (c.parent < -1 || c.parent >= int64_t(n) || c.group >= k.groups ||
