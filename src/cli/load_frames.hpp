@@ -8,8 +8,8 @@
 
 #include "analysis/options.hpp"
 #include "cli/progress.hpp"
+#include "history/frame_status.hpp"
 #include "io/load_mesh.hpp"
-#include "render/frame_status.hpp"
 #include "render/report.hpp"
 
 namespace meshlog {

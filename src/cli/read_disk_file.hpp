@@ -4,8 +4,8 @@
 
 #include <string>
 
+#include "history/frame_status.hpp"
 #include "io/load_mesh.hpp"
-#include "render/frame_status.hpp"
 
 namespace meshlog {
 

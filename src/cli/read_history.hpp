@@ -12,8 +12,8 @@
 #include "git/lfs.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
+#include "history/frame_status.hpp"
 #include "io/load_mesh.hpp"
-#include "render/frame_status.hpp"
 #include "render/report.hpp"
 
 namespace meshlog {

@@ -8,8 +8,8 @@
 
 #include "analysis/keyframe.hpp"
 #include "analysis/timeline.hpp"
+#include "history/frame_status.hpp"
 #include "render/format_number.hpp"
-#include "render/frame_status.hpp"
 
 namespace meshlog {
 

@@ -1,4 +1,4 @@
-#include "render/frame_status.hpp"
+#include "history/frame_status.hpp"
 
 namespace meshlog {
 
