@@ -3,7 +3,7 @@
 
 #include "analysis/options.hpp"
 #include "cache/keyframe_cache.hpp"
-#include "render/report.hpp"
+#include "history/report.hpp"
 
 namespace meshlog {
 

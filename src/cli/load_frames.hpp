@@ -9,8 +9,8 @@
 #include "analysis/options.hpp"
 #include "cli/progress.hpp"
 #include "history/frame_status.hpp"
+#include "history/report.hpp"
 #include "io/load_mesh.hpp"
-#include "render/report.hpp"
 
 namespace meshlog {
 

@@ -13,8 +13,8 @@
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
 #include "history/frame_status.hpp"
+#include "history/report.hpp"
 #include "io/load_mesh.hpp"
-#include "render/report.hpp"
 
 namespace meshlog {
 

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "render/report.hpp"
+#include "history/report.hpp"
 
 namespace meshlog {
 

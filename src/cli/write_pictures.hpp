@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "render/report.hpp"
+#include "history/report.hpp"
 
 namespace meshlog {
 

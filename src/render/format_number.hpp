@@ -5,18 +5,10 @@
 #include <string>
 #include <string_view>
 
+#include "history/scale.hpp"
 #include "io/mesh.hpp"
 
 namespace meshlog {
-
-// The model's size as the renderers round to it, with the unit its numbers are stored in: a stored
-// length x is x · 2^exponent in the file's units (Keyframe::unit_exponent; areas 2^(2·exponent)).
-// A plain double converts to a size in the file's units.
-struct Scale {
-  double size = 0;
-  int exponent = 0;
-  Scale(double size = 0, int exponent = 0) : size(size), exponent(exponent) {}  // NOLINT
-};
 
 // x · 2^exponent to `digits` significant digits in the %g style ("1.5e+20", "3.25e-160"), also
 // where that value is past the range of a double (an area of a model 1e300 across is 1e600);

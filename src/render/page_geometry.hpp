@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "history/report.hpp"
 #include "io/mesh.hpp"
-#include "render/report.hpp"
 
 namespace meshlog {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "git/history_graph.hpp"
-#include "render/report.hpp"
+#include "history/report.hpp"
 #include "render/style.hpp"
 
 namespace meshlog {

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <string>
 
-#include "render/report.hpp"
+#include "history/report.hpp"
 
 namespace meshlog {
 

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "render/report.hpp"
+#include "history/report.hpp"
 
 namespace meshlog {
 

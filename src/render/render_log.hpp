@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "analysis/timeline.hpp"
-#include "render/report.hpp"
+#include "history/report.hpp"
 #include "render/style.hpp"
 
 namespace meshlog {

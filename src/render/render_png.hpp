@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "history/report.hpp"
 #include "render/rasterize.hpp"
-#include "render/report.hpp"
 
 namespace meshlog {
 

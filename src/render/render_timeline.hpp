@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "render/report.hpp"
+#include "history/report.hpp"
 #include "render/style.hpp"
 
 namespace meshlog {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "render/report.hpp"
+#include "history/report.hpp"
 
 namespace meshlog::test {
 

@@ -9,7 +9,7 @@
 #include "analysis/keyframe.hpp"
 #include "analysis/timeline.hpp"
 #include "history/frame_status.hpp"
-#include "render/format_number.hpp"
+#include "history/scale.hpp"
 
 namespace meshlog {
 

@@ -1,4 +1,4 @@
-#include "render/report.hpp"
+#include "history/report.hpp"
 
 #include <algorithm>
 #include <cmath>
