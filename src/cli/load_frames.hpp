@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "analysis/options.hpp"
-#include "cli/progress.hpp"
 #include "history/frame_status.hpp"
 #include "history/report.hpp"
 #include "io/load_mesh.hpp"
+#include "util/progress.hpp"
 
 namespace meshlog {
 

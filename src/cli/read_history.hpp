@@ -8,13 +8,13 @@
 
 #include "analysis/options.hpp"
 #include "cache/keyframe_cache.hpp"
-#include "cli/progress.hpp"
 #include "git/lfs.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
 #include "history/frame_status.hpp"
 #include "history/report.hpp"
 #include "io/load_mesh.hpp"
+#include "util/progress.hpp"
 
 namespace meshlog {
 

@@ -9,7 +9,6 @@
 
 #include "cli/load_frames.hpp"
 #include "cli/pager.hpp"
-#include "cli/progress.hpp"
 #include "cli/read_history.hpp"
 #include "cli/run_no_index.hpp"
 #include "cli/select_part.hpp"
@@ -22,6 +21,7 @@
 #include "render/render_json.hpp"
 #include "render/render_timeline.hpp"
 #include "util/errors.hpp"
+#include "util/progress.hpp"
 #include "util/run_child.hpp"
 
 namespace meshlog {

@@ -6,7 +6,6 @@
 
 #include "cli/analyze_report.hpp"
 #include "cli/load_frames.hpp"
-#include "cli/progress.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/select_part.hpp"
 #include "cli/write_pictures.hpp"
@@ -15,6 +14,7 @@
 #include "render/render_log.hpp"
 #include "render/render_timeline.hpp"
 #include "util/errors.hpp"
+#include "util/progress.hpp"
 
 namespace meshlog {
 
