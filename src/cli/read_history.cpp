@@ -9,10 +9,10 @@
 #include <unordered_set>
 
 #include "cli/analyze_report.hpp"
-#include "cli/load_frames.hpp"
 #include "git/fetch_missing.hpp"
 #include "git/read_blob.hpp"
 #include "git/read_tree_file.hpp"
+#include "history/load_frames.hpp"
 
 namespace meshlog {
 

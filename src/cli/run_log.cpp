@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <optional>
 
-#include "cli/load_frames.hpp"
 #include "cli/pager.hpp"
 #include "cli/read_history.hpp"
 #include "cli/run_no_index.hpp"
@@ -17,6 +16,7 @@
 #include "git/history_graph.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
+#include "history/load_frames.hpp"
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"
 #include "render/render_timeline.hpp"

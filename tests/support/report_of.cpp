@@ -1,7 +1,7 @@
 #include "support/report_of.hpp"
 
 #include "cli/analyze_report.hpp"
-#include "cli/load_frames.hpp"
+#include "history/load_frames.hpp"
 
 namespace meshlog::test {
 

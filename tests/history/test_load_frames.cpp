@@ -1,12 +1,12 @@
 #include <atomic>
 #include <catch2/catch.hpp>
 
-#include "cli/load_frames.hpp"
+#include "history/load_frames.hpp"
 #include "support/table_model.hpp"
 
 using namespace meshlog;
 
-TEST_CASE("load_frames: versions with the same blob are read and segmented once", "[cli]") {
+TEST_CASE("load_frames: versions with the same blob are read and segmented once", "[history]") {
   // A revert brings back an earlier blob: frames 0 and 2 share key "a".
   std::atomic<int> reads_a{0}, reads_b{0};
   auto source = [](std::string name, std::string key, std::atomic<int>& reads, std::string bytes) {
@@ -36,7 +36,7 @@ TEST_CASE("load_frames: versions with the same blob are read and segmented once"
   CHECK(report.keyframes[2].components.size() == report.keyframes[0].components.size());
 }
 
-TEST_CASE("load_frames: a bad version is marked and the others load", "[cli]") {
+TEST_CASE("load_frames: a bad version is marked and the others load", "[history]") {
   std::vector<FrameSource> sources(3);
   for (size_t i = 0; i < 3; ++i) {
     sources[i].name = "v" + std::to_string(i);
@@ -55,7 +55,7 @@ TEST_CASE("load_frames: a bad version is marked and the others load", "[cli]") {
   CHECK(report.analysed == std::vector<uint32_t>{0});
 }
 
-TEST_CASE("load_frames: a status the reader returns is the frame's, with its reason", "[cli]") {
+TEST_CASE("load_frames: a status the reader returns is the frame's, with its reason", "[history]") {
   // An LFS pointer without its object: the read says so instead of giving bytes, and the
   // version is neither loaded nor shared with another one of the same key.
   std::vector<FrameSource> sources(2);
@@ -78,7 +78,7 @@ TEST_CASE("load_frames: a status the reader returns is the frame's, with its rea
   CHECK(report.analysed.empty());
 }
 
-TEST_CASE("FrameStatus: each kind keeps the spelling the JSON and text always had", "[cli]") {
+TEST_CASE("FrameStatus: each kind keeps the spelling the JSON and text always had", "[history]") {
   using K = FrameStatus::Kind;
   CHECK(to_string(K::ok) == "ok");
   CHECK(to_string(K::unreadable) == "unreadable");

@@ -1,4 +1,4 @@
-#include "cli/load_frames.hpp"
+#include "history/load_frames.hpp"
 
 #include <atomic>
 #include <cstdio>
