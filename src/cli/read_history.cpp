@@ -8,10 +8,10 @@
 #include <unordered_map>
 #include <unordered_set>
 
-#include "cli/analyze_report.hpp"
 #include "git/fetch_missing.hpp"
 #include "git/read_blob.hpp"
 #include "git/read_tree_file.hpp"
+#include "history/analyze_report.hpp"
 #include "history/load_frames.hpp"
 
 namespace meshlog {

@@ -11,12 +11,12 @@
 #include <set>
 
 #include "analysis/compare_parts.hpp"
-#include "cli/analyze_report.hpp"
 #include "cli/command.hpp"
 #include "cli/read_history.hpp"
 #include "cli/select_part.hpp"
 #include "git/read_file_at.hpp"
 #include "git/repository.hpp"
+#include "history/analyze_report.hpp"
 #include "history/load_frames.hpp"
 #include "render/format_number.hpp"
 #include "util/errors.hpp"

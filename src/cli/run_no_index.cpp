@@ -4,10 +4,10 @@
 
 #include <cstdio>
 
-#include "cli/analyze_report.hpp"
 #include "cli/read_disk_file.hpp"
 #include "cli/select_part.hpp"
 #include "cli/write_pictures.hpp"
+#include "history/analyze_report.hpp"
 #include "history/load_frames.hpp"
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"

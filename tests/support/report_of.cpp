@@ -1,6 +1,6 @@
 #include "support/report_of.hpp"
 
-#include "cli/analyze_report.hpp"
+#include "history/analyze_report.hpp"
 #include "history/load_frames.hpp"
 
 namespace meshlog::test {

@@ -1,4 +1,4 @@
-#include "cli/analyze_report.hpp"
+#include "history/analyze_report.hpp"
 
 #include <algorithm>
 #include <cassert>
