@@ -5,7 +5,7 @@
 #include <cstdio>
 
 #include "cli/command.hpp"
-#include "cli/read_history.hpp"
+#include "history/read_history.hpp"
 #include "render/render_blame.hpp"
 #include "util/errors.hpp"
 

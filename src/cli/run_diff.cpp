@@ -13,12 +13,12 @@
 
 #include "cli/command.hpp"
 #include "cli/read_disk_file.hpp"
-#include "cli/read_history.hpp"
 #include "cli/write_pictures.hpp"
 #include "git/read_file_at.hpp"
 #include "git/repository.hpp"
 #include "history/analyze_report.hpp"
 #include "history/load_frames.hpp"
+#include "history/read_history.hpp"
 #include "render/format_number.hpp"
 #include "render/render_json.hpp"
 #include "render/render_log.hpp"

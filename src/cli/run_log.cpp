@@ -8,7 +8,6 @@
 #include <optional>
 
 #include "cli/pager.hpp"
-#include "cli/read_history.hpp"
 #include "cli/run_no_index.hpp"
 #include "cli/select_part.hpp"
 #include "cli/subcommands.hpp"
@@ -17,6 +16,7 @@
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
 #include "history/load_frames.hpp"
+#include "history/read_history.hpp"
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"
 #include "render/render_timeline.hpp"

@@ -1,4 +1,4 @@
-#include "cli/read_history.hpp"
+#include "history/read_history.hpp"
 
 #include <fmt/format.h>
 
