@@ -12,12 +12,12 @@
 #include <optional>
 
 #include "cli/command.hpp"
-#include "cli/read_disk_file.hpp"
 #include "cli/write_pictures.hpp"
 #include "git/read_file_at.hpp"
 #include "git/repository.hpp"
 #include "history/analyze_report.hpp"
 #include "history/load_frames.hpp"
+#include "history/read_disk_file.hpp"
 #include "history/read_history.hpp"
 #include "render/format_number.hpp"
 #include "render/render_json.hpp"

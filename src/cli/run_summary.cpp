@@ -7,8 +7,8 @@
 
 #include "analysis/make_keyframe.hpp"
 #include "cli/command.hpp"
-#include "cli/read_disk_file.hpp"
 #include "git/libgit2.hpp"
+#include "history/read_disk_file.hpp"
 #include "history/read_history.hpp"
 #include "io/load_mesh.hpp"
 #include "render/format_number.hpp"

@@ -1,4 +1,4 @@
-#include "cli/read_disk_file.hpp"
+#include "history/read_disk_file.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
