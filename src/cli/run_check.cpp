@@ -12,12 +12,12 @@
 
 #include "analysis/compare_parts.hpp"
 #include "cli/command.hpp"
-#include "cli/select_part.hpp"
 #include "git/read_file_at.hpp"
 #include "git/repository.hpp"
 #include "history/analyze_report.hpp"
 #include "history/load_frames.hpp"
 #include "history/read_history.hpp"
+#include "history/select_part.hpp"
 #include "render/format_number.hpp"
 #include "util/errors.hpp"
 #include "util/escape_text.hpp"

@@ -9,7 +9,6 @@
 
 #include "cli/pager.hpp"
 #include "cli/run_no_index.hpp"
-#include "cli/select_part.hpp"
 #include "cli/subcommands.hpp"
 #include "cli/write_pictures.hpp"
 #include "git/history_graph.hpp"
@@ -17,6 +16,7 @@
 #include "git/walk_history.hpp"
 #include "history/load_frames.hpp"
 #include "history/read_history.hpp"
+#include "history/select_part.hpp"
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"
 #include "render/render_timeline.hpp"

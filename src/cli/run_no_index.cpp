@@ -4,11 +4,11 @@
 
 #include <cstdio>
 
-#include "cli/select_part.hpp"
 #include "cli/write_pictures.hpp"
 #include "history/analyze_report.hpp"
 #include "history/load_frames.hpp"
 #include "history/read_disk_file.hpp"
+#include "history/select_part.hpp"
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"
 #include "render/render_log.hpp"

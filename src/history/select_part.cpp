@@ -1,4 +1,4 @@
-#include "cli/select_part.hpp"
+#include "history/select_part.hpp"
 
 #include <fmt/format.h>
 
