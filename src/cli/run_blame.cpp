@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "cli/command.hpp"
+#include "history/blame_parts.hpp"
 #include "history/read_history.hpp"
 #include "render/render_blame.hpp"
 #include "util/errors.hpp"

@@ -7,10 +7,10 @@
 #include <tuple>
 
 #include "analysis/compress_timeline.hpp"
+#include "history/blame_parts.hpp"
 #include "render/html_assets.hpp"
 #include "render/json_writer.hpp"
 #include "render/page_geometry.hpp"
-#include "render/render_blame.hpp"
 #include "render/render_json.hpp"
 #include "render/style.hpp"
 #include "util/base64.hpp"
