@@ -5,9 +5,8 @@
 #include <cstdio>
 
 #include "cli/write_pictures.hpp"
-#include "history/analyze_report.hpp"
 #include "history/load_frames.hpp"
-#include "history/read_disk_file.hpp"
+#include "history/read_files.hpp"
 #include "history/select_part.hpp"
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"
@@ -23,35 +22,9 @@ int run_no_index(const Command& given, Invocation& inv) {
   // log reads them.
   Command cmd = given;
   apply_config(cmd, inv.config());
-  ReadLimits limits = inv.read_limits();
-  // -n keeps the newest n files, and reads the one before them as context for the first step,
-  // as the log does.
-  size_t first = 0;
-  if (cmd.max_count && cmd.files.size() > *cmd.max_count + 1)
-    first = cmd.files.size() - *cmd.max_count - 1;
-  std::vector<FrameSource> sources;
-  for (size_t i = 0; i < cmd.files.size(); ++i) {
-    const std::string& path = cmd.files[i];
-    // A missing, unreadable or special path (a directory, /dev/zero, a FIFO) is the user's
-    // typo, not a damaged keyframe: stop at once, like git.
-    require_regular_file(path);
-    if (i < first) continue;
-    FrameSource src;
-    src.name = path;
-    src.file_name = path;
-    src.read = [path, &limits] { return read_disk_file(path, limits); };
-    src.read_sibling = disk_siblings(path, limits);
-    sources.push_back(std::move(src));
-  }
-  Report report;
-  {
-    Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
-    load_frames(sources, cmd.analysis, report, &progress, limits);
-  }
-  analyze_report(report, cmd.analysis);
-  bool has_context = cmd.max_count && report.frames.size() > *cmd.max_count;
-  if (has_context) report.frames[0].context = true;
-  for (FrameInfo& f : report.frames) f.short_id = f.name;  // the log's header names the file
+  Report report = read_files(cmd.files, cmd.analysis, inv.read_limits(), cmd.max_count,
+                             progress_wanted(cmd.quiet));
+  const bool has_context = !report.frames.empty() && report.frames[0].context;
   if (!cmd.part.empty()) keep_only_parts(report, select_parts(report, cmd.part));
   if (cmd.verbose) print_frame_warnings(report);
 
