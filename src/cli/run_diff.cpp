@@ -16,8 +16,8 @@
 #include "git/read_file_at.hpp"
 #include "git/repository.hpp"
 #include "history/analyze_report.hpp"
+#include "history/disk_source.hpp"
 #include "history/load_frames.hpp"
-#include "history/read_disk_file.hpp"
 #include "history/read_history.hpp"
 #include "render/format_number.hpp"
 #include "render/render_json.hpp"
@@ -85,25 +85,6 @@ bool on_disk(const std::string& path) {
   return true;
 }
 
-// The bytes of a file on disk. A Git LFS pointer (git's temporary copy of a blob in an external
-// diff, or a work tree file never smudged) stands for its object in the store of the repository
-// we are in.
-FrameBytes read_disk(const std::string& path, const ReadLimits& limits) {
-  FrameBytes read = read_disk_file(path, limits);
-  if (!read.status.ok() || !parse_lfs_pointer(read.bytes)) return read;
-  return resolve_lfs(std::move(read.bytes), lfs_store_here(), false);
-}
-
-FrameSource disk_source(const std::string& name, const std::string& path,
-                        const std::string& format_hint, const ReadLimits& limits) {
-  FrameSource src;
-  src.name = name;
-  src.file_name = format_hint;
-  src.read = [path, &limits] { return read_disk(path, limits); };
-  src.read_sibling = disk_siblings(path, limits);
-  return src;
-}
-
 // One keyframe named on the command line: a file on disk, or else `<rev>:<path>` read from the
 // object database (the repository is opened only then). The path of `<rev>:<path>` is from the
 // top of the tree, as in `git show`; one starting with ./ or ../ is from the current directory.
@@ -113,15 +94,6 @@ struct Operand {
   FrameSource source;
   std::optional<LfsCandidate> lfs;  // for <rev>:<path>
 };
-
-// /dev/null, git's name for the missing side of an added or deleted file: a model with no parts,
-// so that every part shows as added or deleted.
-FrameSource empty_source(const std::string& name) {
-  FrameSource src;
-  src.name = name;
-  src.empty_model = true;
-  return src;
-}
 
 Operand keyframe_source(const std::string& spec, Invocation& inv, const LfsStore& store,
                         std::mutex& git_lock, const ReadLimits& limits) {

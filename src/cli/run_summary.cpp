@@ -8,8 +8,8 @@
 #include "analysis/make_keyframe.hpp"
 #include "cli/command.hpp"
 #include "git/libgit2.hpp"
+#include "history/disk_source.hpp"
 #include "history/read_disk_file.hpp"
-#include "history/read_history.hpp"
 #include "io/load_mesh.hpp"
 #include "render/format_number.hpp"
 #include "render/render_summary.hpp"
@@ -49,11 +49,9 @@ int run_summary(Invocation& inv) {
 
   ReadLimits limits = inv.read_limits();
   std::string out;
-  FrameBytes read = read_disk_file(path, limits);
   // Without git-lfs's filter configured, git hands us a blob stored in LFS as its pointer:
   // the object comes from the store of the repository we are run in.
-  if (read.status.ok() && parse_lfs_pointer(read.bytes))
-    read = resolve_lfs(std::move(read.bytes), lfs_store_here(), false);
+  FrameBytes read = read_disk_model(path, limits);
   if (!read.status.ok()) {
     out = fmt::format("{}: {}\n", to_string(read.status.kind), escape_text(read.status.reason));
   } else {
