@@ -17,6 +17,7 @@
 #include "history/analyze_report.hpp"
 #include "history/load_frames.hpp"
 #include "history/read_history.hpp"
+#include "history/resolve_lfs.hpp"
 #include "history/select_part.hpp"
 #include "render/format_number.hpp"
 #include "util/errors.hpp"

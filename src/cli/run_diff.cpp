@@ -19,6 +19,7 @@
 #include "history/disk_source.hpp"
 #include "history/load_frames.hpp"
 #include "history/read_history.hpp"
+#include "history/resolve_lfs.hpp"
 #include "render/format_number.hpp"
 #include "render/render_json.hpp"
 #include "render/render_log.hpp"

@@ -1,7 +1,7 @@
 #include "history/disk_source.hpp"
 
 #include "history/read_disk_file.hpp"
-#include "history/read_history.hpp"
+#include "history/resolve_lfs.hpp"
 
 namespace meshlog {
 
