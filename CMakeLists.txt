@@ -41,8 +41,13 @@ find_package(PNG REQUIRED)
 # same code the tool runs.
 file(GLOB_RECURSE MESHLOG_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(REMOVE_ITEM MESHLOG_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/main.cpp)
-# The keyframe cache's engine version: a hash of the sources that make keyframes.
-file(GLOB_RECURSE MESHLOG_ENGINE_FILES CONFIGURE_DEPENDS src/io/* src/analysis/* src/util/*)
+# The keyframe cache's engine version: a hash of the sources that make what it keeps. src/history
+# is among them because of keyframes: load_frames decides how the keyframe stored under a blob's
+# key is made (load_mesh, then make_keyframe) and when one is stored, and resolve_lfs which bytes
+# an LFS pointer's key stands for. (compare_parts results need it less: their key hashes every
+# input of that pure function.) All of history/ is hashed, so a file added there is not missed.
+file(GLOB_RECURSE MESHLOG_ENGINE_FILES CONFIGURE_DEPENDS src/io/* src/analysis/* src/util/*
+     src/history/*)
 set(MESHLOG_ENGINE_ID ${CMAKE_CURRENT_BINARY_DIR}/generated/engine_id.cpp)
 add_custom_command(OUTPUT ${MESHLOG_ENGINE_ID}
   COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_CURRENT_SOURCE_DIR} -DOUT=${MESHLOG_ENGINE_ID}

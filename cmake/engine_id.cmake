@@ -1,8 +1,10 @@
-# Writes OUT, which defines meshlog::engine_id(): a hash of every source that goes into a keyframe
-# (src/io, src/analysis, src/util) and of the compiler and build type. The keyframe cache is keyed
-# by it, so a build whose keyframes could differ never reads another build's entries.
+# Writes OUT, which defines meshlog::engine_id(): a hash of every source that goes into what the
+# keyframe cache keeps (src/io, src/analysis, src/util, and src/history, the pipeline that makes
+# and stores keyframes: see CMakeLists.txt) and of the compiler and build type. The cache is keyed
+# by it, so a build whose entries could differ never reads another build's.
 # Run by the build (CMakeLists.txt) whenever one of those files changes.
-file(GLOB_RECURSE files RELATIVE ${SRC} ${SRC}/src/io/* ${SRC}/src/analysis/* ${SRC}/src/util/*)
+file(GLOB_RECURSE files RELATIVE ${SRC} ${SRC}/src/io/* ${SRC}/src/analysis/* ${SRC}/src/util/*
+     ${SRC}/src/history/*)
 list(SORT files)
 set(all "${EXTRA}\n")
 foreach(f ${files})
