@@ -14,9 +14,9 @@
 #include "git/history_graph.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
-#include "history/load_frames.hpp"
 #include "history/read_history.hpp"
 #include "history/select_part.hpp"
+#include "render/render_frame_warnings.hpp"
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"
 #include "render/render_timeline.hpp"
@@ -122,7 +122,7 @@ int log(Command cmd, Invocation& inv) {
   for (size_t i = 0; has_context && i + *cmd.max_count < report.frames.size(); ++i)
     report.frames[i].context = true;
   if (!cmd.part.empty()) keep_only_parts(report, select_parts(report, cmd.part));
-  if (cmd.verbose) print_frame_warnings(report);
+  if (cmd.verbose) std::fputs(render_frame_warnings(report).c_str(), stderr);
 
   Style style{use_color(cmd.color)};
   std::string out;

@@ -5,9 +5,9 @@
 #include <cstdio>
 
 #include "cli/write_pictures.hpp"
-#include "history/load_frames.hpp"
 #include "history/read_files.hpp"
 #include "history/select_part.hpp"
+#include "render/render_frame_warnings.hpp"
 #include "render/render_history.hpp"
 #include "render/render_json.hpp"
 #include "render/render_log.hpp"
@@ -26,7 +26,7 @@ int run_no_index(const Command& given, Invocation& inv) {
                              progress_wanted(cmd.quiet));
   const bool has_context = !report.frames.empty() && report.frames[0].context;
   if (!cmd.part.empty()) keep_only_parts(report, select_parts(report, cmd.part));
-  if (cmd.verbose) print_frame_warnings(report);
+  if (cmd.verbose) std::fputs(render_frame_warnings(report).c_str(), stderr);
 
   Style style{use_color(cmd.color)};
   std::string out;

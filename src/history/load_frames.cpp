@@ -1,7 +1,6 @@
 #include "history/load_frames.hpp"
 
 #include <atomic>
-#include <cstdio>
 #include <exception>
 #include <optional>
 #include <unordered_map>
@@ -10,7 +9,6 @@
 #include "cache/keyframe_cache.hpp"
 #include "io/load_mesh.hpp"
 #include "util/errors.hpp"
-#include "util/escape_text.hpp"
 #include "util/parallel.hpp"
 
 namespace meshlog {
@@ -138,13 +136,6 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
     report.keyframes.push_back(*k);
     report.cache_keys.push_back(cache_keys[leader[i]]);
   }
-}
-
-void print_frame_warnings(const Report& report) {
-  for (const FrameInfo& f : report.frames)
-    if (!f.warning.empty() && !f.context)
-      std::fprintf(stderr, "warning: %s: %s\n", escape_text(f.name).c_str(),
-                   escape_text(f.warning).c_str());
 }
 
 }  // namespace meshlog

@@ -31,10 +31,6 @@ struct FrameSource {
   bool empty_model = false;              // /dev/null: a readable model with no parts
 };
 
-// `-v`: one `warning: <frame>: <what was tolerated>` line on stderr for each version whose reader
-// tolerated something (Report's FrameInfo::warning), bytes from files escaped.
-void print_frame_warnings(const Report& report);
-
 // Fills report.frames, report.analysed and report.keyframes (not the timeline). progress, when
 // given, is told after each version (from the worker threads). `limits` bounds what each version
 // may cost (meshlog.maxSize). With a cache, a source with a key (a blob id) whose keyframe is
