@@ -10,11 +10,11 @@
 #include <optional>
 #include <set>
 
-#include "analysis/compare_parts.hpp"
 #include "cli/command.hpp"
 #include "git/read_file_at.hpp"
 #include "git/repository.hpp"
 #include "history/analyze_report.hpp"
+#include "history/check_part.hpp"
 #include "history/load_frames.hpp"
 #include "history/read_history.hpp"
 #include "history/resolve_lfs.hpp"
@@ -208,35 +208,23 @@ static std::vector<Selected> select_components(Invocation& inv, const std::strin
   return out;
 }
 
-// How the part changed beyond tolerance, or empty when it did not: the log's comparison
-// (compare_parts: the registered move and turn, the surface distance, the boxes a user sees),
-// with --tolerance as its tolerance and --polygons as the allowed polycount change.
-static std::string describe_change(const Keyframe& kg, uint32_t a_index, const Keyframe& kt,
-                                   uint32_t b_index, const Scale& scale, double tolerance,
-                                   uint64_t polygons) {
-  const Component& a = kg.components[a_index];
-  const Component& b = kt.components[b_index];
+// How the part changed beyond the allowances (check_part), in the log's words, or empty when it
+// did not.
+static std::string describe_change(const PartCheck& check, const Scale& scale) {
   std::vector<std::string> how;
-  uint64_t dp = a.polygons > b.polygons ? a.polygons - b.polygons : b.polygons - a.polygons;
-  if (dp > polygons)
-    how.push_back(
-        fmt::format("polycount {} → {}", format_count(a.polygons), format_count(b.polygons)));
-  CompareOptions options;
-  options.tolerance = shape_tolerance(scale.size, tolerance);
-  options.regions = false;
-  const PartComparison cmp = compare_parts(kg.surface(a_index), a, kt.surface(b_index), b, options);
-  if (cmp.identical) return dp > polygons ? how.front() : std::string();
-  if (cmp.translation.norm() > options.tolerance)
-    how.push_back("moved by " + format_vec(cmp.translation, scale));
+  if (check.polycount_changed)
+    how.push_back(fmt::format("polycount {} → {}", format_count(check.polygons_before),
+                              format_count(check.polygons_after)));
+  const PartComparison& cmp = check.comparison;
+  if (cmp.identical) return check.polycount_changed ? how.front() : std::string();
+  if (check.moved) how.push_back("moved by " + format_vec(cmp.translation, scale));
   if (cmp.degrees > 0) how.push_back(fmt::format("turned {:.3g}°", cmp.degrees));
   if (!cmp.same_shape) {
-    const bool box_changed =
-        (cmp.size_after - cmp.size_before).cwiseAbs().maxCoeff() > options.tolerance;
-    how.push_back(box_changed ? fmt::format("resized, box {} → {}",
-                                            format_vec(cmp.size_before, scale),
-                                            format_vec(cmp.size_after, scale))
-                              : fmt::format("reshaped, surface off by up to {}",
-                                            format_length(cmp.distance, scale)));
+    how.push_back(check.resized ? fmt::format("resized, box {} → {}",
+                                              format_vec(cmp.size_before, scale),
+                                              format_vec(cmp.size_after, scale))
+                                : fmt::format("reshaped, surface off by up to {}",
+                                              format_length(cmp.distance, scale)));
   }
   std::string out;
   for (const std::string& h : how) out += (out.empty() ? "" : ", ") + h;
@@ -313,19 +301,12 @@ int run_check(Invocation& inv) {
 
   // The two versions as one sequence, so correspondence finds the part even where it moved.
   analyze_report(report, analysis, cache.get());
-  const Timeline& t = report.timeline;
-  const Keyframe& kt = report.keyframes[1];
   const Scale scale(kg.scale, kg.unit_exponent);
   int verdict = kCheckGood;
   std::string lines;
   for (const Selected& s : selected) {
-    uint32_t flow = t.flow_of[0][s.component];
-    int64_t now = -1;
-    for (const auto& [frame, c] : t.flows[flow - 1].components)
-      if (frame == 1) now = c;
-    std::string how =
-        now < 0 ? "missing"
-                : describe_change(kg, s.component, kt, uint32_t(now), scale, tolerance, o.polygons);
+    const PartCheck check = check_part(report, s.component, tolerance, o.polygons);
+    std::string how = check.now ? describe_change(check, scale) : "missing";
     if (how.empty()) {
       lines += fmt::format("ok: {} unchanged in {}\n", s.label, tested_short);
     } else {
