@@ -7,7 +7,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <map>
 #include <mutex>
 #include <optional>
 
@@ -20,9 +19,8 @@
 #include "history/load_frames.hpp"
 #include "history/read_history.hpp"
 #include "history/resolve_lfs.hpp"
-#include "render/format_number.hpp"
+#include "render/render_diff.hpp"
 #include "render/render_json.hpp"
-#include "render/render_log.hpp"
 #include "util/errors.hpp"
 #include "util/escape_text.hpp"
 
@@ -125,25 +123,6 @@ Operand keyframe_source(const std::string& spec, Invocation& inv, const LfsStore
   return {std::move(src), std::move(lfs)};
 }
 
-std::string parts_and_polygons(const FrameInfo& f) {
-  return fmt::format("{} part{}, {} polygons", format_count(f.components),
-                     f.components == 1 ? "" : "s", format_count(f.polygons));
-}
-
-// The operations of the step into the second analysed frame, one line each, grouped by part;
-// sets `changed` when there is any.
-std::string render_step(const Report& report, const Style& style, bool& changed) {
-  std::map<uint32_t, std::vector<const Event*>> by_flow;
-  for (const Event& e : report.timeline.events)
-    if (e.frame == 1) by_flow[e.flow].push_back(&e);
-  std::string out;
-  for (const std::string& line : describe_step(report.timeline, by_flow, report.scale(), style))
-    out += "    " + line + "\n";
-  changed = !out.empty();
-  if (!changed) out = "    no part changed\n";
-  return out;
-}
-
 }  // namespace
 
 const std::span<const Option> kDiffOptions = kOptions;
@@ -180,16 +159,16 @@ int run_diff(Invocation& inv) {
   std::mutex git_lock;             // load_frames reads each side on its own thread
   std::vector<FrameSource> sources;
   LfsStore store;  // of the repository, for <rev>:<path> versions stored in Git LFS
-  std::string header;
-  bool added = false, deleted = false;
+  DiffSides sides;
+  sides.external = external;
   if (external) {
     const std::string& path = ops[0];
     const std::string& new_path = ops.size() == 9 ? ops[7] : path;
-    added = ops[1] == "/dev/null";
-    deleted = ops[4] == "/dev/null";
-    if (added && deleted) throw usage_error("both sides are /dev/null");
-    header =
-        style.bold(escape_text(fmt::format("diff --meshlog a/{} b/{}", path, new_path))) + "\n";
+    sides.path = path;
+    sides.new_path = new_path;
+    sides.added = ops[1] == "/dev/null";
+    sides.deleted = ops[4] == "/dev/null";
+    if (sides.added && sides.deleted) throw usage_error("both sides are /dev/null");
     for (int side = 0; side < 2; ++side) {
       const std::string& file = ops[side == 0 ? 1 : 4];
       if (file == "/dev/null") {
@@ -204,8 +183,8 @@ int run_diff(Invocation& inv) {
   } else {
     if (ops[0] == "/dev/null" && ops[1] == "/dev/null")
       throw usage_error("both sides are /dev/null");
-    added = ops[0] == "/dev/null";
-    deleted = ops[1] == "/dev/null";
+    sides.added = ops[0] == "/dev/null";
+    sides.deleted = ops[1] == "/dev/null";
     // The repository is opened for the first <rev>:<path>.
     Operand a = keyframe_source(ops[0], inv, store, git_lock, limits),
             b = keyframe_source(ops[1], inv, store, git_lock, limits);
@@ -236,32 +215,14 @@ int run_diff(Invocation& inv) {
   pictures.diff = true;
   if (d.html && all_ok && report.keyframes.size() == 2) {
     write_pictures(report, pictures, out);
-    render_step(report, style, changed);
+    changed = render_step(report, style).changed;
   } else if (d.format == OutputFormat::json) {
     out = render_json(report);
-    if (all_ok && report.keyframes.size() == 2) render_step(report, style, changed);
+    if (all_ok && report.keyframes.size() == 2) changed = render_step(report, style).changed;
   } else {
-    out = header;
-    if (!all_ok) {
-      for (const FrameInfo& f : report.frames)
-        if (!f.status.ok())
-          out += fmt::format("{} {}: {}\n", style.paint(to_string(f.status.kind), "31"),
-                             escape_text(f.name), escape_text(f.status.reason));
-    } else if (added) {
-      out += style.paint("new file", "32") + ": " + parts_and_polygons(report.frames[1]) + "\n";
-      out += render_step(report, style, changed);
-    } else if (deleted) {
-      out += style.paint("deleted file", "31") + ": " + parts_and_polygons(report.frames[0]) + "\n";
-      out += render_step(report, style, changed);
-    } else {
-      const FrameInfo &a = report.frames[0], &b = report.frames[1];
-      if (!external)
-        out += style.paint(escape_text(fmt::format("{} → {}", a.name, b.name)), "33") + ": ";
-      out += fmt::format("parts {} → {}, polygons {} → {}\n", format_count(a.components),
-                         format_count(b.components), format_count(a.polygons),
-                         format_count(b.polygons));
-      out += render_step(report, style, changed);
-    }
+    DiffText text = render_diff(report, sides, style);
+    out = std::move(text.text);
+    changed = text.changed;
   }
   // The page, or the name of its file, is not paged.
   std::unique_ptr<Pager> pager;
