@@ -14,7 +14,7 @@
 #include "git/history_graph.hpp"
 #include "git/repository.hpp"
 #include "git/walk_history.hpp"
-#include "history/read_history.hpp"
+#include "history/read_window.hpp"
 #include "history/select_part.hpp"
 #include "render/render_frame_warnings.hpp"
 #include "render/render_history.hpp"
@@ -72,8 +72,6 @@ int log(Command cmd, Invocation& inv) {
                  : cmd.full_history ? HistoryMode::full
                                     : HistoryMode::simplified;
   walk.follow = cmd.follow;
-  // One version more than -n asks for, so that the oldest one shown has the step into it.
-  walk.max_count = cmd.max_count ? std::optional<size_t>(*cmd.max_count + 1) : std::nullopt;
   walk.skip = cmd.skip;
   walk.since = cmd.since;
   walk.until = cmd.until;
@@ -82,8 +80,8 @@ int log(Command cmd, Invocation& inv) {
   std::unique_ptr<KeyframeCache> cache = inv.cache(cmd.cache);
   Report report;
   try {
-    Progress progress(progress_wanted(cmd.quiet), "Reading keyframes");
-    report = read_history(repo, walk, cmd.analysis, lfs_fetch, &progress, limits, cache.get());
+    report = read_window(repo, walk, cmd.max_count, cmd.analysis, lfs_fetch,
+                         progress_wanted(cmd.quiet), limits, cache.get());
   } catch (const FatalError& e) {
     // `git meshlog blam model.obj` reads "blam" as a revision: suggest the subcommand.
     const std::string_view what = e.what();
@@ -95,32 +93,6 @@ int log(Command cmd, Invocation& inv) {
                        e.exit_code);
     throw;
   }
-  // -n: the context is the newest readable version before the window. When the one before it
-  // cannot be read (an LFS pointer, a broken file), look further back and read again from the
-  // newest readable one found; the versions between it and the window stay hidden.
-  for (size_t extra = 1; cmd.max_count && extra < 64;) {
-    size_t n = *cmd.max_count, before = report.frames.size() > n ? report.frames.size() - n : 0;
-    size_t readable = before;  // the newest readable frame before the window, if any
-    for (size_t i = before; i-- > 0;)
-      if (!report.frames[i].status.unreadable()) {
-        readable = i;
-        break;
-      }
-    if (before == 0 || readable == 0) break;  // none before, or the oldest read is the context
-    if (readable < before) {
-      walk.max_count = n + before - readable;
-    } else if (before == extra) {
-      extra *= 4;  // every version read before the window is unreadable: look further back
-      walk.max_count = n + extra;
-    } else {
-      break;  // the history starts within what was read
-    }
-    report = read_history(repo, walk, cmd.analysis, lfs_fetch, nullptr, limits, cache.get());
-    if (readable < before) break;
-  }
-  bool has_context = cmd.max_count && report.frames.size() > *cmd.max_count;
-  for (size_t i = 0; has_context && i + *cmd.max_count < report.frames.size(); ++i)
-    report.frames[i].context = true;
   if (!cmd.part.empty()) keep_only_parts(report, select_parts(report, cmd.part));
   if (cmd.verbose) std::fputs(render_frame_warnings(report).c_str(), stderr);
 
