@@ -5,7 +5,8 @@
 #include <cstdio>
 
 #include "cli/command.hpp"
-#include "cli/read_history.hpp"
+#include "history/blame_parts.hpp"
+#include "history/read_history.hpp"
 #include "render/render_blame.hpp"
 #include "util/errors.hpp"
 

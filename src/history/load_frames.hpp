@@ -7,10 +7,10 @@
 #include <vector>
 
 #include "analysis/options.hpp"
-#include "cli/progress.hpp"
+#include "history/frame_status.hpp"
+#include "history/report.hpp"
 #include "io/load_mesh.hpp"
-#include "render/frame_status.hpp"
-#include "render/report.hpp"
+#include "util/progress.hpp"
 
 namespace meshlog {
 
@@ -30,10 +30,6 @@ struct FrameSource {
   FrameStatus status;                    // preset, not ok (deleted): not loaded
   bool empty_model = false;              // /dev/null: a readable model with no parts
 };
-
-// `-v`: one `warning: <frame>: <what was tolerated>` line on stderr for each version whose reader
-// tolerated something (Report's FrameInfo::warning), bytes from files escaped.
-void print_frame_warnings(const Report& report);
 
 // Fills report.frames, report.analysed and report.keyframes (not the timeline). progress, when
 // given, is told after each version (from the worker threads). `limits` bounds what each version
