@@ -1,11 +1,12 @@
 // bench-history: `git meshlog <path>` end to end, against the floor of reading every version's
 // blob with `git cat-file --batch`.
 //
-//   bench-history [--scale] [<git-meshlog> [<histories-dir>]]
+//   bench-history [--scale | --scale-only] [<git-meshlog> [<histories-dir>]]
 //
 //   --scale           also a history of 10 versions of a ~1.5M-triangle, ~2,000-part OBJ (one
 //                     part edited per commit), with peak memory against the newest version alone
 //                     (--no-index) and that version's Assimp import alone (issue 9's evidence)
+//   --scale-only      that history alone, measured the same way (to iterate on the big model)
 //   --bisect          also `git bisect run git meshlog check` on the generated history, for the
 //                     first commit that moved a part: with the keyframe cache off, cold and warm
 //   <git-meshlog>     the binary to time; default: the git-meshlog next to this program
@@ -21,10 +22,12 @@
 // it, warm / cold, and git log --follow for reference. Every child runs with GIT_CONFIG_NOSYSTEM=1
 // and HOME inside the temporary directory, so neither system nor user configuration interferes.
 #include <fmt/format.h>
+#include <malloc.h>
 #include <stdlib.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +79,11 @@ ProcessResult run(const std::vector<std::string>& argv, const fs::path& cwd, Out
   o.out = out_mode == Out::capture ? meshlog::ChildOutput::capture : meshlog::ChildOutput::discard;
   // stderr is captured too, but only its head is kept: the rest is drained, never blocking.
   o.err = meshlog::ChildOutput::capture;
+  // The child is spawned sharing this process's memory until it execs, and Linux starts its peak
+  // RSS at this process's peak then (the generated history held several hundred MB): give back
+  // what is free and reset the peak to what is resident, so max_rss_kb is the child's own.
+  malloc_trim(0);
+  { std::ofstream("/proc/self/clear_refs") << "5"; }
   meshlog::ChildResult child = meshlog::run_child(o);
   if (!child.started) throw std::runtime_error("cannot run " + argv[0]);
   ProcessResult r;
@@ -235,19 +243,26 @@ void bench_alone(const Context& ctx, const Repo& repo, const Timing& history) {
                              file.string()},
                          repo.dir, ctx);
   const std::string bytes = read_file(file);
-  double assimp_ms = 0;
+  double assimp_ms = 0, assimp_cpu_ms = 0;
   for (int i = 0; i < 3; ++i) {
     auto start = std::chrono::steady_clock::now();
+    const std::clock_t cpu_start = std::clock();  // this process's CPU time; Assimp runs here
     meshlog::LoadResult r = meshlog::read_assimp(bytes, "obj");
     double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
                     .count();
+    double cpu_ms = 1000.0 * double(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     if (!r.ok()) throw std::runtime_error("assimp: " + r.error);
     assimp_ms = i == 0 ? ms : std::min(assimp_ms, ms);
+    assimp_cpu_ms = i == 0 ? cpu_ms : std::min(assimp_cpu_ms, cpu_ms);
   }
-  fmt::print("\n{}: newest version alone ({:.1f} MB): --no-index --format=json {:.1f} ms, "
-             "peak RSS {:.0f} MB; Assimp's import alone {:.1f} ms ({:.1f}x)\n",
-             repo.name, bytes.size() / (1024.0 * 1024.0), alone.best_ms,
-             alone.max_rss_kb / 1024.0, assimp_ms, assimp_ms / std::max(alone.best_ms, 1e-3));
+  // On a loaded machine wall time is mostly waiting; CPU time says what each costs.
+  fmt::print("\n{}: newest version alone ({:.1f} MB): --no-index --format=json {:.1f} ms "
+             "(cpu {:.1f} ms), peak RSS {:.0f} MB; Assimp's import alone {:.1f} ms (cpu {:.1f} "
+             "ms): {:.1f}x wall, {:.1f}x cpu\n",
+             repo.name, bytes.size() / (1024.0 * 1024.0), alone.best_ms, alone.best_cpu_ms,
+             alone.max_rss_kb / 1024.0, assimp_ms, assimp_cpu_ms,
+             assimp_ms / std::max(alone.best_ms, 1e-3),
+             assimp_cpu_ms / std::max(alone.best_cpu_ms, 1e-3));
   fmt::print("{}: history cold peak RSS {:.0f} MB = {:.2f}x the version alone\n", repo.name,
              history.max_rss_kb / 1024.0, double(history.max_rss_kb) / std::max(alone.max_rss_kb, 1L));
 }
@@ -359,7 +374,8 @@ void bench_bisect(const Context& ctx, const Repo& repo, const meshlog::GenerateO
 int main(int argc, char** argv) {
   try {
     std::vector<std::string> args(argv + 1, argv + argc);
-    const bool scale = std::erase(args, "--scale") > 0;
+    const bool scale_only = std::erase(args, "--scale-only") > 0;
+    const bool scale = std::erase(args, "--scale") > 0 || scale_only;
     const bool bisect = std::erase(args, "--bisect") > 0;
     fs::path meshlog = args.size() > 0 ? fs::path(args[0])
                                 : fs::canonical("/proc/self/exe").parent_path() / "git-meshlog";
@@ -390,18 +406,20 @@ int main(int argc, char** argv) {
     // Relative to the working directory, so pasted output names no path of this machine.
     fmt::print("git-meshlog: {}\n", std::filesystem::relative(meshlog).string());
     fmt::print("{}", git(ctx, ctx.tmp, {"--version"}));
-    auto start = std::chrono::steady_clock::now();
     std::vector<Repo> repos;
     meshlog::GenerateOptions generated;
     generated.seed = 7;
     generated.parts = 200;
     generated.frames = 100;
-    repos.push_back(make_generated(ctx, generated, "generated-200x100"));
-    double setup_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    fmt::print("generated history: 100 commits in {:.1f} s\n", setup_s);
+    if (!scale_only) {
+      auto start = std::chrono::steady_clock::now();
+      repos.push_back(make_generated(ctx, generated, "generated-200x100"));
+      double setup_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      fmt::print("generated history: 100 commits in {:.1f} s\n", setup_s);
+    }
     std::error_code ec;
-    if (fs::is_directory(histories, ec)) {
+    if (!scale_only && fs::is_directory(histories, ec)) {
       std::vector<fs::path> bundles;
       for (const auto& entry : fs::directory_iterator(histories)) {
         if (entry.path().extension() == ".bundle") bundles.push_back(entry.path());
@@ -421,13 +439,17 @@ int main(int argc, char** argv) {
       big.still_probability = 0;
       repos.push_back(make_generated(ctx, big, "generated-2000x10"));
     }
+    // The machine may be shared: the load it ran under goes with the numbers.
+    const auto load = [] { return first_line(read_file("/proc/loadavg")); };
+    fmt::print("load average at start: {}\n", load());
     fmt::print("wall-clock ms, best of 3; cold, warm = git-meshlog / cat-file\n\n");
     print_header();
     for (const Repo& repo : repos) {
       Timing history = bench(ctx, repo);
       if (repo.name == "generated-2000x10") bench_alone(ctx, repo, history);
     }
-    if (bisect) bench_bisect(ctx, repos.front(), generated);
+    if (bisect && !scale_only) bench_bisect(ctx, repos.front(), generated);
+    fmt::print("\nload average at the end: {}\n", load());
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fatal: %s\n", e.what());
     return 128;
