@@ -1,5 +1,6 @@
 // text_cursor: a forward-only scanner over text model files (OBJ, ASCII STL, ASCII PLY, OFF) that
-// parses numbers with std::from_chars, so no iostreams, no locale and no copies of the input.
+// parses numbers with std::from_chars (parse_decimal for doubles), so no iostreams, no locale and
+// no copies of the input.
 #pragma once
 
 #include <charconv>
@@ -8,6 +9,8 @@
 #include <cstdint>
 #include <string_view>
 #include <system_error>
+
+#include "io/parse_decimal.hpp"
 
 namespace meshlog {
 
@@ -91,7 +94,7 @@ struct TextCursor {
     skip_blanks();
     const char* q = p;
     if (q != end && *q == '+') ++q;
-    auto [next, ec] = std::from_chars(q, end, out, std::chars_format::general);
+    auto [next, ec] = parse_decimal(q, end, out);
     if (ec != std::errc() || !ends_token(next, stops)) return false;
     p = next;
     return true;
