@@ -37,12 +37,15 @@ ObjCounts count_statements(std::string_view bytes) {
       if (*p == 'v') {
         ++counts.vertices;
       } else if (*p == 'f') {
+        // Corners are words: count the non-blanks after a blank.
+        const void* nl = std::memchr(p, '\n', static_cast<size_t>(end - p));
+        const char* stop = nl ? static_cast<const char*>(nl) : end;
         size_t corners = 0;
-        bool in_word = false;
-        for (++p; p < end && *p != '\n'; ++p) {
-          bool blank = is_blank(*p);
-          if (!blank && !in_word) ++corners;
-          in_word = !blank;
+        bool blank_before = true;
+        for (++p; p < stop && *p != '#'; ++p) {  // a comment ends the face
+          const bool blank = is_blank(*p);
+          corners += blank_before & !blank;
+          blank_before = blank;
         }
         if (corners >= 3) counts.triangles += corners - 2;
       } else if (*p == 'o' || *p == 'g') {

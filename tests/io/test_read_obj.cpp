@@ -121,5 +121,25 @@ TEST_CASE("read_obj: face with fewer than three corners is an error", "[io]") {
   CHECK(r.error == "obj: line 3: face has 2 corners, needs 3");
 }
 
+TEST_CASE("read_obj: the first pass reserves exactly what the parse fills", "[io]") {
+  // Triangles, a quad, a pentagon, corners separated by tabs and runs of blanks, a trailing blank,
+  // CRLF, "v/vt/vn" corners, a comment after a face and names: the counts must come out exact,
+  // since the buffers are reserved once (a short count would regrow them, a long one waste).
+  const std::string text =
+      "o a\r\nv 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nv 1 1 0\r\nv 2 2 0\r\n"
+      "f 1 2 3\r\n"
+      "f\t1/1/1   2/2/2\t\t4/4/4 3//3 \r\n"
+      "g b\n"
+      "f  1 2 4 5 3   # five corners\n"
+      "f 1 2 3";
+  LoadResult r = read_obj(text);
+  REQUIRE(r.ok());
+  CHECK(r.mesh.positions.size() == 5);
+  CHECK(r.mesh.positions.capacity() == 5);
+  CHECK(r.mesh.triangles.size() == 1 + 2 + 3 + 1);
+  CHECK(r.mesh.triangles.capacity() == r.mesh.triangles.size());
+  CHECK(r.mesh.triangle_names.capacity() == r.mesh.triangles.size());
+}
+
 }  // namespace
 }  // namespace meshlog
