@@ -14,10 +14,15 @@
 #include "analysis/unit_exponent.hpp"
 #include "analysis/weld_positions.hpp"
 #include "util/hash.hpp"
+#include "util/parallel.hpp"
 
 namespace meshlog {
 
 namespace {
+
+// Below this many triangles a keyframe is built on one thread: starting threads would cost more
+// than the parts take (a history's versions are loaded on every core anyway).
+constexpr size_t kParallelTriangles = 100000;
 
 // Of the surface as a set of oriented triangles, independent of the order of the triangles and
 // of the vertices (an exporter that writes the same facets in another order makes the same
@@ -70,17 +75,28 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, Surface
                             std::ldexp(p.y(), -frame.unit_exponent),
                             std::ldexp(p.z(), -frame.unit_exponent));
   }
-  const Weld weld =
-      weld_positions(frame.unit_exponent != 0 ? std::span<const Vec3>(rescaled) : mesh.positions);
-  std::vector<std::array<uint32_t, 3>> triangles(mesh.triangles.size());
+  const std::span<const Vec3> unwelded =
+      frame.unit_exponent != 0 ? std::span<const Vec3>(rescaled) : mesh.positions;
+  // An indexed file (OBJ, PLY, OFF) shares its vertices already, so its weld is mostly empty:
+  // sized for that, and nothing is copied when no two positions are equal. A soup (STL, 3 fresh
+  // corners a triangle) holds ~6 copies of each vertex.
+  const bool soup = mesh.positions.size() >= 3 * mesh.triangles.size();
+  const Weld weld = weld_positions(unwelded, soup ? unwelded.size() / 6 : unwelded.size());
   constexpr uint32_t kOutOfRange = std::numeric_limits<uint32_t>::max();
-  for (size_t f = 0; f < triangles.size(); ++f)
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t v = mesh.triangles[f][k];
-      // An index past the positions makes the triangle degenerate, not a crash.
-      triangles[f][k] = v < weld.remap.size() ? weld.remap[v] : kOutOfRange;
+  std::vector<std::array<uint32_t, 3>> welded_triangles;
+  if (!weld.unchanged) {
+    welded_triangles.reserve(mesh.triangles.size());
+    for (const std::array<uint32_t, 3>& t : mesh.triangles) {
+      std::array<uint32_t, 3>& w = welded_triangles.emplace_back();
+      for (int k = 0; k < 3; ++k)  // an index past the positions: degenerate, not a crash
+        w[k] = t[k] < weld.remap.size() ? weld.remap[t[k]] : kOutOfRange;
     }
-  const Components parts = connected_components(weld.positions, triangles);
+  }
+  // Unchanged, the mesh is its own weld; an index past the positions is degenerate there too.
+  const std::span<const Vec3> positions = weld.unchanged ? unwelded : weld.positions;
+  const std::span<const std::array<uint32_t, 3>> triangles =
+      weld.unchanged ? std::span<const std::array<uint32_t, 3>>(mesh.triangles) : welded_triangles;
+  const Components parts = connected_components(positions, triangles);
   const uint32_t count = parts.count;
   if (count == 0) return frame;
 
@@ -99,69 +115,79 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, Surface
   }
 
   const bool named = !mesh.names.empty() && mesh.triangle_names.size() == mesh.triangles.size();
-  std::vector<uint32_t> local(weld.positions.size(), kOutOfRange);
-  std::vector<uint32_t> name_count(named ? mesh.names.size() : 0, 0);
-  std::vector<Vec3> points;
-  std::vector<std::array<uint32_t, 3>> part_triangles;
+  // Parts are described on every core: a welded vertex belongs to exactly one part, so the
+  // threads never share an entry of `local`, and each part's results go to its own slot.
+  // Slices take every threads-th part, so big and small parts spread evenly.
+  std::vector<uint32_t> local(positions.size(), kOutOfRange);
+  frame.components.resize(count);
+  frame.surfaces.resize(count);
+  const size_t slices = triangles.size() >= kParallelTriangles ? max_threads() : 1;
+  parallel_for(slices, [&](size_t slice) {
+    std::vector<uint32_t> name_count(named ? mesh.names.size() : 0, 0);
+    for (size_t c = slice; c < count; c += slices) {
+      std::vector<Vec3> points;
+      std::vector<std::array<uint32_t, 3>> part_triangles;
+      part_triangles.reserve(start[c + 1] - start[c]);
+      for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
+        std::array<uint32_t, 3> t = triangles[order[i]];
+        for (uint32_t& v : t) {
+          if (local[v] == kOutOfRange) {
+            local[v] = static_cast<uint32_t>(points.size());
+            points.push_back(positions[v]);
+          }
+          v = local[v];
+        }
+        part_triangles.push_back(t);
+      }
+      const PcaBox box = pca_box(points, part_triangles);
+      Component& part = frame.components[c];
+      part.polygons = start[c + 1] - start[c];
+      part.area = box.area;
+      part.centroid = box.centroid;
+      part.axes = box.axes;
+      part.extents = box.extents;
+      part.box_center = box.box_center;
+      part.volume = box.volume;
+      part.bounds_min = Vec3::Constant(std::numeric_limits<double>::infinity());
+      part.bounds_max = -part.bounds_min;
+      for (const Vec3& p : points) {
+        part.bounds_min = part.bounds_min.cwiseMin(p);
+        part.bounds_max = part.bounds_max.cwiseMax(p);
+      }
+      part.hash = surface_hash(points, part_triangles);
+      points.shrink_to_fit();  // kept for the whole history: no slack
+      SurfaceData surface{std::move(points), std::move(part_triangles)};
+      frame.surfaces[c] = pool ? pool->intern(std::move(surface))
+                               : std::make_shared<const SurfaceData>(std::move(surface));
+      if (named) {
+        // The name with most triangles; ties go to the lowest name index.
+        for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
+          const uint32_t name = mesh.triangle_names[order[i]];
+          if (name < name_count.size()) ++name_count[name];
+        }
+        uint32_t best = 0;
+        for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
+          const uint32_t name = mesh.triangle_names[order[i]];
+          if (name >= name_count.size()) continue;
+          if (part.name < 0 || name_count[name] > best ||
+              (name_count[name] == best && static_cast<int32_t>(name) < part.name)) {
+            best = name_count[name];
+            part.name = static_cast<int32_t>(name);
+          }
+        }
+        for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
+          const uint32_t name = mesh.triangle_names[order[i]];
+          if (name < name_count.size()) name_count[name] = 0;
+        }
+      }
+    }
+  });
+  // In part order, as min and max of -0.0 and 0.0 depend on which comes first.
   frame.bbox_min = Vec3::Constant(std::numeric_limits<double>::infinity());
   frame.bbox_max = -frame.bbox_min;
-  frame.components.resize(count);
-  for (uint32_t c = 0; c < count; ++c) {
-    points.clear();
-    part_triangles.clear();
-    for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
-      std::array<uint32_t, 3> t = triangles[order[i]];
-      for (uint32_t& v : t) {
-        if (local[v] == kOutOfRange) {
-          local[v] = static_cast<uint32_t>(points.size());
-          points.push_back(weld.positions[v]);
-        }
-        v = local[v];
-      }
-      part_triangles.push_back(t);
-    }
-    const PcaBox box = pca_box(points, part_triangles);
-    Component& part = frame.components[c];
-    part.polygons = start[c + 1] - start[c];
-    part.area = box.area;
-    part.centroid = box.centroid;
-    part.axes = box.axes;
-    part.extents = box.extents;
-    part.box_center = box.box_center;
-    part.volume = box.volume;
-    part.bounds_min = Vec3::Constant(std::numeric_limits<double>::infinity());
-    part.bounds_max = -part.bounds_min;
-    for (const Vec3& p : points) {
-      part.bounds_min = part.bounds_min.cwiseMin(p);
-      part.bounds_max = part.bounds_max.cwiseMax(p);
-    }
+  for (const Component& part : frame.components) {
     frame.bbox_min = frame.bbox_min.cwiseMin(part.bounds_min);
     frame.bbox_max = frame.bbox_max.cwiseMax(part.bounds_max);
-    part.hash = surface_hash(points, part_triangles);
-    SurfaceData surface{points, part_triangles};
-    frame.surfaces.push_back(pool ? pool->intern(std::move(surface))
-                                  : std::make_shared<const SurfaceData>(std::move(surface)));
-    if (named) {
-      // The name with most triangles; ties go to the lowest name index.
-      for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
-        const uint32_t name = mesh.triangle_names[order[i]];
-        if (name < name_count.size()) ++name_count[name];
-      }
-      uint32_t best = 0;
-      for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
-        const uint32_t name = mesh.triangle_names[order[i]];
-        if (name >= name_count.size()) continue;
-        if (part.name < 0 || name_count[name] > best ||
-            (name_count[name] == best && static_cast<int32_t>(name) < part.name)) {
-          best = name_count[name];
-          part.name = static_cast<int32_t>(name);
-        }
-      }
-      for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
-        const uint32_t name = mesh.triangle_names[order[i]];
-        if (name < name_count.size()) name_count[name] = 0;
-      }
-    }
     frame.polygons += part.polygons;
   }
   frame.scale = (frame.bbox_max - frame.bbox_min).norm();

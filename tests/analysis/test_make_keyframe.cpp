@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include "analysis/keyframe_wire.hpp"
 #include "analysis/make_keyframe.hpp"
 #include "support/mesh_builders.hpp"
+#include "support/table_model.hpp"
+#include "util/parallel.hpp"
 
 using namespace meshlog;
 
@@ -89,4 +92,72 @@ TEST_CASE("make_keyframe: degenerate triangles are not counted", "[analysis]") {
   CHECK(frame.polygons == 12);
   CHECK(frame.components[0].polygons == 12);
   CHECK(frame.components[0].area == Approx(6));
+}
+
+namespace {
+
+// Everything of a keyframe the analysis reads, as the cache stores it: equal bytes, equal frames.
+std::string keyframe_bytes(const Keyframe& frame) {
+  return encode_keyframe("key", {frame, "", ""});
+}
+
+}  // namespace
+
+TEST_CASE("make_keyframe: shared vertices give the keyframe their soup gives", "[analysis]") {
+  // An indexed mesh with no position twice is its own weld (no copy is made); the same triangles
+  // as an STL soup go through the weld. Both must be the same keyframe, bit for bit, names,
+  // surfaces and hashes included, and also at a scale that is analysed in a unit of its own.
+  for (double scale : {1.0, 0x1p-600}) {
+    const Mesh indexed =
+        test::transform(test::table_model({.lamp = true}), scale * Eigen::Matrix3d::Identity());
+    const Keyframe shared = make_keyframe(indexed);
+    const Keyframe welded = make_keyframe(test::soup(indexed));
+    REQUIRE(shared.components.size() == 6);
+    CHECK(shared.unit_exponent == welded.unit_exponent);
+    CHECK(keyframe_bytes(shared) == keyframe_bytes(welded));
+  }
+}
+
+TEST_CASE("make_keyframe: a position listed twice is still one vertex", "[analysis]") {
+  // OBJ may list the same point under two indices. Box b's corner (0.5, 0.5, 0.5) is box a's
+  // corner too, but b names its own copy: welding joins them into one part, and a triangle of a
+  // that uses the copy instead of its own index changes nothing.
+  Mesh a = test::box({0, 0, 0}, {1, 1, 1});
+  const Mesh b = test::box({1, 1, 1}, {1, 1, 1});
+  const Keyframe alone = make_keyframe(a);
+  Mesh twice = a;
+  twice.positions.push_back(a.positions[a.triangles[0][0]]);
+  twice.triangles[0][0] = static_cast<uint32_t>(twice.positions.size() - 1);
+  CHECK(keyframe_bytes(make_keyframe(twice)) == keyframe_bytes(alone));
+
+  Mesh touching = a;
+  test::append(touching, b);
+  REQUIRE(touching.positions.size() == 16);  // the shared corner is there twice
+  const Keyframe joined = make_keyframe(touching);
+  REQUIRE(joined.components.size() == 1);
+  CHECK(joined.components[0].polygons == 24);
+  CHECK(joined.surface(0).positions.size() == 15);
+}
+
+TEST_CASE("make_keyframe: a big model is the same keyframe on one thread and on several",
+          "[analysis]") {
+  // Past 100,000 triangles the parts are described on several threads: 24 named spheres of
+  // 5,120 triangles and 24 boxes (122,880 + 288 triangles), some parts the same bytes as others,
+  // must give the very keyframe one thread gives, through a pool and without one.
+  Mesh mesh;
+  for (int i = 0; i < 24; ++i) {
+    test::append(mesh, test::icosphere({3.0 * (i % 6), 3.0 * (i / 6), 0}, 1 + 0.1 * (i % 3), 4),
+                 "sphere " + std::to_string(i % 5));
+    test::append(mesh, test::box({3.0 * (i % 6), 3.0 * (i / 6), 2}, {1, 0.5, 0.25}), "box");
+  }
+  REQUIRE(mesh.triangles.size() > 100000);
+  set_max_threads(1);
+  const std::string one = keyframe_bytes(make_keyframe(mesh));
+  for (size_t threads : {2, 3, 8}) {
+    set_max_threads(threads);
+    SurfacePool pool;
+    CHECK(keyframe_bytes(make_keyframe(mesh)) == one);
+    CHECK(keyframe_bytes(make_keyframe(mesh, {}, &pool)) == one);
+  }
+  set_max_threads(0);
 }

@@ -55,3 +55,35 @@ TEST_CASE("weld_positions: many distinct positions all survive", "[analysis]") {
   CHECK(weld.positions.size() == 101 * 101);
   for (size_t i = 0; i < 101 * 101; ++i) CHECK(weld.remap[i + 101 * 101] == weld.remap[i]);
 }
+
+TEST_CASE("weld_positions: distinct positions are their own weld, nothing copied", "[analysis]") {
+  // An indexed file shares its vertices already: every position is a first occurrence, so the
+  // weld says so instead of copying them, whatever the table was sized for.
+  std::vector<Vec3> points;
+  for (int i = 0; i <= 100; ++i)
+    for (int j = 0; j <= 100; ++j) points.emplace_back(i * 0.1, j * 0.1, 0);
+  for (size_t expected : {size_t{0}, size_t{10}, points.size()}) {
+    const Weld weld = weld_positions(points, expected);
+    CHECK(weld.unchanged);
+    CHECK(weld.remap.empty());
+    CHECK(weld.positions.empty());
+  }
+}
+
+TEST_CASE("weld_positions: the size hint does not change the weld", "[analysis]") {
+  // One repeat among many distinct points (an OBJ listing a vertex twice): with the table sized
+  // too small, exactly or too large, the repeat maps to its first occurrence and the rest keep
+  // their order.
+  std::vector<Vec3> points;
+  for (int i = 0; i < 5000; ++i) points.emplace_back(i, -i, 0.5 * i);
+  points.insert(points.begin() + 3000, points[17]);
+  for (size_t expected : {size_t{0}, size_t{100}, size_t{5000}, size_t{1 << 20}}) {
+    const Weld weld = weld_positions(points, expected);
+    REQUIRE(!weld.unchanged);
+    REQUIRE(weld.positions.size() == 5000);
+    CHECK(weld.remap[3000] == 17);
+    CHECK(weld.remap[2999] == 2999);
+    CHECK(weld.remap[3001] == 3000);
+    CHECK(weld.positions[4999] == points.back());
+  }
+}
