@@ -1,5 +1,6 @@
 #include "cli/load_frames.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <cstdio>
 #include <exception>
@@ -9,6 +10,7 @@
 #include "analysis/make_keyframe.hpp"
 #include "cache/keyframe_cache.hpp"
 #include "io/load_mesh.hpp"
+#include "util/byte_budget.hpp"
 #include "util/errors.hpp"
 #include "util/escape_text.hpp"
 #include "util/parallel.hpp"
@@ -38,6 +40,23 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
     }
     todo.push_back(i);
   }
+
+  // A version's bytes and its mesh are what a worker holds most of, so the versions read and
+  // parsed at once are bounded by their sizes: together within the largest one's, so a history's
+  // peak stays near that of its largest version alone while smaller ones still go side by side.
+  // Only when they are read waits; the order of the results does not depend on it.
+  std::vector<uint64_t> sizes(n, 0);
+  uint64_t largest = 0;
+  for (size_t i : todo) {
+    if (!sources[i].status.ok() || !sources[i].size) continue;
+    try {
+      sizes[i] = sources[i].size();
+    } catch (const std::exception&) {
+      // Unbounded then: reading it says what is wrong.
+    }
+    largest = std::max(largest, sizes[i]);
+  }
+  ByteBudget in_flight(largest);
 
   SurfacePool pool;  // unchanged parts are kept once over the history
   std::atomic<size_t> finished{0};
@@ -88,6 +107,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
           read_siblings = true;
           return src.read_sibling(name);
         };
+      ByteBudget::Hold hold = in_flight.take(sizes[i]);
       FrameBytes read = src.read();
       if (!read.status.ok()) {
         f.status = std::move(read.status);
@@ -95,6 +115,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       }
       LoadResult loaded = load_mesh(read.bytes, src.file_name, read_sibling, limits);
       read.bytes = std::string();
+      hold.release();
       if (!loaded.ok()) {
         f.status = {FrameStatus::Kind::unreadable, loaded.error};
         return;

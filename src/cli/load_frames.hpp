@@ -20,6 +20,8 @@ struct FrameSource {
   std::function<FrameBytes()> read;      // the bytes or why there are none (an LFS pointer
                                          // without its object); throws FatalError only for
                                          // fatal errors
+  std::function<uint64_t()> size;        // how many bytes `read` will give, as far as known
+                                         // beforehand (a blob's size); unset: not bounded
   SiblingReader read_sibling;            // files the model refers to, from the same version
   std::string key;                       // sources with equal non-empty keys (a blob id) have
                                          // equal bytes: loaded and segmented once

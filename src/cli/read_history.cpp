@@ -157,6 +157,10 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
         }
         return resolve_lfs(std::move(bytes), store);
       };
+      src.size = [&repo, &git_lock, blob = v.blob_id] {
+        std::lock_guard lock(git_lock);
+        return blob_size(repo, blob);
+      };
       src.cacheable = [&repo, &git_lock, &store, blob = v.blob_id] {
         std::lock_guard lock(git_lock);
         std::optional<LfsPointer> pointer = blob_lfs_pointer(repo, blob);
