@@ -15,6 +15,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # fuzz/*.cpp becomes a libFuzzer target fuzz-<name>.
 option(MESHLOG_SANITIZE "Build with ASan and UBSan" OFF)
 option(MESHLOG_FUZZ "Build the libFuzzer targets (Clang)" OFF)
+# MESHLOG_TSAN: every target built with ThreadSanitizer instead, for scripts/test-tsan.sh (TSan
+# cannot be combined with ASan).
+option(MESHLOG_TSAN "Build with ThreadSanitizer" OFF)
+if(MESHLOG_TSAN)
+  if(MESHLOG_SANITIZE OR MESHLOG_FUZZ)
+    message(FATAL_ERROR "MESHLOG_TSAN cannot be combined with MESHLOG_SANITIZE or MESHLOG_FUZZ")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -gline-tables-only)
+  add_link_options(-fsanitize=thread)
+endif()
 if(MESHLOG_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "MESHLOG_FUZZ needs Clang (-DCMAKE_CXX_COMPILER=clang++)")
