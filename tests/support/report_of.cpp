@@ -10,7 +10,9 @@ Report report_of(const std::vector<std::pair<std::string, std::string>>& version
   for (const auto& [name, bytes] : versions) {
     FrameSource s;
     s.name = s.file_name = name;
-    s.read = [bytes] { return bytes; };
+    // Copied by an init-capture: clang 14 (the sanitizer build's) cannot capture a structured
+    // binding.
+    s.read = [bytes = bytes] { return bytes; };
     sources.push_back(std::move(s));
   }
   Report report;
