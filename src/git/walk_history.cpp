@@ -103,11 +103,11 @@ Tips resolve_revisions(const Repository& repo, const std::vector<std::string>& r
       throw_unborn(repo);
     }
     git_revspec spec = {};
-    if (revision.empty() || git_revparse(&spec, repo.get(), revision.c_str()) < 0) {
-      throw fatal("bad revision '" + revision + "'");
-    }
+    const int rc = revision.empty() ? -1 : git_revparse(&spec, repo.get(), revision.c_str());
+    // Owned before rc is looked at: for A..B with a bad B, libgit2 has already resolved A.
     ObjectHandle from(spec.from);
     ObjectHandle to(spec.to);
+    if (rc < 0) throw fatal("bad revision '" + revision + "'");
     if (spec.flags & GIT_REVSPEC_SINGLE) {
       tips.pushed.push_back(commit_of(from.get(), revision));
     } else if (spec.flags & GIT_REVSPEC_MERGE_BASE) {
