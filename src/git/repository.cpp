@@ -33,6 +33,18 @@ std::string with_slash(std::string dir) {
   return dir;
 }
 
+// Makes `dir` the repository's work tree, in memory only (update_gitlink = 0: nothing is
+// written). libgit2 1.5's git_repository_set_workdir leaks the path it normalised (realpath, a
+// slash) when the work tree already is that path, so that call, which would change nothing, is
+// not made.
+void set_work_tree(git_repository* repo, const fs::path& dir) {
+  std::error_code ec;
+  const fs::path real = fs::canonical(dir, ec);
+  const char* current = git_repository_workdir(repo);
+  if (!ec && current != nullptr && with_slash(real.string()) == current) return;
+  check(git_repository_set_workdir(repo, dir.c_str(), 0), "setting the work tree");
+}
+
 // The directory as git would see it after `chdir`: absolute, symlinks resolved.
 fs::path canonical_dir(const std::string& dir) {
   std::error_code error;
@@ -135,14 +147,12 @@ Repository open_repository(const std::string& start_dir, const GitEnvironment& e
   }
   repo.handle.reset(raw);
 
-  // update_gitlink = 0 everywhere: the new work tree lives in memory only, nothing is written.
   if (env.work_tree) {
-    fs::path work_tree = (base / *env.work_tree).lexically_normal();
-    check(git_repository_set_workdir(repo.get(), work_tree.c_str(), 0), "setting the work tree");
+    set_work_tree(repo.get(), (base / *env.work_tree).lexically_normal());
   } else if (env.git_dir && !has_config(repo.get(), "core.worktree") &&
              !git_repository_is_bare(repo.get())) {
     // git: with GIT_DIR but no work tree configured, the current directory is the top.
-    check(git_repository_set_workdir(repo.get(), base.c_str(), 0), "setting the work tree");
+    set_work_tree(repo.get(), base);
   }
   repo.git_dir = with_slash(git_repository_path(repo.get()));
   const char* workdir = git_repository_workdir(repo.get());
