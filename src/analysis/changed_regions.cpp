@@ -6,6 +6,7 @@
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/System/omstream.hh>
 #include <algorithm>
+#include <mutex>
 
 #include "util/union_find.hpp"
 
@@ -15,16 +16,29 @@ namespace {
 
 using HalfEdgeMesh = OpenMesh::TriMesh_ArrayKernelT<>;
 
+// OpenMesh reports every face it rejects on its error stream, omerr(): one stream for the
+// process, which is not safe to use from several threads at once (its accessor connects
+// std::cerr on a call without a lock, disable() writes a flag its writers read, and every report
+// writes the shared std::ostream), while changed_regions runs on every core (detect_operations).
+// So the stream is silenced exactly once, by the first caller, and faces are added to a mesh
+// under this lock. A rejected face is expected here (we handle it below) and must not reach the
+// user's terminal.
+std::mutex& openmesh_error_stream() {
+  static std::mutex lock;
+  static const bool silenced = [] {
+    omerr().disable();
+    return true;
+  }();
+  (void)silenced;
+  return lock;
+}
+
 }  // namespace
 
 std::vector<FaceRegion> changed_regions(const PartSurface& surface,
                                         const std::vector<uint8_t>& changed) {
   const size_t faces = surface.triangles.size();
   if (changed.size() != faces) return {};
-  // OpenMesh reports every face it rejects on its error stream; a rejected face is expected here
-  // (we handle it below) and must not reach the user's terminal.
-  omerr().disable();
-
   // Only the changed faces go into the half-edge mesh: adjacency between changed faces is all
   // the grouping needs, and a smaller mesh rejects fewer faces.
   HalfEdgeMesh mesh;
@@ -42,15 +56,18 @@ std::vector<FaceRegion> changed_regions(const PartSurface& surface,
   }
   std::vector<int32_t> face_of_handle;  // OpenMesh face index -> our face
   std::vector<uint32_t> rejected;
-  for (size_t f = 0; f < faces; ++f) {
-    if (!changed[f]) continue;
-    const auto& t = surface.triangles[f];
-    const auto fh = mesh.add_face(handle[t[0]], handle[t[1]], handle[t[2]]);
-    if (fh.is_valid()) {
-      face_of_handle.resize(static_cast<size_t>(fh.idx()) + 1, -1);
-      face_of_handle[static_cast<size_t>(fh.idx())] = static_cast<int32_t>(f);
-    } else {
-      rejected.push_back(static_cast<uint32_t>(f));
+  {
+    const std::lock_guard quiet(openmesh_error_stream());
+    for (size_t f = 0; f < faces; ++f) {
+      if (!changed[f]) continue;
+      const auto& t = surface.triangles[f];
+      const auto fh = mesh.add_face(handle[t[0]], handle[t[1]], handle[t[2]]);
+      if (fh.is_valid()) {
+        face_of_handle.resize(static_cast<size_t>(fh.idx()) + 1, -1);
+        face_of_handle[static_cast<size_t>(fh.idx())] = static_cast<int32_t>(f);
+      } else {
+        rejected.push_back(static_cast<uint32_t>(f));
+      }
     }
   }
 
