@@ -200,6 +200,11 @@ int run_diff(Invocation& inv) {
   }
 
   Report report;
+  // A side that is a Git LFS pointer on disk opens the repository on its own reading thread
+  // (read_disk). libgit2 stays initialised until both are done: when the count of sessions
+  // drops to zero, libgit2 frees the error state of the thread that ends it and no other, so the
+  // other thread's would leak.
+  const Libgit2Session session;
   load_frames(sources, options, report, nullptr, limits);
   // An unreadable side is reported, in the text and as its frame's status in JSON, with exit 0:
   // a failing diff driver or difftool stops git's whole run.

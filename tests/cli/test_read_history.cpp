@@ -80,6 +80,7 @@ void read_everything(LfsHistory& h, const std::vector<std::string>& env) {
                                          {"-c", "diff.external=git-meshlog diff --color=never",
                                           "diff", "--ext-diff", "HEAD~1", "HEAD", "--", "m.obj"},
                                          env);
+  INFO(external.out << external.err);
   CHECK(contains(external.out, "\"lamp\" added"));
 
   // The object that is not here: a marked frame with the way to fetch it, never a write.
