@@ -7,7 +7,7 @@
 
 #include "analysis/make_keyframe.hpp"
 #include "cli/command.hpp"
-#include "git/libgit2.hpp"
+#include "git/blob_id.hpp"
 #include "history/disk_source.hpp"
 #include "history/read_disk_file.hpp"
 #include "io/load_mesh.hpp"
@@ -24,12 +24,7 @@ const std::span<const Option> kSummaryOptions = kOptions;
 // What tells two unreadable versions apart in `git diff`'s text: the size and git's blob id of
 // the bytes ("1,204 bytes, blob 3b18e51…"). An LFS pointer whose object is missing says its oid.
 static std::string identify(std::string_view bytes) {
-  Libgit2Session session;
-  git_oid oid;
-  char hex[GIT_OID_HEXSZ + 1] = {};
-  if (git_odb_hash(&oid, bytes.data(), bytes.size(), GIT_OBJECT_BLOB) == 0)
-    git_oid_tostr(hex, sizeof hex, &oid);
-  return fmt::format("{} bytes, blob {}", format_count(bytes.size()), hex);
+  return fmt::format("{} bytes, blob {}", format_count(bytes.size()), blob_id(bytes));
 }
 
 int run_summary(Invocation& inv) {

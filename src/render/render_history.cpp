@@ -6,6 +6,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "history/absences.hpp"
 #include "render/format_number.hpp"
 #include "render/render_log.hpp"
 #include "util/escape_text.hpp"
