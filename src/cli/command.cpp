@@ -97,6 +97,17 @@ bool read_pager_option(const Arg& a, std::optional<bool>& pager) {
   return true;
 }
 
+bool read_html_option(const Arg& a, std::optional<std::string>& html) {
+  if (!a.is("html")) return false;
+  if (a.negated) {
+    html.reset();
+  } else {
+    if (a.value && a.value->empty()) throw usage_error("--html= needs a file name");
+    html = std::string(a.value.value_or(""));
+  }
+  return true;
+}
+
 namespace {
 
 // The on/off options of the log: `--name` (or its short form) turns one on, `--no-name` off.
@@ -184,15 +195,9 @@ Command parse_command(const std::vector<std::string>& args) {
       // --format, --color or --no-color, already applied
     } else if (read_pager_option(*a, cmd.pager)) {
       // --no-pager or --paginate, already applied
-    } else if (a->is("html")) {
+    } else if (read_html_option(*a, cmd.html)) {
       // `--html` alone is stdout; the file only as `--html=<file>`, since the word after a bare
-      // `--html` is the model's path. `--no-html` takes it back.
-      if (a->negated) {
-        cmd.html.reset();
-      } else {
-        if (a->value && a->value->empty()) throw usage_error("--html= needs a file name");
-        cmd.html = std::string(a->value.value_or(""));
-      }
+      // `--html` is the model's path.
     } else if (a->is("png")) {
       if (a->value->empty()) throw usage_error("--png needs a folder");
       cmd.png_dir = *a->value;

@@ -84,6 +84,10 @@ bool read_output_option(const Arg& a, OutputFormat& format, ColorWhen& color, bo
 // --no-pager and --paginate: returns whether `a` was one of them, after setting `pager`.
 bool read_pager_option(const Arg& a, std::optional<bool>& pager);
 
+// --html and --html=<file> (stdout: an empty string), --no-html: returns whether `a` was one of
+// them, after setting `html`. `--html=` with no file throws FatalError (exit 129).
+bool read_html_option(const Arg& a, std::optional<std::string>& html);
+
 // Whether to colour stdout: --color, then NO_COLOR, TERM=dumb, and whether stdout is a terminal.
 bool use_color(ColorWhen when);
 

@@ -61,13 +61,8 @@ DiffArgs parse_diff_args(const std::vector<std::string>& args) {
       d.exit_code = !a->negated;
     } else if (a->is("lfs-fetch")) {
       d.lfs_fetch = !a->negated;
-    } else if (a->is("html")) {
-      if (a->negated) {
-        d.html.reset();
-      } else {
-        if (a->value && a->value->empty()) throw usage_error("--html= needs a file name");
-        d.html = std::string(a->value.value_or(""));
-      }
+    } else if (read_html_option(*a, d.html)) {
+      // --html, --html=<file> or --no-html, already applied
     } else if (!read_output_option(*a, d.format, d.color, d.color_set)) {
       read_pager_option(*a, d.pager);
     }
