@@ -173,14 +173,19 @@ struct Score {
   double mean = 0;     // mean distance, each capped at `cap`, both ways
 };
 
+// The step through `samples` that visits about `limit` of them, evenly.
+size_t sample_stride(const std::vector<Vec3>& samples, size_t limit) {
+  const size_t n = std::min(limit, samples.size());
+  return std::max<size_t>(1, samples.size() / std::max<size_t>(1, n));
+}
+
 Score score(const Side& from, const Side& to, const RigidMotion& motion, double reach, double cap,
             size_t limit) {
   const RigidMotion back = inverse(motion);
   size_t within = 0, count = 0;
   double sum = 0;
   auto run = [&](const std::vector<Vec3>& samples, const TriangleTree& tree, const RigidMotion& m) {
-    const size_t n = std::min(limit, samples.size());
-    const size_t stride = std::max<size_t>(1, samples.size() / std::max<size_t>(1, n));
+    const size_t stride = sample_stride(samples, limit);
     for (size_t i = 0; i < samples.size(); i += stride) {
       const double d = std::min(tree.closest(m.apply(samples[i]), cap).distance, cap);
       within += d <= reach;
@@ -194,13 +199,31 @@ Score score(const Side& from, const Side& to, const RigidMotion& motion, double 
   return {double(within) / double(count), sum / double(count)};
 }
 
+// score(from, to, motion, reach, cap, limit).overlap without the mean: whether a sample has
+// surface within reach needs no closest point.
+double coarse_overlap(const Side& from, const Side& to, const RigidMotion& motion, double reach,
+                      size_t limit) {
+  const RigidMotion back = inverse(motion);
+  size_t within = 0, count = 0;
+  auto run = [&](const std::vector<Vec3>& samples, const TriangleTree& tree, const RigidMotion& m) {
+    const size_t stride = sample_stride(samples, limit);
+    TriangleTree::Cursor cursor;
+    for (size_t i = 0; i < samples.size(); i += stride, ++count)
+      within += tree.within(m.apply(samples[i]), reach, cursor);
+  };
+  run(from.samples, to.tree, motion);
+  run(to.samples, from.tree, back);
+  return count == 0 ? 0 : double(within) / double(count);
+}
+
 // Score::overlap alone, on every sample: whether a sample has surface within reach needs no
 // closest point, only the first triangle found within reach.
 double overlap(const Side& from, const Side& to, const RigidMotion& motion, double reach) {
   const RigidMotion back = inverse(motion);
   size_t within = 0;
-  for (const Vec3& p : from.samples) within += to.tree.within(motion.apply(p), reach);
-  for (const Vec3& p : to.samples) within += from.tree.within(back.apply(p), reach);
+  TriangleTree::Cursor on_to, on_from;
+  for (const Vec3& p : from.samples) within += to.tree.within(motion.apply(p), reach, on_to);
+  for (const Vec3& p : to.samples) within += from.tree.within(back.apply(p), reach, on_from);
   const size_t count = from.samples.size() + to.samples.size();
   return count == 0 ? 0 : double(within) / double(count);
 }
@@ -345,9 +368,10 @@ double largest_distance(const Side& from, const Side& to, const RigidMotion& mot
   double worst = 0;
   auto run = [&worst](const Side& side, const TriangleTree& tree, const RigidMotion& m,
                       const SharedFaces& shared) {
+    TriangleTree::Cursor cursor;
     auto measure = [&](const Vec3& p) {
       const Vec3 q = m.apply(p);
-      if (!tree.within(q, worst)) worst = std::max(worst, tree.closest(q).distance);
+      if (!tree.within(q, worst, cursor)) worst = std::max(worst, tree.closest(q).distance);
     };
     for (size_t i = 0; i < side.samples.size(); ++i)
       if (shared.shared.empty() || !shared.shared[side.sample_faces[i]]) measure(side.samples[i]);
@@ -398,7 +422,8 @@ std::vector<Region> regions_of(const Side& side, const RigidMotion& motion, cons
   // whether it does needs no closest point, only the first triangle found within reach.
   std::vector<Vec3> moved(side.positions.size());
   std::vector<uint8_t> off(side.positions.size(), 0);
-  auto beyond = [&](const Vec3& p) { return !other.tree.within(query.apply(p), tolerance); };
+  TriangleTree::Cursor cursor;
+  auto beyond = [&](const Vec3& p) { return !other.tree.within(query.apply(p), tolerance, cursor); };
   for (size_t v = 0; v < moved.size(); ++v) {
     moved[v] = motion.apply(side.positions[v]);
     off[v] = (shared.on_shared.empty() || !shared.on_shared[v]) && beyond(moved[v]);
@@ -421,7 +446,7 @@ std::vector<Region> regions_of(const Side& side, const RigidMotion& motion, cons
     double worst = tolerance;
     auto measure = [&](const Vec3& p) {
       const Vec3 q = query.apply(p);
-      if (!other.tree.within(q, worst)) worst = std::max(worst, other.tree.closest(q).distance);
+      if (!other.tree.within(q, worst, cursor)) worst = std::max(worst, other.tree.closest(q).distance);
     };
     for (uint32_t f : faces.faces) {
       const auto& t = side.triangles[f];
@@ -713,23 +738,31 @@ static PartComparison compare_uncached(const PartSurface& before, const Componen
       settled = consider(icp(from, to, start, reach, cap, radius, tolerance)) >= 1 - kTie || settled;
   }
   if (!settled) {
-    std::vector<RigidMotion> starts;
-    std::vector<std::pair<Score, RigidMotion>> ranked;
+    std::vector<RigidMotion> turns;
     for (const Eigen::Matrix3d& r : frame_rotations(from.axes, from.extents, to.axes, to.extents)) {
       // A frame candidate that hardly turns is the shift, refined above already.
       if (Eigen::AngleAxisd(r).angle() * radius <= reach) continue;
       RigidMotion m;
       m.rotation = r;
       m.translation = to.centroid - r * from.centroid;
-      ranked.push_back({score(from, to, m, reach, cap, kCoarseSamples), m});
+      turns.push_back(m);
     }
+    // Only a turn that overlaps better than the best motion so far can be a start (below); when
+    // none does, their ranking by mean distance, a closest-point search per sample, is not needed.
+    const double so_far = *std::max_element(overlaps.begin(), overlaps.end());
+    if (std::none_of(turns.begin(), turns.end(), [&](const RigidMotion& m) {
+          return coarse_overlap(from, to, m, reach, kCoarseSamples) > so_far;
+        }))
+      turns.clear();
+    std::vector<RigidMotion> starts;
+    std::vector<std::pair<Score, RigidMotion>> ranked;
+    for (const RigidMotion& m : turns) ranked.push_back({score(from, to, m, reach, cap, kCoarseSamples), m});
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const auto& a, const auto& b) { return a.first.mean < b.first.mean; });
     // The best frame candidates by mean distance, not far behind the best of them, and only
     // those that overlap better, unrefined, than the best motion refined so far: a turn has to
     // earn its place. A part reshaped in place needs no turned starts, and neither does a
     // round part remodelled (a redrawn bottle), whose every turn overlaps as little as staying.
-    const double so_far = *std::max_element(overlaps.begin(), overlaps.end());
     for (size_t i = 0; i < std::min<size_t>(3, ranked.size()); ++i) {
       if (i > 0 && ranked[i].first.mean > 2 * ranked[0].first.mean + reach) break;
       if (ranked[i].first.overlap <= so_far) continue;

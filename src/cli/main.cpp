@@ -8,9 +8,11 @@
 #include "cli/subcommands.hpp"
 #include "util/errors.hpp"
 #include "util/escape_text.hpp"
+#include "util/keep_freed_memory.hpp"
 
 int main(int argc, char** argv) {
   using namespace meshlog;
+  keep_freed_memory();
   std::vector<std::string> args(argv + 1, argv + argc);
   const Subcommand& sub = find_subcommand(args);
   if (!sub.name.empty()) args.erase(args.begin());

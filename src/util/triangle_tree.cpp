@@ -192,14 +192,24 @@ SurfaceHit TriangleTree::closest(const Vec3& query, double max_distance) const {
 }
 
 bool TriangleTree::within(const Vec3& query, double distance) const {
+  Cursor cursor;
+  return within(query, distance, cursor);
+}
+
+bool TriangleTree::within(const Vec3& query, double distance, Cursor& cursor) const {
   if (nodes_.empty() || !(distance >= 0)) return false;
   const double limit = distance * distance;
+  auto near = [&](uint32_t s) {
+    if (box_distance_squared(query, boxes_[s][0], boxes_[s][1]) > limit) return false;
+    const auto& t = triangles_[s];
+    return (closest_point_on_triangle(query, t[0], t[1], t[2]) - query).squaredNorm() <= limit;
+  };
+  if (cursor.slot < triangles_.size() && near(cursor.slot)) return true;
   bool found = false;
   search(query, limit, [&](const Node& node) {
     for (uint32_t s = node.a; s < node.a + node.b && !found; ++s) {
-      if (box_distance_squared(query, boxes_[s][0], boxes_[s][1]) > limit) continue;
-      const auto& t = triangles_[s];
-      found = (closest_point_on_triangle(query, t[0], t[1], t[2]) - query).squaredNorm() <= limit;
+      found = near(s);
+      if (found) cursor.slot = s;
     }
     return found;
   });

@@ -49,6 +49,16 @@ class TriangleTree {
   // triangle found, so it is far cheaper than closest() where the answer is mostly yes.
   bool within(const Vec3& query, double distance) const;
 
+  // Where the last within() of a run of nearby queries found its triangle: queries made in mesh
+  // or sample order land near each other, so that triangle answers most of them on its own,
+  // without a search. Starts empty; only meaningful with the tree that filled it.
+  struct Cursor {
+    uint32_t slot = std::numeric_limits<uint32_t>::max();
+  };
+
+  // within(query, distance), trying the cursor's triangle first; the same answer.
+  bool within(const Vec3& query, double distance, Cursor& cursor) const;
+
   // The unit normal of a triangle (zero for a degenerate one).
   Vec3 normal(uint32_t triangle) const;
 

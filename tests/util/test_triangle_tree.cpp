@@ -22,6 +22,24 @@ double brute_distance(const Vec3& q, const std::vector<Vec3>& positions,
   return best;
 }
 
+struct Soup {
+  std::vector<Vec3> positions;
+  std::vector<std::array<uint32_t, 3>> triangles;
+};
+
+// `count` small triangles scattered over [-1, 1]^3, each on its own corners.
+Soup random_soup(std::mt19937& rng, uint32_t count) {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Soup soup;
+  for (uint32_t f = 0; f < count; ++f) {
+    const Vec3 centre(unit(rng), unit(rng), unit(rng));
+    for (int k = 0; k < 3; ++k)
+      soup.positions.push_back(centre + 0.1 * Vec3(unit(rng), unit(rng), unit(rng)));
+    soup.triangles.push_back({3 * f, 3 * f + 1, 3 * f + 2});
+  }
+  return soup;
+}
+
 }  // namespace
 
 TEST_CASE("closest_point_on_triangle: faces, edges, corners and a degenerate triangle",
@@ -39,13 +57,7 @@ TEST_CASE("closest_point_on_triangle: faces, edges, corners and a degenerate tri
 TEST_CASE("TriangleTree: closest and within agree with brute force on a random soup", "[util]") {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  std::vector<Vec3> positions;
-  std::vector<std::array<uint32_t, 3>> triangles;
-  for (uint32_t f = 0; f < 300; ++f) {
-    const Vec3 centre(unit(rng), unit(rng), unit(rng));
-    for (int k = 0; k < 3; ++k) positions.push_back(centre + 0.1 * Vec3(unit(rng), unit(rng), unit(rng)));
-    triangles.push_back({3 * f, 3 * f + 1, 3 * f + 2});
-  }
+  const auto [positions, triangles] = random_soup(rng, 300);
   const TriangleTree tree(positions, triangles);
   for (int i = 0; i < 500; ++i) {
     const Vec3 q(1.5 * unit(rng), 1.5 * unit(rng), 1.5 * unit(rng));
@@ -71,4 +83,30 @@ TEST_CASE("TriangleTree: closest and within agree with brute force on a random s
   }
   CHECK(!TriangleTree().within(Vec3::Zero(), 1e9));
   CHECK(!std::isfinite(TriangleTree().closest(Vec3::Zero()).distance));
+}
+
+TEST_CASE("TriangleTree: within through a cursor gives within's answer, near or far", "[util]") {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto [positions, triangles] = random_soup(rng, 200);
+  const TriangleTree tree(positions, triangles);
+  // One cursor carried through a walk of nearby queries (the case it is for) and jumps far away,
+  // with distances around each query's answer: yes and no both, always the brute-force answer.
+  TriangleTree::Cursor cursor;
+  Vec3 q = Vec3::Zero();
+  size_t yes = 0, no = 0;
+  for (int i = 0; i < 2000; ++i) {
+    q = i % 50 == 0 ? Vec3(1.5 * unit(rng), 1.5 * unit(rng), 1.5 * unit(rng))
+                    : Vec3(q + 0.02 * Vec3(unit(rng), unit(rng), unit(rng)));
+    const double truth = brute_distance(q, positions, triangles);
+    const double distance = truth * (1 + 0.2 * unit(rng));
+    const bool expected = truth <= distance;
+    REQUIRE(tree.within(q, distance, cursor) == expected);
+    REQUIRE(tree.within(q, distance) == expected);
+    (expected ? yes : no) += 1;
+  }
+  CHECK(yes > 500);
+  CHECK(no > 500);
+  TriangleTree::Cursor fresh;
+  CHECK(!TriangleTree().within(Vec3::Zero(), 1e9, fresh));
 }
