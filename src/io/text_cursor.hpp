@@ -3,6 +3,7 @@
 // no copies of the input.
 #pragma once
 
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -14,10 +15,20 @@
 
 namespace meshlog {
 
+// Each byte's class, one table load per byte in the scanning loops below (they run over every
+// byte of a text model, and the five comparisons of is_blank cost more than the load).
+enum : uint8_t { kBlankChar = 1, kNewlineChar = 2 };
+inline constexpr std::array<uint8_t, 256> kCharClass = [] {
+  std::array<uint8_t, 256> table{};
+  for (unsigned char c : {' ', '\t', '\r', '\f', '\v'}) table[c] = kBlankChar;
+  table['\n'] = kNewlineChar;
+  return table;
+}();
+
+inline uint8_t char_class(char c) { return kCharClass[static_cast<unsigned char>(c)]; }
+
 // Whitespace inside a line. '\r' counts here so CRLF files read like LF files.
-inline bool is_blank(char c) {
-  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
-}
+inline bool is_blank(char c) { return char_class(c) == kBlankChar; }
 
 // A position in `text` plus the 1-based number of the line it is on (for error messages).
 // Invariant: begin <= p <= end.
@@ -54,13 +65,13 @@ struct TextCursor {
   // to the end of its line.
   void skip_space(char comment = '\0') {
     while (p != end) {
-      char c = *p;
-      if (c == '\n') {
+      const uint8_t c = char_class(*p);
+      if (c == kBlankChar) {
+        ++p;
+      } else if (c == kNewlineChar) {
         ++line;
         ++p;
-      } else if (is_blank(c)) {
-        ++p;
-      } else if (comment != '\0' && c == comment) {
+      } else if (comment != '\0' && *p == comment) {
         while (p != end && *p != '\n') ++p;
       } else {
         break;
@@ -72,7 +83,7 @@ struct TextCursor {
   std::string_view word() {
     skip_blanks();
     const char* start = p;
-    while (p != end && *p != '\n' && !is_blank(*p)) ++p;
+    while (p != end && char_class(*p) == 0) ++p;
     return {start, static_cast<size_t>(p - start)};
   }
 
@@ -113,20 +124,17 @@ struct TextCursor {
 
  private:
   bool ends_token(const char* q, std::string_view stops) const {
-    return q == end || is_blank(*q) || *q == '\n' || stops.find(*q) != std::string_view::npos;
+    return q == end || char_class(*q) != 0 || stops.find(*q) != std::string_view::npos;
   }
 };
 
 // ASCII case-insensitive equality, for keywords some exporters write in upper case.
+// Compared here, not with memcmp: keywords are a few bytes, and a call costs more than the loop.
 inline bool equals_nocase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
-  if (a == b) return true;  // the common, lower-case spelling
-  for (size_t i = 0; i < a.size(); ++i) {
-    char x = a[i], y = b[i];
-    if (x >= 'A' && x <= 'Z') x = static_cast<char>(x - 'A' + 'a');
-    if (y >= 'A' && y <= 'Z') y = static_cast<char>(y - 'A' + 'a');
-    if (x != y) return false;
-  }
+  auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i] && lower(a[i]) != lower(b[i])) return false;
   return true;
 }
 
