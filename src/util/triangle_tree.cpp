@@ -204,12 +204,16 @@ bool TriangleTree::within(const Vec3& query, double distance, Cursor& cursor) co
     const auto& t = triangles_[s];
     return (closest_point_on_triangle(query, t[0], t[1], t[2]) - query).squaredNorm() <= limit;
   };
-  if (cursor.slot < triangles_.size() && near(cursor.slot)) return true;
+  for (uint32_t s : cursor.slots)
+    if (s < triangles_.size() && near(s)) return true;
   bool found = false;
   search(query, limit, [&](const Node& node) {
     for (uint32_t s = node.a; s < node.a + node.b && !found; ++s) {
       found = near(s);
-      if (found) cursor.slot = s;
+      if (found) {
+        std::copy_backward(cursor.slots.begin(), cursor.slots.end() - 1, cursor.slots.end());
+        cursor.slots[0] = s;
+      }
     }
     return found;
   });

@@ -49,12 +49,15 @@ class TriangleTree {
   // triangle found, so it is far cheaper than closest() where the answer is mostly yes.
   bool within(const Vec3& query, double distance) const;
 
-  // Where the last within() of a run of nearby queries found its triangle: queries made in mesh
-  // or sample order land near each other, so that triangle answers most of them on its own,
-  // without a search. Starts empty; only meaningful with the tree that filled it.
+  // Where the last within() calls of a run of nearby queries found their triangles: queries made
+  // in mesh or sample order land near each other, so one of those triangles answers most of them
+  // on its own, without a search. Starts empty; only meaningful with the tree that filled it.
+  // Two, not one: a walk over a mesh's vertices alternates between neighbouring faces (prusa's
+  // history: 4% fewer instructions; four slots cost the wine rack more than they save).
   struct Cursor {
-    uint32_t slot = std::numeric_limits<uint32_t>::max();
+    std::array<uint32_t, 2> slots{kNoSlot, kNoSlot};  // most recent first
   };
+  static constexpr uint32_t kNoSlot = std::numeric_limits<uint32_t>::max();
 
   // within(query, distance), trying the cursor's triangle first; the same answer.
   bool within(const Vec3& query, double distance, Cursor& cursor) const;
