@@ -1,14 +1,17 @@
 #include "git/read_blob.hpp"
 
+#include <memory>
+
 namespace meshlog {
 
-std::string read_blob(const Repository& repo, const std::string& blob_id) {
+Bytes read_blob(const Repository& repo, const std::string& blob_id) {
   git_oid oid = parse_oid(blob_id, "reading blob");
   git_blob* raw = nullptr;
   check(git_blob_lookup(&raw, repo.get(), &oid), "reading blob");
   BlobHandle blob(raw);
-  const auto* bytes = static_cast<const char*>(git_blob_rawcontent(blob.get()));
-  return std::string(bytes, static_cast<std::size_t>(git_blob_rawsize(blob.get())));
+  const std::string_view bytes(static_cast<const char*>(git_blob_rawcontent(blob.get())),
+                               static_cast<std::size_t>(git_blob_rawsize(blob.get())));
+  return Bytes(std::shared_ptr<const git_blob>(blob.release(), git_blob_free), bytes);
 }
 
 uint64_t blob_size(const Repository& repo, const std::string& blob_id) {

@@ -6,6 +6,8 @@
 #include <string_view>
 #include <utility>
 
+#include "util/bytes.hpp"
+
 namespace meshlog {
 
 struct FrameStatus {
@@ -33,8 +35,9 @@ std::string_view to_string(FrameStatus::Kind kind);
 // A version's bytes, or the status that says why there are none (then `bytes` is empty).
 struct FrameBytes {
   FrameBytes(std::string bytes) : bytes(std::move(bytes)) {}
+  FrameBytes(Bytes bytes) : bytes(std::move(bytes)) {}
   FrameBytes(FrameStatus status) : status(std::move(status)) {}
-  std::string bytes;
+  Bytes bytes;
   FrameStatus status;
 };
 

@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <memory>
 
 #include "util/errors.hpp"
 
@@ -61,17 +62,19 @@ FrameBytes read_disk_file(const std::string& path, const ReadLimits& limits) {
   Fd file = open_regular_file(path, size);
   if (std::string why = size_limit_error(size, limits); !why.empty())
     return FrameStatus{FrameStatus::Kind::unreadable, why};
-  std::string bytes(size, '\0');
+  // Not zero-filled first: read() writes every byte kept, and a big model's zero fill cost as much
+  // as reading it.
+  std::shared_ptr<char[]> bytes = std::make_shared_for_overwrite<char[]>(size);
   size_t got = 0;
   while (got < size) {
-    ssize_t n = read(file.fd, bytes.data() + got, size - got);
+    ssize_t n = read(file.fd, bytes.get() + got, size - got);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) throw fatal(fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
     if (n == 0) break;  // shrank while being read
     got += size_t(n);
   }
-  bytes.resize(got);
-  return bytes;
+  const std::string_view view(bytes.get(), got);
+  return Bytes(std::move(bytes), view);
 }
 
 SiblingReader disk_siblings(const std::string& model_path, const ReadLimits& limits) {
@@ -90,7 +93,7 @@ SiblingReader disk_siblings(const std::string& model_path, const ReadLimits& lim
     try {
       FrameBytes read = read_disk_file(file.string(), limits);
       if (!read.status.ok()) return std::nullopt;
-      return std::move(read.bytes);
+      return std::move(read.bytes).take();
     } catch (const FatalError&) {
       return std::nullopt;
     }

@@ -102,7 +102,7 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
       std::string target;
       {
         std::lock_guard lock(git_lock);
-        if (blob_size(repo, v.blob_id) <= 4096) target = read_blob(repo, v.blob_id);
+        if (blob_size(repo, v.blob_id) <= 4096) target = std::string(read_blob(repo, v.blob_id));
       }
       src.status = {FrameStatus::Kind::symlink,
                     fmt::format("a symbolic link to '{}', not a model file; name the file it "
@@ -111,7 +111,7 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
     } else {
       src.key = v.blob_id;
       src.read = [&repo, &git_lock, &store, &limits, blob = v.blob_id]() -> FrameBytes {
-        std::string bytes;
+        Bytes bytes;
         {
           std::lock_guard lock(git_lock);
           std::string why = size_limit_error(blob_size(repo, blob), limits);

@@ -24,9 +24,9 @@ void fetch_lfs_objects(const Repository& repo, const LfsStore& store,
                  error.c_str());
 }
 
-FrameBytes resolve_lfs(std::string bytes, const LfsStore& store, bool offer_flag) {
+FrameBytes resolve_lfs(Bytes bytes, const LfsStore& store, bool offer_flag) {
   std::optional<LfsPointer> pointer = parse_lfs_pointer(bytes);
-  if (!pointer) return bytes;
+  if (!pointer) return FrameBytes(std::move(bytes));
   LfsObject object = read_lfs_object(store, *pointer);
   if (object.bytes) return std::move(*object.bytes);
   // The oid and size make pointers to different objects read differently (a textconv summary).

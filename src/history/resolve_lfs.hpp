@@ -30,7 +30,7 @@ void fetch_lfs_objects(const Repository& repo, const LfsStore& store,
 // `store` (checked against the pointer's size and SHA-256). When that cannot be, returns the
 // status lfs_pointer with why and how to fetch it; `offer_flag` adds "or pass --lfs-fetch" for
 // the commands that take it.
-FrameBytes resolve_lfs(std::string bytes, const LfsStore& store, bool offer_flag = true);
+FrameBytes resolve_lfs(Bytes bytes, const LfsStore& store, bool offer_flag = true);
 
 // The LFS store of the repository the current directory is in (GIT_DIR honoured), or no store
 // outside a repository: for files handed over by git (textconv, external diff) that may be
