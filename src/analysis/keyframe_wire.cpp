@@ -15,12 +15,20 @@ constexpr uint32_t kByteOrder = 0x01020304;
 
 }  // namespace
 
-std::string encode_keyframe(std::string_view key, const StoredKeyframe& stored) {
+KeyframeRecord encode_keyframe_pieces(std::string_view key, const StoredKeyframe& stored) {
   const Keyframe& k = stored.keyframe;
-  std::string out(kMagic);
-  size_t surface_bytes = 0;
-  for (const auto& s : k.surfaces) surface_bytes += s->bytes() + 16;
-  out.reserve(256 + key.size() + k.components.size() * 240 + surface_bytes);
+  KeyframeRecord record;
+  std::string& out = record.own;
+  out = kMagic;
+  out.reserve(256 + key.size() + k.components.size() * 240 + k.surfaces.size() * 16);
+  size_t own_begin = 0;
+  // The surfaces' arrays stay where they are: the record refers to them.
+  auto put_run = [&](const auto& v) {
+    put<uint64_t>(out, v.size());
+    record.runs.push_back({nullptr, own_begin, out.size() - own_begin});
+    own_begin = out.size();
+    record.runs.push_back({reinterpret_cast<const char*>(v.data()), 0, v.size() * sizeof(v[0])});
+  };
   put<uint32_t>(out, kByteOrder);
   put_string(out, key);
   put_string(out, stored.format);
@@ -52,10 +60,33 @@ std::string encode_keyframe(std::string_view key, const StoredKeyframe& stored) 
   }
   put<uint64_t>(out, k.surfaces.size());
   for (const auto& s : k.surfaces) {
-    put_array(out, s->positions);
-    put_array(out, s->triangles);
+    put_run(s->positions);
+    put_run(s->triangles);
   }
-  put<uint64_t>(out, hash_bytes(out.data(), out.size()));
+  record.runs.push_back({nullptr, own_begin, out.size() - own_begin});
+  HashStream hash;
+  for (std::string_view piece : record.pieces()) hash.add(piece.data(), piece.size());
+  put<uint64_t>(out, hash.value());
+  record.runs.push_back({nullptr, out.size() - 8, 8});
+  return record;
+}
+
+std::vector<std::string_view> KeyframeRecord::pieces() const {
+  std::vector<std::string_view> out;
+  out.reserve(runs.size());
+  for (const Run& r : runs)
+    if (r.size > 0) out.emplace_back(r.data ? r.data : own.data() + r.begin, r.size);
+  return out;
+}
+
+std::string encode_keyframe(std::string_view key, const StoredKeyframe& stored) {
+  const KeyframeRecord record = encode_keyframe_pieces(key, stored);
+  const std::vector<std::string_view> pieces = record.pieces();
+  size_t size = 0;
+  for (std::string_view piece : pieces) size += piece.size();
+  std::string out;
+  out.reserve(size);
+  for (std::string_view piece : pieces) out += piece;
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "analysis/keyframe.hpp"
 #include "analysis/surface_pool.hpp"
@@ -24,6 +25,21 @@ struct StoredKeyframe {
 // "MLK1", a byte-order mark, the record's key, then the record, then a hash of all before it.
 // Native byte order: a record written on a machine of the other order is refused, not misread.
 std::string encode_keyframe(std::string_view key, const StoredKeyframe& stored);
+
+// The same bytes as encode_keyframe, without building them: runs of bytes of its own between
+// the surfaces' arrays, which are referred to where they lie (most of a big model's record, so
+// the cache writes them with no copy in memory). Valid while `stored` and the record are.
+struct KeyframeRecord {
+  struct Run {
+    const char* data;  // nullptr: own[begin, begin + size)
+    size_t begin;
+    size_t size;
+  };
+  std::string own;
+  std::vector<Run> runs;
+  std::vector<std::string_view> pieces() const;  // the record, in order
+};
+KeyframeRecord encode_keyframe_pieces(std::string_view key, const StoredKeyframe& stored);
 
 // The inverse, when `bytes` are exactly one well-formed record for `key`; nothing otherwise. The
 // bytes may come from another machine (a note): every count is checked against the bytes left

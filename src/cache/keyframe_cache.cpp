@@ -2,11 +2,13 @@
 
 #include <fcntl.h>
 #include <sys/stat.h>
+#include <sys/uio.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
+#include <climits>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -46,12 +48,27 @@ std::optional<std::string> read_file(const std::string& path) {
   return out;
 }
 
-bool write_all(int fd, std::string_view bytes) {
-  while (!bytes.empty()) {
-    const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+// Writes the pieces one after another, many per system call.
+bool write_all(int fd, std::vector<std::string_view> pieces) {
+  size_t next = 0;
+  while (next < pieces.size()) {
+    if (pieces[next].empty()) {
+      ++next;
+      continue;
+    }
+    iovec io[IOV_MAX < 1024 ? IOV_MAX : 1024];
+    int count = 0;
+    for (size_t i = next; i < pieces.size() && count < int(std::size(io)); ++i)
+      io[count++] = {const_cast<char*>(pieces[i].data()), pieces[i].size()};
+    ssize_t n = ::writev(fd, io, count);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return false;
-    bytes.remove_prefix(size_t(n));
+    for (; n > 0; ++next) {  // past what was written; a piece written in part is cut
+      const size_t taken = std::min(size_t(n), pieces[next].size());
+      pieces[next].remove_prefix(taken);
+      n -= ssize_t(taken);
+      if (!pieces[next].empty()) break;
+    }
   }
   return true;
 }
@@ -115,7 +132,10 @@ std::optional<StoredKeyframe> KeyframeCache::find(const std::string& key, Surfac
 }
 
 void KeyframeCache::store(const std::string& key, const StoredKeyframe& stored) {
-  if (writable_) write(key, encode_keyframe(key, stored));
+  if (!writable_) return;
+  // In pieces: a big model's surfaces are written from where they lie, not copied first.
+  const KeyframeRecord record = encode_keyframe_pieces(key, stored);
+  write(key, record.pieces());
 }
 
 std::optional<std::string> KeyframeCache::read(const std::string& key) {
@@ -130,8 +150,14 @@ void KeyframeCache::erase(const std::string& key) {
 }
 
 void KeyframeCache::write(const std::string& key, std::string_view bytes) {
+  write(key, std::vector<std::string_view>{bytes});
+}
+
+void KeyframeCache::write(const std::string& key, const std::vector<std::string_view>& pieces) {
   if (!writable_) return;
-  if (bytes.size() > max_bytes_ / 4) return;  // one entry must not empty the cache
+  uint64_t size = 0;
+  for (std::string_view piece : pieces) size += piece.size();
+  if (size > max_bytes_ / 4) return;  // one entry must not empty the cache
   const std::string path = path_of(key);
   const std::string folder = path.substr(0, path.rfind('/'));
   std::error_code ec;
@@ -149,7 +175,7 @@ void KeyframeCache::write(const std::string& key, std::string_view bytes) {
     writable_ = false;
     return;
   }
-  const bool written = write_all(fd, bytes);
+  const bool written = write_all(fd, pieces);
   const bool closed = ::close(fd) == 0;
   if (!written || !closed || ::rename(temporary.c_str(), path.c_str()) != 0) {
     ::unlink(temporary.c_str());

@@ -50,6 +50,7 @@ class KeyframeCache {
   // reader checks what it gets. erase() removes one found to be corrupt.
   std::optional<std::string> read(const std::string& key);
   void write(const std::string& key, std::string_view bytes);
+  void write(const std::string& key, const std::vector<std::string_view>& pieces);  // in order
   void erase(const std::string& key);
 
   // Evicts least recently used entries (by modification time, which find() renews) until the

@@ -61,6 +61,23 @@ TEST_CASE("keyframe_wire: a keyframe comes back exactly, its surfaces shared", "
   CHECK(!decode_keyframe(bytes, "another key", &pool));
 }
 
+TEST_CASE("keyframe_wire: the record in pieces is the record, its surfaces not copied",
+          "[analysis][cache]") {
+  // The cache writes the pieces as they are; a reader must find the bytes encode_keyframe gives.
+  SurfacePool pool;
+  const StoredKeyframe stored = table_keyframe(pool);
+  const KeyframeRecord record = encode_keyframe_pieces("key", stored);
+  std::string joined;
+  for (std::string_view piece : record.pieces()) joined += piece;
+  CHECK(joined == encode_keyframe("key", stored));
+  REQUIRE(decode_keyframe(joined, "key"));
+  const auto& positions = stored.keyframe.surfaces[0]->positions;
+  bool referred = false;
+  for (std::string_view piece : record.pieces())
+    referred |= piece.data() == reinterpret_cast<const char*>(positions.data());
+  CHECK(referred);
+}
+
 TEST_CASE("keyframe_wire: cut short or changed anywhere, a record is refused", "[analysis][cache]") {
   SurfacePool pool;
   const std::string bytes = encode_keyframe("key", table_keyframe(pool));

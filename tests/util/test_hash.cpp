@@ -1,0 +1,32 @@
+#include "util/hash.hpp"
+
+#include <catch2/catch.hpp>
+#include <random>
+#include <string>
+
+namespace meshlog {
+namespace {
+
+TEST_CASE("HashStream: any cut of the bytes hashes as hash_bytes of the whole", "[util]") {
+  // Cuts inside a word, on word boundaries, empty pieces and lengths 0-40: a record written in
+  // pieces must carry the hash the reader computes over its bytes in one.
+  std::mt19937 rng(5);
+  for (size_t size = 0; size <= 40; ++size) {
+    std::string bytes(size, '\0');
+    for (char& c : bytes) c = static_cast<char>(rng());
+    for (int trial = 0; trial < 20; ++trial) {
+      HashStream stream;
+      size_t at = 0;
+      while (at < size) {
+        const size_t n = std::min<size_t>(rng() % 11, size - at);
+        stream.add(bytes.data() + at, n);
+        at += n;
+      }
+      stream.add(bytes.data(), 0);
+      CHECK(stream.value() == hash_bytes(bytes.data(), bytes.size()));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace meshlog
