@@ -55,6 +55,13 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
     largest = std::max(largest, sizes[i]);
   }
   ByteBudget in_flight(largest);
+  // A mesh and what is built from it are the rest: parsing one version (its bytes and its mesh)
+  // and building another's keyframe (its mesh, the keyframe and the weld's tables) take about as
+  // much as one version alone each, so they are bounded the same way, while reading a blob (one
+  // thread, under the git lock) goes on beside a keyframe being built. Both parse and build run
+  // on every core for a big model, so little is lost. Taken after in_flight, never before, so
+  // the two cannot wait on each other.
+  ByteBudget building(largest);
 
   SurfacePool pool;  // unchanged parts are kept once over the history
   std::atomic<size_t> finished{0};
@@ -111,8 +118,9 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
         f.status = std::move(read.status);
         return;
       }
+      ByteBudget::Hold mesh_hold = building.take(sizes[i]);
       LoadResult loaded = load_mesh(read.bytes, src.file_name, read_sibling, limits);
-      read.bytes = std::string();
+      read.bytes = Bytes();
       hold.release();
       if (!loaded.ok()) {
         f.status = {FrameStatus::Kind::unreadable, loaded.error};
@@ -121,7 +129,8 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       f.format = loaded.mesh.format;
       f.warning = loaded.warning;
       Keyframe k = make_keyframe(loaded.mesh, options, &pool);
-      loaded = LoadResult{};  // the mesh goes before the cache's copy of the keyframe is made
+      loaded = LoadResult{};  // the mesh goes before the keyframe is written to the cache
+      mesh_hold.release();
       if (!cache_key.empty() && !read_siblings)
         cache->store(cache_key, {k, f.format, f.warning});
       f.components = uint32_t(k.components.size());

@@ -10,7 +10,8 @@ namespace meshlog {
 
 // take(n) waits until n more bytes fit under the limit, or until nothing is taken (so a piece
 // larger than the limit runs alone instead of never); the returned Hold gives them back when it
-// goes. Deadlock-free as long as each thread holds at most one Hold at a time.
+// goes. Deadlock-free as long as each thread holds at most one Hold of a budget at a time, and
+// threads that hold Holds of several budgets take them in the same order.
 class ByteBudget {
  public:
   explicit ByteBudget(uint64_t limit) : limit_(limit) {}
