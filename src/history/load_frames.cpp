@@ -54,14 +54,18 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
     }
     largest = std::max(largest, sizes[i]);
   }
-  ByteBudget in_flight(largest);
+  // Below a few megabytes a version's memory is noise, and bounding it would only keep small
+  // versions from being read and built side by side on every core.
+  constexpr uint64_t kSmall = 8 << 20;
+  const uint64_t limit = std::max(largest, kSmall);
+  ByteBudget in_flight(limit);
   // A mesh and what is built from it are the rest: parsing one version (its bytes and its mesh)
   // and building another's keyframe (its mesh, the keyframe and the weld's tables) take about as
   // much as one version alone each, so they are bounded the same way, while reading a blob (one
   // thread, under the git lock) goes on beside a keyframe being built. Both parse and build run
   // on every core for a big model, so little is lost. Taken after in_flight, never before, so
   // the two cannot wait on each other.
-  ByteBudget building(largest);
+  ByteBudget building(limit);
 
   SurfacePool pool;  // unchanged parts are kept once over the history
   std::atomic<size_t> finished{0};
