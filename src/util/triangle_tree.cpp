@@ -90,21 +90,25 @@ TriangleTree::TriangleTree(std::span<const Vec3> positions,
 uint32_t TriangleTree::build(uint32_t begin, uint32_t end, std::vector<Vec3>& centres) {
   constexpr uint32_t kLeaf = 4;
   const uint32_t self = static_cast<uint32_t>(nodes_.size() - 1);
-  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  Vec3 clo = lo, chi = hi;
-  for (uint32_t s = begin; s < end; ++s) {
-    lo = lo.cwiseMin(boxes_[order_[s]][0]);
-    hi = hi.cwiseMax(boxes_[order_[s]][1]);
-    clo = clo.cwiseMin(centres[order_[s]]);
-    chi = chi.cwiseMax(centres[order_[s]]);
-  }
-  nodes_[self].lo = lo;
-  nodes_[self].hi = hi;
+  const Vec3 infinity = Vec3::Constant(std::numeric_limits<double>::infinity());
   if (end - begin <= kLeaf) {
+    Vec3 lo = infinity, hi = -infinity;
+    for (uint32_t s = begin; s < end; ++s) {
+      lo = lo.cwiseMin(boxes_[order_[s]][0]);
+      hi = hi.cwiseMax(boxes_[order_[s]][1]);
+    }
+    nodes_[self].lo = lo;
+    nodes_[self].hi = hi;
     nodes_[self].a = begin;
     nodes_[self].b = end - begin;
     nodes_[self].leaf = true;
     return self;
+  }
+  // An inner node's box is its children's together (below); only the centres decide the split.
+  Vec3 clo = infinity, chi = -infinity;
+  for (uint32_t s = begin; s < end; ++s) {
+    clo = clo.cwiseMin(centres[order_[s]]);
+    chi = chi.cwiseMax(centres[order_[s]]);
   }
   int axis = 0;
   (chi - clo).maxCoeff(&axis);
@@ -117,6 +121,8 @@ uint32_t TriangleTree::build(uint32_t begin, uint32_t end, std::vector<Vec3>& ce
   const uint32_t right = build(mid, end, centres);
   nodes_[self].a = left;
   nodes_[self].b = right;
+  nodes_[self].lo = nodes_[left].lo.cwiseMin(nodes_[right].lo);
+  nodes_[self].hi = nodes_[left].hi.cwiseMax(nodes_[right].hi);
   return self;
 }
 
