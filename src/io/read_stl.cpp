@@ -89,10 +89,6 @@ LoadResult read_ascii(std::string_view bytes) {
     in.skip_space();
     return in.word();
   };
-  auto expect = [&](std::string_view want) {
-    std::string_view got = keyword();
-    return equals_nocase(got, want);
-  };
 
   size_t solids = 0;
   while (true) {
@@ -105,33 +101,32 @@ LoadResult read_ascii(std::string_view bytes) {
     uint32_t name = intern(mesh, name_index, std::string(in.rest_of_line()));
     bool closed = false;
     while (!closed) {
-      word = keyword();
-      if (word.empty() && in.at_end()) break;  // a missing endsolid at the end is tolerated
-      if (equals_nocase(word, "endsolid")) {
-        in.rest_of_line();
-        closed = true;
-        break;
-      }
-      if (!equals_nocase(word, "facet")) {
+      if (!in.take("facet")) {
+        word = keyword();
+        if (word.empty() && in.at_end()) break;  // a missing endsolid at the end is tolerated
+        if (equals_nocase(word, "endsolid")) {
+          in.rest_of_line();
+          closed = true;
+          break;
+        }
         return fail(fmt::format("expected 'facet' or 'endsolid', found '{}'", word.substr(0, 40)));
       }
       // "normal nx ny nz": the three words must be there, but the analysis derives normals
       // from positions, so they are skipped rather than parsed (a quarter of the numbers).
-      if (!expect("normal")) return fail("expected 'normal' after 'facet'");
+      if (!in.take("normal")) return fail("expected 'normal' after 'facet'");
       for (int k = 0; k < 3; ++k) {
         in.skip_space();
         if (in.word().empty()) return fail("bad facet normal");
       }
-      if (!expect("outer") || !expect("loop")) return fail("expected 'outer loop'");
+      if (!in.take("outer") || !in.take("loop")) return fail("expected 'outer loop'");
       // A loop normally has 3 vertices; more are fan-triangulated rather than rejected.
       uint32_t first = static_cast<uint32_t>(mesh.positions.size());
       size_t n = 0;
       while (true) {
-        word = keyword();
-        if (equals_nocase(word, "endloop")) break;
-        if (!equals_nocase(word, "vertex")) {
+        if (!in.take("vertex")) {
+          if (in.take("endloop")) break;
           return fail(
-              fmt::format("expected 'vertex' or 'endloop', found '{}'", word.substr(0, 40)));
+              fmt::format("expected 'vertex' or 'endloop', found '{}'", keyword().substr(0, 40)));
         }
         double xyz[3];
         for (double& c : xyz) {
@@ -151,7 +146,7 @@ LoadResult read_ascii(std::string_view bytes) {
         }
       }
       if (n < 3) return fail(fmt::format("facet has {} vertices, needs 3", n));
-      if (!expect("endfacet")) return fail("expected 'endfacet'");
+      if (!in.take("endfacet")) return fail("expected 'endfacet'");
     }
     if (!closed) break;
   }

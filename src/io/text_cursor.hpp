@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <string_view>
 #include <system_error>
 
@@ -29,6 +30,16 @@ inline uint8_t char_class(char c) { return kCharClass[static_cast<unsigned char>
 
 // Whitespace inside a line. '\r' counts here so CRLF files read like LF files.
 inline bool is_blank(char c) { return char_class(c) == kBlankChar; }
+
+// ASCII case-insensitive equality, for keywords some exporters write in upper case.
+// Compared here, not with memcmp: keywords are a few bytes, and a call costs more than the loop.
+inline bool equals_nocase(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
+  for (size_t i = 0; i < a.size(); ++i)
+    if (a[i] != b[i] && lower(a[i]) != lower(b[i])) return false;
+  return true;
+}
 
 // A position in `text` plus the 1-based number of the line it is on (for error messages).
 // Invariant: begin <= p <= end.
@@ -87,6 +98,23 @@ struct TextCursor {
     return {start, static_cast<size_t>(p - start)};
   }
 
+  // Skips space (counting lines) and consumes the next word when it is `want`, in any case
+  // (`want` in lower case); otherwise leaves the cursor at the start of that word. The lower-case
+  // spelling, which nearly every file uses, is matched in place without scanning the word first.
+  [[gnu::always_inline]] bool take(std::string_view want) {
+    skip_space();
+    const size_t n = want.size();
+    if (static_cast<size_t>(end - p) >= n && std::memcmp(p, want.data(), n) == 0 &&
+        (p + n == end || char_class(p[n]) != 0)) {
+      p += n;
+      return true;
+    }
+    const char* start = p;
+    if (equals_nocase(word(), want)) return true;
+    p = start;
+    return false;
+  }
+
   // The rest of this line with surrounding blanks removed; leaves the cursor on the '\n'.
   std::string_view rest_of_line() {
     skip_blanks();
@@ -128,15 +156,6 @@ struct TextCursor {
   }
 };
 
-// ASCII case-insensitive equality, for keywords some exporters write in upper case.
-// Compared here, not with memcmp: keywords are a few bytes, and a call costs more than the loop.
-inline bool equals_nocase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
-  for (size_t i = 0; i < a.size(); ++i)
-    if (a[i] != b[i] && lower(a[i]) != lower(b[i])) return false;
-  return true;
-}
 
 inline bool all_finite(double x, double y, double z) {
   return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);
