@@ -26,6 +26,7 @@
 #include <cmath>
 #include <numeric>
 #include <optional>
+#include <tuple>
 
 #include "analysis/box_overlap.hpp"
 #include "analysis/changed_regions.hpp"
@@ -140,20 +141,41 @@ Side make_side(std::vector<Vec3> positions, const PartSurface& surface, const Ve
   return side;
 }
 
-SharedFaces shared_faces(const Side& side, const Side& other) {
-  const PartSurface mine{side.positions, side.triangles};
-  const PartSurface theirs{other.positions, other.triangles};
-  std::vector<std::array<double, 9>> known(theirs.triangles.size());
-  for (size_t t = 0; t < known.size(); ++t) known[t] = canonical_triangle(theirs, t);
-  std::sort(known.begin(), known.end());
-  SharedFaces out;
-  out.shared.assign(mine.triangles.size(), 0);
-  out.on_shared.assign(mine.positions.size(), 0);
-  for (size_t t = 0; t < mine.triangles.size(); ++t) {
-    if (!std::binary_search(known.begin(), known.end(), canonical_triangle(mine, t))) continue;
-    out.shared[t] = 1;
-    for (uint32_t v : mine.triangles[t]) out.on_shared[v] = 1;
+// Both sides' shared faces at once: each side's canonical triangles sorted, then walked together
+// (a face both sides have any number of times is shared on both).
+std::pair<SharedFaces, SharedFaces> shared_faces(const Side& a, const Side& b) {
+  using Keyed = std::pair<std::array<double, 9>, uint32_t>;
+  auto sorted = [](const Side& side) {
+    const PartSurface surface{side.positions, side.triangles};
+    std::vector<Keyed> out(side.triangles.size());
+    for (size_t t = 0; t < out.size(); ++t) out[t] = {canonical_triangle(surface, t), uint32_t(t)};
+    std::sort(out.begin(), out.end(), [](const Keyed& x, const Keyed& y) { return x.first < y.first; });
+    return out;
+  };
+  const std::vector<Keyed> x = sorted(a), y = sorted(b);
+  std::pair<SharedFaces, SharedFaces> out;
+  auto& [in_a, in_b] = out;
+  in_a.shared.assign(a.triangles.size(), 0);
+  in_b.shared.assign(b.triangles.size(), 0);
+  for (size_t i = 0, j = 0; i < x.size() && j < y.size();) {
+    if (x[i].first < y[j].first) {
+      ++i;
+    } else if (y[j].first < x[i].first) {
+      ++j;
+    } else {
+      const std::array<double, 9> key = x[i].first;
+      for (; i < x.size() && !(key < x[i].first); ++i) in_a.shared[x[i].second] = 1;
+      for (; j < y.size() && !(key < y[j].first); ++j) in_b.shared[y[j].second] = 1;
+    }
   }
+  auto corners = [](const Side& side, SharedFaces& faces) {
+    faces.on_shared.assign(side.positions.size(), 0);
+    for (size_t t = 0; t < side.triangles.size(); ++t)
+      if (faces.shared[t])
+        for (uint32_t v : side.triangles[t]) faces.on_shared[v] = 1;
+  };
+  corners(a, in_a);
+  corners(b, in_b);
   return out;
 }
 
@@ -843,8 +865,7 @@ static PartComparison compare_uncached(const PartSurface& before, const Componen
   }
   SharedFaces shared_from, shared_to;
   if (is_identity(motion)) {
-    shared_from = shared_faces(from, to);
-    shared_to = shared_faces(to, from);
+    std::tie(shared_from, shared_to) = shared_faces(from, to);
   }
   out.distance = largest_distance(from, to, motion, shared_from, shared_to);
   out.same_shape = out.distance <= tolerance;
