@@ -6,14 +6,11 @@
 #include <map>
 #include <optional>
 
-#include "analysis/comparison_memo.hpp"
-#include "analysis/keyframe_wire.hpp"
+#include "cache/note_encoding.hpp"
 #include "cli/command.hpp"
 #include "cli/open_cache.hpp"
 #include "git/notes.hpp"
 #include "history/read_history.hpp"
-#include "util/base64.hpp"
-#include "util/byte_wire.hpp"
 #include "util/errors.hpp"
 #include "util/format_bytes.hpp"
 
@@ -40,49 +37,6 @@ static constexpr Option kOptions[] = {
 const std::span<const Option> kCacheOptions = kOptions;
 
 namespace {
-
-// A note: this header line, then base64 of "MLN1", a count and (key, bytes) pairs.
-constexpr std::string_view kNoteHeader = "git-meshlog cache 1\n";
-constexpr std::string_view kBundleMagic = "MLN1";
-
-using Entries = std::map<std::string, std::string>;  // cache key -> entry bytes
-
-std::string encode_note(const Entries& entries) {
-  std::string bundle(kBundleMagic);
-  put<uint64_t>(bundle, entries.size());
-  for (const auto& [key, bytes] : entries) {
-    put_string(bundle, key);
-    put<uint64_t>(bundle, bytes.size());
-    bundle += bytes;
-  }
-  return std::string(kNoteHeader) + base64_lines(bundle);
-}
-
-// Nothing when the text is not a whole note of ours.
-std::optional<Entries> decode_note(std::string_view text) {
-  if (!text.starts_with(kNoteHeader)) return std::nullopt;
-  std::optional<std::string> bundle = base64_decode(text.substr(kNoteHeader.size()));
-  if (!bundle || !std::string_view(*bundle).starts_with(kBundleMagic)) return std::nullopt;
-  ByteReader r{std::string_view(*bundle).substr(kBundleMagic.size())};
-  const uint64_t n = r.count(12);
-  Entries entries;
-  for (uint64_t i = 0; i < n && r.ok; ++i) {
-    std::string key = r.string();
-    const uint64_t size = r.count(1);
-    if (!r.ok) break;
-    entries[std::move(key)] = std::string(r.in.substr(0, size));
-    r.in.remove_prefix(size);
-  }
-  if (!r.ok || !r.in.empty()) return std::nullopt;
-  return entries;
-}
-
-// Whether `bytes` are a good entry for `key`, as the log would read it.
-bool valid_entry(const std::string& key, const std::string& bytes) {
-  const std::string_view k = key;
-  if (k.ends_with("comparisons\n")) return ComparisonMemo().decode(bytes);
-  return decode_keyframe(bytes, key).has_value();
-}
 
 std::unique_ptr<KeyframeCache> writable_cache(Invocation& inv) {
   std::unique_ptr<KeyframeCache> cache = inv.cache(std::nullopt);
@@ -114,19 +68,13 @@ int export_notes(Invocation& inv, const std::vector<std::string>& positional) {
     const std::string& key = report.cache_keys[k];
     const std::string& blob = report.frames[report.analysed[k]].blob;
     if (key.empty() || blob.empty()) continue;
-    Entries mine;
-    for (const std::string& entry : {key, KeyframeCache::comparisons_key(key)})
-      if (std::optional<std::string> b = cache->read(entry); b && valid_entry(entry, *b))
-        mine[entry] = std::move(*b);
-    if (mine.empty()) continue;  // not stored (over the cache's bound, or not cacheable)
-    // Entries of other builds or settings already in the note stay.
-    if (auto it = notes.find(blob); it != notes.end())
-      if (std::optional<Entries> old = decode_note(it->second))
-        for (auto& [entry, b] : *old) mine.emplace(entry, std::move(b));
-    for (const auto& [entry, b] : mine) bytes += b.size();
-    entries += mine.size();
+    auto old = notes.find(blob);
+    VersionNote note = version_note(*cache, key, old == notes.end() ? nullptr : &old->second);
+    if (note.text.empty()) continue;
+    bytes += note.bytes;
+    entries += note.entries;
     ++versions;
-    notes[blob] = encode_note(mine);
+    notes[blob] = std::move(note.text);
   }
   if (versions == 0) {
     std::fputs("nothing to export: no version of the file is in the keyframe cache\n", stderr);
@@ -149,24 +97,10 @@ int import_notes(Invocation& inv) {
   std::unique_ptr<KeyframeCache> cache = writable_cache(inv);
   size_t imported = 0, other_builds = 0, refused = 0;
   for (const auto& [object, text] : read_notes(repo, kNotesRef)) {
-    std::optional<Entries> entries = decode_note(text);
-    if (!entries) {
-      ++refused;
-      continue;
-    }
-    const std::string prefix = "blob " + object + "\n";
-    for (const auto& [key, bytes] : *entries) {
-      if (!key.starts_with(prefix)) {
-        ++refused;  // an entry for another blob than the one the note is on
-      } else if (!KeyframeCache::ours(key)) {
-        ++other_builds;
-      } else if (!valid_entry(key, bytes)) {
-        ++refused;
-      } else {
-        cache->write(key, bytes);
-        ++imported;
-      }
-    }
+    const NoteImport note = import_note(*cache, object, text);
+    imported += note.imported;
+    other_builds += note.other_builds;
+    refused += note.refused;
   }
   std::fprintf(stderr,
                "imported %zu cache entries from %s (%zu of other builds or settings left out, "
