@@ -2,24 +2,22 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
-#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <mutex>
 #include <optional>
-#include <set>
 
 #include "cli/command.hpp"
+#include "git/bisect_good.hpp"
 #include "git/read_file_at.hpp"
 #include "git/repository.hpp"
 #include "history/analyze_report.hpp"
 #include "history/check_part.hpp"
 #include "history/load_frames.hpp"
-#include "history/read_history.hpp"
 #include "history/resolve_lfs.hpp"
-#include "history/select_part.hpp"
-#include "render/format_number.hpp"
+#include "history/revision_source.hpp"
+#include "history/select_components.hpp"
+#include "render/render_check.hpp"
 #include "util/errors.hpp"
 #include "util/escape_text.hpp"
 
@@ -104,133 +102,6 @@ static CheckOptions parse_check(const std::vector<std::string>& args, bool& help
   return o;
 }
 
-// The known-good revision of a bisect in progress: the newest refs/bisect/good-* by commit time
-// (git marks each good commit with its own ref; the newest is usually the closest to the bad
-// one). Empty when there is none.
-static std::string bisect_good(const Repository& repo) {
-  git_reference_iterator* raw = nullptr;
-  if (git_reference_iterator_glob_new(&raw, repo.get(), "refs/bisect/good-*") < 0) return {};
-  std::unique_ptr<git_reference_iterator, Git2Free<git_reference_iterator_free>> it(raw);
-  std::string best;
-  int64_t best_time = std::numeric_limits<int64_t>::min();
-  git_reference* ref = nullptr;
-  while (git_reference_next(&ref, it.get()) == 0) {
-    std::unique_ptr<git_reference, Git2Free<git_reference_free>> owned(ref);
-    git_object* obj = nullptr;
-    if (git_reference_peel(&obj, ref, GIT_OBJECT_COMMIT) < 0) continue;
-    CommitHandle commit(reinterpret_cast<git_commit*>(obj));
-    int64_t time = git_commit_time(commit.get());
-    if (time > best_time) {
-      best_time = time;
-      best = git_reference_name(ref);
-    }
-  }
-  return best;
-}
-
-// The components of the known-good keyframe the selector names (indices, ascending), with a label
-// for each as the user would recognise it.
-struct Selected {
-  uint32_t component;
-  std::string label;
-};
-
-static std::string name_of(const Keyframe& k, const Component& c) {
-  return c.name >= 0 && size_t(c.name) < k.names.size() ? k.names[size_t(c.name)] : "";
-}
-
-static std::string component_label(const Keyframe& k, uint32_t c, const Scale& scale,
-                                   std::optional<uint32_t> flow_id) {
-  std::string label = "part";
-  if (flow_id) label += fmt::format(" {}", *flow_id);
-  std::string name = name_of(k, k.components[c]);
-  if (!name.empty()) label += fmt::format(" \"{}\"", escape_text(name));
-  return label + " at " + format_vec(k.components[c].centroid, scale);
-}
-
-static std::vector<Selected> select_components(Invocation& inv, const std::string& path,
-                                               const CheckOptions& o, const Keyframe& good,
-                                               const std::string& good_blob,
-                                               const AnalysisOptions& analysis, bool lfs_fetch,
-                                               KeyframeCache* cache) {
-  std::vector<Selected> out;
-  const Scale scale(good.scale, good.unit_exponent);
-  if (o.selector.starts_with("@")) {
-    std::optional<Vec3> p = parse_point(std::string_view(o.selector).substr(1));
-    if (!p) throw usage_error(fmt::format("--part '{}': expected @x,y,z", o.selector));
-    const int64_t pick = nearest_part(good, *p);
-    if (pick < 0) throw fatal(fmt::format("--part: '{}' at {} has no parts", path, o.against));
-    out.push_back({uint32_t(pick), component_label(good, uint32_t(pick), scale, std::nullopt)});
-    return out;
-  }
-  uint32_t id = 0;
-  auto [end, ec] = std::from_chars(o.selector.data(), o.selector.data() + o.selector.size(), id);
-  if (ec == std::errc() && end == o.selector.data() + o.selector.size()) {
-    // Flow ids depend on the history (§5 orders rows by first frame and length), so the id is
-    // the one the log up to --against prints (with the same meshlog.* settings); its newest
-    // version is the known-good one.
-    WalkOptions walk;
-    walk.revisions = {o.against};
-    walk.path = path;
-    Report history =
-        read_history(inv.repo(), walk, analysis, lfs_fetch, nullptr, inv.read_limits(), cache);
-    // The newest keyframe must be the known-good version itself for its component indices to
-    // be those of `good`.
-    if (history.keyframes.empty() || !history.frames.back().status.ok() ||
-        history.frames.back().blob != good_blob)
-      throw fatal(
-          fmt::format("--part {}: cannot number the parts of '{}' at {}", id, path, o.against));
-    const Timeline& t = history.timeline;
-    size_t k = history.keyframes.size() - 1;
-    for (size_t c = 0; c < t.flow_of[k].size(); ++c)
-      if (t.flow_of[k][c] == id)
-        out.push_back({uint32_t(c), component_label(good, uint32_t(c), scale, id)});
-    if (out.empty())
-      throw fatal(
-          fmt::format("--part {}: no such part in '{}' at {} (ids run from 1 to {}; see "
-                      "`git meshlog {} -- {}`)",
-                      id, path, o.against, t.flows.size(), o.against, path));
-    return out;
-  }
-  std::set<std::string> names;
-  for (size_t c = 0; c < good.components.size(); ++c) {
-    std::string n = name_of(good, good.components[c]);
-    if (n == o.selector)
-      out.push_back({uint32_t(c), component_label(good, uint32_t(c), scale, std::nullopt)});
-    if (!n.empty()) names.insert(n);
-  }
-  if (out.empty()) {
-    std::string known = list_names(names);
-    throw fatal(fmt::format("--part '{}': no part of '{}' at {} has that name{}", o.selector, path,
-                            o.against,
-                            known.empty() ? " (the file names no parts)" : "; names: " + known));
-  }
-  return out;
-}
-
-// How the part changed beyond the allowances (check_part), in the log's words, or empty when it
-// did not.
-static std::string describe_change(const PartCheck& check, const Scale& scale) {
-  std::vector<std::string> how;
-  if (check.polycount_changed)
-    how.push_back(fmt::format("polycount {} → {}", format_count(check.polygons_before),
-                              format_count(check.polygons_after)));
-  const PartComparison& cmp = check.comparison;
-  if (cmp.identical) return check.polycount_changed ? how.front() : std::string();
-  if (check.moved) how.push_back("moved by " + format_vec(cmp.translation, scale));
-  if (cmp.degrees > 0) how.push_back(fmt::format("turned {:.3g}°", cmp.degrees));
-  if (!cmp.same_shape) {
-    how.push_back(check.resized ? fmt::format("resized, box {} → {}",
-                                              format_vec(cmp.size_before, scale),
-                                              format_vec(cmp.size_after, scale))
-                                : fmt::format("reshaped, surface off by up to {}",
-                                              format_length(cmp.distance, scale)));
-  }
-  std::string out;
-  for (const std::string& h : how) out += (out.empty() ? "" : ", ") + h;
-  return out;
-}
-
 int run_check(Invocation& inv) {
   bool help = false;
   CheckOptions o = parse_check(inv.args(), help);
@@ -271,20 +142,12 @@ int run_check(Invocation& inv) {
   }
   std::mutex git_lock;  // load_frames runs each version on its own thread
   const ReadLimits limits = inv.read_limits();
+  const std::string good_blob = good->blob_id;
   std::vector<FrameSource> sources;
-  for (const FileAtRevision* f : {&*good, &*tested}) {
-    FrameSource src;
-    src.name = f->commit_id.substr(0, 7);
-    src.file_name = path;
-    src.key = f->blob_id;
-    // The bytes are already here; libgit2 is touched only for files the model refers to.
-    src.read = [f, &store] { return resolve_lfs(f->bytes, store); };
-    src.cacheable = [f, &store] {
-      std::optional<LfsPointer> pointer = parse_lfs_pointer(f->bytes);
-      return !pointer || lfs_object_present(store, *pointer);
-    };
-    src.read_sibling = tree_siblings(repo, git_lock, f->commit_id, path);
-    sources.push_back(std::move(src));
+  for (FileAtRevision* f : {&*good, &*tested}) {
+    std::string name = f->commit_id.substr(0, 7);
+    sources.push_back(
+        revision_source(repo, git_lock, std::move(*f), path, store, std::move(name), true));
   }
   Report report;
   std::unique_ptr<KeyframeCache> cache = inv.cache(o.cache);
@@ -296,23 +159,18 @@ int run_check(Invocation& inv) {
     return skip(fmt::format("cannot read '{}' at {}: {}", path, tested_short,
                             report.frames[1].status.reason));
   const Keyframe& kg = report.keyframes[0];
-  std::vector<Selected> selected =
-      select_components(inv, path, o, kg, good->blob_id, analysis, lfs_fetch, cache.get());
+  const std::vector<SelectedComponent> selected =
+      select_components(repo, {path, o.against, good_blob, &kg}, o.selector, analysis, lfs_fetch,
+                        limits, cache.get());
 
   // The two versions as one sequence, so correspondence finds the part even where it moved.
   analyze_report(report, analysis, cache.get());
-  const Scale scale(kg.scale, kg.unit_exponent);
   int verdict = kCheckGood;
   std::string lines;
-  for (const Selected& s : selected) {
+  for (const SelectedComponent& s : selected) {
     const PartCheck check = check_part(report, s.component, tolerance, o.polygons);
-    std::string how = check.now ? describe_change(check, scale) : "missing";
-    if (how.empty()) {
-      lines += fmt::format("ok: {} unchanged in {}\n", s.label, tested_short);
-    } else {
-      verdict = kCheckBad;
-      lines += fmt::format("bad: {} {} in {}\n", s.label, how, tested_short);
-    }
+    if (check.changed()) verdict = kCheckBad;
+    lines += render_check_line(kg, s, check, tested_short);
   }
   if (!o.quiet) std::fputs(lines.c_str(), stdout);
   return verdict;

@@ -17,8 +17,8 @@
 #include "history/analyze_report.hpp"
 #include "history/disk_source.hpp"
 #include "history/load_frames.hpp"
-#include "history/read_history.hpp"
 #include "history/resolve_lfs.hpp"
+#include "history/revision_source.hpp"
 #include "render/render_diff.hpp"
 #include "render/render_json.hpp"
 #include "util/errors.hpp"
@@ -107,14 +107,10 @@ Operand keyframe_source(const std::string& spec, Invocation& inv, const LfsStore
     tree_path = repository_path(repo, inv.dir(), path);
   std::optional<FileAtRevision> file = read_file_at(repo, rev, tree_path);
   if (!file) throw fatal(fmt::format("path '{}' does not exist in '{}'", tree_path, rev));
-  FrameSource src;
-  src.name = spec;
-  src.file_name = tree_path;
   // No key: the two sides may share the model's blob and differ in a file it refers to.
   LfsCandidate lfs{{file->commit_id, tree_path}, parse_lfs_pointer(file->bytes)};
-  src.read = [bytes = std::move(file->bytes), &store] { return resolve_lfs(bytes, store); };
-  // Files the model refers to come from the same commit's tree, as in the log.
-  src.read_sibling = tree_siblings(repo, git_lock, file->commit_id, tree_path);
+  FrameSource src =
+      revision_source(repo, git_lock, std::move(*file), tree_path, store, spec, false);
   return {std::move(src), std::move(lfs)};
 }
 

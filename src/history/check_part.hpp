@@ -21,6 +21,14 @@ struct PartCheck {
   PartComparison comparison;       // the known-good part against `now` (no regions)
   bool moved = false;              // comparison.translation is longer than the tolerance
   bool resized = false;            // not the same shape, and a side of the box changed beyond it
+
+  // Whether the part fails the check: missing, its polygon count changed beyond the allowance,
+  // or (not identical) moved beyond the tolerance, turned or not the same shape.
+  bool changed() const {
+    if (!now) return true;
+    if (polycount_changed) return true;
+    return !comparison.identical && (moved || comparison.degrees > 0 || !comparison.same_shape);
+  }
 };
 
 // report: analysed (analyze_report) with two keyframes, the known-good version first.
