@@ -5,12 +5,8 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "analysis/make_keyframe.hpp"
 #include "cli/command.hpp"
-#include "git/blob_id.hpp"
-#include "history/disk_source.hpp"
-#include "history/read_disk_file.hpp"
-#include "io/load_mesh.hpp"
+#include "history/disk_keyframe.hpp"
 #include "render/format_number.hpp"
 #include "render/render_summary.hpp"
 #include "util/errors.hpp"
@@ -22,9 +18,9 @@ static constexpr Option kOptions[] = {kShortHelpOption, kHelpOption};
 const std::span<const Option> kSummaryOptions = kOptions;
 
 // What tells two unreadable versions apart in `git diff`'s text: the size and git's blob id of
-// the bytes ("1,204 bytes, blob 3b18e51…"). An LFS pointer whose object is missing says its oid.
-static std::string identify(std::string_view bytes) {
-  return fmt::format("{} bytes, blob {}", format_count(bytes.size()), blob_id(bytes));
+// the bytes ("1,204 bytes, blob 3b18e51…").
+static std::string identify(const DiskKeyframe& version) {
+  return fmt::format("{} bytes, blob {}", format_count(version.size), version.blob_id);
 }
 
 int run_summary(Invocation& inv) {
@@ -42,24 +38,19 @@ int run_summary(Invocation& inv) {
     throw usage_error(files.empty() ? "no file given" : "expected exactly one file");
   const std::string& path = files[0];
 
-  ReadLimits limits = inv.read_limits();
   std::string out;
-  // Without git-lfs's filter configured, git hands us a blob stored in LFS as its pointer:
-  // the object comes from the store of the repository we are run in.
-  FrameBytes read = read_disk_model(path, limits);
-  if (!read.status.ok()) {
-    out = fmt::format("{}: {}\n", to_string(read.status.kind), escape_text(read.status.reason));
+  const DiskKeyframe version = disk_keyframe(path, inv.read_limits());
+  if (!version.status.ok()) {
+    out =
+        fmt::format("{}: {}\n", to_string(version.status.kind), escape_text(version.status.reason));
   } else {
-    // git hands a textconv driver a temporary file that keeps the extension, so the name picks
-    // the reader.
-    LoadResult loaded = load_mesh(read.bytes, path, disk_siblings(path, limits), limits);
     // stderr reaches the user of `git diff` too; stdout is the text git compares.
-    if (!loaded.warning.empty())
-      std::fprintf(stderr, "warning: %s\n", escape_text(loaded.warning).c_str());
-    if (!loaded.ok()) {
-      out = fmt::format("unreadable: {}: {}\n", identify(read.bytes), escape_text(loaded.error));
+    if (!version.warning.empty())
+      std::fprintf(stderr, "warning: %s\n", escape_text(version.warning).c_str());
+    if (!version.error.empty()) {
+      out = fmt::format("unreadable: {}: {}\n", identify(version), escape_text(version.error));
     } else {
-      out = render_summary(make_keyframe(loaded.mesh), loaded.mesh.format);
+      out = render_summary(version.keyframe, version.format);
     }
   }
   std::fwrite(out.data(), 1, out.size(), stdout);
