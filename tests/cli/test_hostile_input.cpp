@@ -326,6 +326,12 @@ TEST_CASE("hostile: every subcommand takes git -c colour and meshlog.* like conf
   CHECK(contains(git_c({"color.ui=never", "color.diff=always"}, diff).out, "\x1b["));
   CHECK_FALSE(contains(git_c({"color.ui=always", "color.diff=never"}, diff).out, "\x1b["));
   CHECK(contains(git_c({"color.ui=never", "color.meshlog=always"}, blame).out, "\x1b["));
+  // check reads meshlog.alpha and meshlog.sigma as well, not meshlog.tolerance alone.
+  for (const std::string key : {"meshlog.alpha", "meshlog.sigma"}) {
+    ProcessResult r = git_c({key + "=5"}, {"check", "--against=HEAD~1", "--part=top", "model.obj"});
+    CHECK(r.exit_code == 128);
+    CHECK(contains(r.err, "bad config value '5' for '" + key + "'"));
+  }
   // The same value from a config file is the same error.
   repo.git("config meshlog.tolerance 7");
   ProcessResult from_file = git_c({}, diff);
