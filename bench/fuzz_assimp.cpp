@@ -100,7 +100,9 @@ std::string mutate(std::string s, std::mt19937_64& rng) {
         break;
       }
       case 7: {  // an interesting byte inserted
-        s.insert(pick(s.size()), 1, interesting_bytes[pick(sizeof interesting_bytes)]);
+        // One draw per statement: the order of a call's arguments is unspecified.
+        const char byte = interesting_bytes[pick(sizeof interesting_bytes)];
+        s.insert(pick(s.size()), 1, byte);
         break;
       }
       default:  // cut short

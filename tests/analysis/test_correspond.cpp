@@ -10,6 +10,7 @@
 #include "analysis/correspond.hpp"
 #include "analysis/frames_aligned.hpp"
 #include "analysis/make_keyframe.hpp"
+#include "draw_vec3.hpp"
 #include "support/mesh_builders.hpp"
 
 using namespace meshlog;
@@ -337,7 +338,7 @@ TEST_CASE("correspond: 2,000 random parts in shuffled order are all matched", "[
   std::vector<Part> shuffled;
   for (uint32_t k = 0; k < order.size(); ++k) {
     Part p = parts[order[k]];
-    p.center += nudge * Vec3(unit() - 0.5, unit() - 0.5, unit() - 0.5);
+    p.center += nudge * draw_vec3([&] { return unit() - 0.5; });
     shuffled.push_back(p);
   }
   const Correspondence r = correspond({frame(parts), frame(shuffled)});

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "analysis/descriptor_errors.hpp"
+#include "draw_vec3.hpp"
 
 using namespace meshlog;
 
@@ -27,6 +28,8 @@ double point_distance(const MatchPoint& a, const MatchPoint& b) {
 TEST_CASE("search_radius: holds every partner that the affinity accepts", "[analysis]") {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(0, 1);
+  auto draw = [&] { return unit(rng); };
+  auto centred = [&] { return unit(rng) - 0.5; };
   const double scale = 10;
   int accepted = 0;
   for (bool aligned : {false, true}) {
@@ -35,10 +38,10 @@ TEST_CASE("search_radius: holds every partner that the affinity accepts", "[anal
         Component a, b;
         const double size_a = scale * std::pow(10.0, -3 * unit(rng));
         const double size_b = size_a * (0.3 + 2 * unit(rng));
-        a.extents = size_a * Vec3(unit(rng), unit(rng), unit(rng));
-        b.extents = size_b * Vec3(unit(rng), unit(rng), unit(rng));
-        a.centroid = scale * Vec3(unit(rng), unit(rng), unit(rng));
-        b.centroid = a.centroid + 0.4 * scale * Vec3(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5);
+        a.extents = size_a * draw_vec3(draw);
+        b.extents = size_b * draw_vec3(draw);
+        a.centroid = scale * draw_vec3(draw);
+        b.centroid = a.centroid + 0.4 * scale * draw_vec3(centred);
         const Vec3 offset_a = a.centroid - scale * Vec3(0.5, 0.5, 0.5) * unit(rng);
         const Vec3 offset_b = b.centroid - scale * Vec3(0.5, 0.5, 0.5) * unit(rng);
         const double location = aligned

@@ -62,15 +62,21 @@ TEST_CASE("parse_decimal: random decimals parse as from_chars parses them", "[io
       if (d == point) text += '.';
       text += char('0' + digit(rng));
     }
-    if (coin(rng)) text += (coin(rng) ? "e" : "E") + std::to_string(exp(rng));
+    if (coin(rng)) {
+      // One draw per statement: the order of a call's arguments is unspecified.
+      const int e = exp(rng);
+      text += (coin(rng) ? "e" : "E") + std::to_string(e);
+    }
     require_same_as_from_chars(text);
   }
   std::uniform_real_distribution<double> unit(-1, 1);
   std::uniform_int_distribution<int> precision(1, 18), magnitude(-30, 30);
   char buffer[64];
   for (int i = 0; i < 200000; ++i) {
-    const double v = std::ldexp(unit(rng), magnitude(rng) * 3);
-    std::snprintf(buffer, sizeof buffer, coin(rng) ? "%.*g" : "%.*f", precision(rng), v);
+    const int exponent = magnitude(rng) * 3;
+    const double v = std::ldexp(unit(rng), exponent);
+    const int digits = precision(rng);
+    std::snprintf(buffer, sizeof buffer, coin(rng) ? "%.*g" : "%.*f", digits, v);
     require_same_as_from_chars(buffer);
   }
 }

@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "draw_vec3.hpp"
 #include "util/triangle_tree.hpp"
 
 using namespace meshlog;
@@ -39,16 +40,17 @@ TEST_CASE("closest_point_on_triangle: faces, edges, corners and a degenerate tri
 TEST_CASE("TriangleTree: closest and within agree with brute force on a random soup", "[util]") {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto draw = [&] { return unit(rng); };
   std::vector<Vec3> positions;
   std::vector<std::array<uint32_t, 3>> triangles;
   for (uint32_t f = 0; f < 300; ++f) {
-    const Vec3 centre(unit(rng), unit(rng), unit(rng));
-    for (int k = 0; k < 3; ++k) positions.push_back(centre + 0.1 * Vec3(unit(rng), unit(rng), unit(rng)));
+    const Vec3 centre = draw_vec3(draw);
+    for (int k = 0; k < 3; ++k) positions.push_back(centre + 0.1 * draw_vec3(draw));
     triangles.push_back({3 * f, 3 * f + 1, 3 * f + 2});
   }
   const TriangleTree tree(positions, triangles);
   for (int i = 0; i < 500; ++i) {
-    const Vec3 q(1.5 * unit(rng), 1.5 * unit(rng), 1.5 * unit(rng));
+    const Vec3 q = 1.5 * draw_vec3(draw);
     const double truth = brute_distance(q, positions, triangles);
     const SurfaceHit hit = tree.closest(q);
     REQUIRE(hit.distance == Approx(truth).margin(1e-12));
