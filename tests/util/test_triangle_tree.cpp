@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "draw_vec3.hpp"
 #include "util/triangle_tree.hpp"
 
 using namespace meshlog;
@@ -32,9 +33,9 @@ Soup random_soup(std::mt19937& rng, uint32_t count) {
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   Soup soup;
   for (uint32_t f = 0; f < count; ++f) {
-    const Vec3 centre(unit(rng), unit(rng), unit(rng));
-    for (int k = 0; k < 3; ++k)
-      soup.positions.push_back(centre + 0.1 * Vec3(unit(rng), unit(rng), unit(rng)));
+    auto draw = [&] { return unit(rng); };
+    const Vec3 centre = draw_vec3(draw);
+    for (int k = 0; k < 3; ++k) soup.positions.push_back(centre + 0.1 * draw_vec3(draw));
     soup.triangles.push_back({3 * f, 3 * f + 1, 3 * f + 2});
   }
   return soup;
@@ -57,10 +58,11 @@ TEST_CASE("closest_point_on_triangle: faces, edges, corners and a degenerate tri
 TEST_CASE("TriangleTree: closest and within agree with brute force on a random soup", "[util]") {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto draw = [&] { return unit(rng); };
   const auto [positions, triangles] = random_soup(rng, 300);
   const TriangleTree tree(positions, triangles);
   for (int i = 0; i < 500; ++i) {
-    const Vec3 q(1.5 * unit(rng), 1.5 * unit(rng), 1.5 * unit(rng));
+    const Vec3 q = 1.5 * draw_vec3(draw);
     const double truth = brute_distance(q, positions, triangles);
     const SurfaceHit hit = tree.closest(q);
     REQUIRE(hit.distance == Approx(truth).margin(1e-12));
@@ -88,6 +90,7 @@ TEST_CASE("TriangleTree: closest and within agree with brute force on a random s
 TEST_CASE("TriangleTree: within through a cursor gives within's answer, near or far", "[util]") {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto draw = [&] { return unit(rng); };
   const auto [positions, triangles] = random_soup(rng, 200);
   const TriangleTree tree(positions, triangles);
   // One cursor carried through a walk of nearby queries (the case it is for) and jumps far away,
@@ -96,8 +99,7 @@ TEST_CASE("TriangleTree: within through a cursor gives within's answer, near or 
   Vec3 q = Vec3::Zero();
   size_t yes = 0, no = 0;
   for (int i = 0; i < 2000; ++i) {
-    q = i % 50 == 0 ? Vec3(1.5 * unit(rng), 1.5 * unit(rng), 1.5 * unit(rng))
-                    : Vec3(q + 0.02 * Vec3(unit(rng), unit(rng), unit(rng)));
+    q = i % 50 == 0 ? Vec3(1.5 * draw_vec3(draw)) : Vec3(q + 0.02 * draw_vec3(draw));
     const double truth = brute_distance(q, positions, triangles);
     const double distance = truth * (1 + 0.2 * unit(rng));
     const bool expected = truth <= distance;
