@@ -149,7 +149,8 @@ std::pair<SharedFaces, SharedFaces> shared_faces(const Side& a, const Side& b) {
     const PartSurface surface{side.positions, side.triangles};
     std::vector<Keyed> out(side.triangles.size());
     for (size_t t = 0; t < out.size(); ++t) out[t] = {canonical_triangle(surface, t), uint32_t(t)};
-    std::sort(out.begin(), out.end(), [](const Keyed& x, const Keyed& y) { return x.first < y.first; });
+    std::sort(out.begin(), out.end(),
+              [](const Keyed& x, const Keyed& y) { return x.first < y.first; });
     return out;
   };
   const std::vector<Keyed> x = sorted(a), y = sorted(b);
@@ -445,7 +446,9 @@ std::vector<Region> regions_of(const Side& side, const RigidMotion& motion, cons
   std::vector<Vec3> moved(side.positions.size());
   std::vector<uint8_t> off(side.positions.size(), 0);
   TriangleTree::Cursor cursor;
-  auto beyond = [&](const Vec3& p) { return !other.tree.within(query.apply(p), tolerance, cursor); };
+  auto beyond = [&](const Vec3& p) {
+    return !other.tree.within(query.apply(p), tolerance, cursor);
+  };
   for (size_t v = 0; v < moved.size(); ++v) {
     moved[v] = motion.apply(side.positions[v]);
     off[v] = (shared.on_shared.empty() || !shared.on_shared[v]) && beyond(moved[v]);
@@ -468,7 +471,8 @@ std::vector<Region> regions_of(const Side& side, const RigidMotion& motion, cons
     double worst = tolerance;
     auto measure = [&](const Vec3& p) {
       const Vec3 q = query.apply(p);
-      if (!other.tree.within(q, worst, cursor)) worst = std::max(worst, other.tree.closest(q).distance);
+      if (!other.tree.within(q, worst, cursor))
+        worst = std::max(worst, other.tree.closest(q).distance);
     };
     for (uint32_t f : faces.faces) {
       const auto& t = side.triangles[f];
@@ -778,7 +782,8 @@ static PartComparison compare_uncached(const PartSurface& before, const Componen
       turns.clear();
     std::vector<RigidMotion> starts;
     std::vector<std::pair<Score, RigidMotion>> ranked;
-    for (const RigidMotion& m : turns) ranked.push_back({score(from, to, m, reach, cap, kCoarseSamples), m});
+    for (const RigidMotion& m : turns)
+      ranked.push_back({score(from, to, m, reach, cap, kCoarseSamples), m});
     std::stable_sort(ranked.begin(), ranked.end(),
                      [](const auto& a, const auto& b) { return a.first.mean < b.first.mean; });
     // The best frame candidates by mean distance, not far behind the best of them, and only

@@ -26,10 +26,14 @@ inline constexpr std::array<uint8_t, 256> kCharClass = [] {
   return table;
 }();
 
-inline uint8_t char_class(char c) { return kCharClass[static_cast<unsigned char>(c)]; }
+inline uint8_t char_class(char c) {
+  return kCharClass[static_cast<unsigned char>(c)];
+}
 
 // Whitespace inside a line. '\r' counts here so CRLF files read like LF files.
-inline bool is_blank(char c) { return char_class(c) == kBlankChar; }
+inline bool is_blank(char c) {
+  return char_class(c) == kBlankChar;
+}
 
 // ASCII case-insensitive equality, for keywords some exporters write in upper case.
 // Compared here, not with memcmp: keywords are a few bytes, and a call costs more than the loop.
@@ -155,7 +159,6 @@ struct TextCursor {
     return q == end || char_class(*q) != 0 || stops.find(*q) != std::string_view::npos;
   }
 };
-
 
 inline bool all_finite(double x, double y, double z) {
   return std::isfinite(x) && std::isfinite(y) && std::isfinite(z);

@@ -79,12 +79,14 @@ TEST_CASE("read_stl: a keyword that only starts like the expected one is named, 
         "stl: line 2: expected 'facet' or 'endsolid', found 'facets'");
   CHECK(read_stl(head + "vertex 0 0 0\nvertexx 1 0 0\n").error ==
         "stl: line 5: expected 'vertex' or 'endloop', found 'vertexx'");
-  CHECK(read_stl(head + "vert").error == "stl: line 4: expected 'vertex' or 'endloop', found 'vert'");
+  CHECK(read_stl(head + "vert").error ==
+        "stl: line 4: expected 'vertex' or 'endloop', found 'vert'");
   CHECK(read_stl("solid s\nfacet normals 0 0 1\n").error ==
         "stl: line 2: expected 'normal' after 'facet'");
   CHECK(read_stl(head + loop + "endfacetendsolid\n").error == "stl: line 8: expected 'endfacet'");
   // The same words in another case are the keywords themselves.
-  CHECK(read_stl("solid s\nFacet Normal 0 0 1\nOuter Loop\n" + loop + "EndFacet\nendsolid s\n").ok());
+  CHECK(
+      read_stl("solid s\nFacet Normal 0 0 1\nOuter Loop\n" + loop + "EndFacet\nendsolid s\n").ok());
 }
 
 TEST_CASE("read_stl: one anonymous ascii solid carries no names", "[io]") {
