@@ -222,10 +222,10 @@ Score score(const Side& from, const Side& to, const RigidMotion& motion, double 
   return {double(within) / double(count), sum / double(count)};
 }
 
-// score(from, to, motion, reach, cap, limit).overlap without the mean: whether a sample has
-// surface within reach needs no closest point.
-double coarse_overlap(const Side& from, const Side& to, const RigidMotion& motion, double reach,
-                      size_t limit) {
+// Score::overlap alone, on about `limit` samples per side (all by default): whether a sample
+// has surface within reach needs no closest point, only the first triangle found within reach.
+double overlap(const Side& from, const Side& to, const RigidMotion& motion, double reach,
+               size_t limit = std::numeric_limits<size_t>::max()) {
   const RigidMotion back = inverse(motion);
   size_t within = 0, count = 0;
   auto run = [&](const std::vector<Vec3>& samples, const TriangleTree& tree, const RigidMotion& m) {
@@ -236,18 +236,6 @@ double coarse_overlap(const Side& from, const Side& to, const RigidMotion& motio
   };
   run(from.samples, to.tree, motion);
   run(to.samples, from.tree, back);
-  return count == 0 ? 0 : double(within) / double(count);
-}
-
-// Score::overlap alone, on every sample: whether a sample has surface within reach needs no
-// closest point, only the first triangle found within reach.
-double overlap(const Side& from, const Side& to, const RigidMotion& motion, double reach) {
-  const RigidMotion back = inverse(motion);
-  size_t within = 0;
-  TriangleTree::Cursor on_to, on_from;
-  for (const Vec3& p : from.samples) within += to.tree.within(motion.apply(p), reach, on_to);
-  for (const Vec3& p : to.samples) within += from.tree.within(back.apply(p), reach, on_from);
-  const size_t count = from.samples.size() + to.samples.size();
   return count == 0 ? 0 : double(within) / double(count);
 }
 
@@ -777,7 +765,7 @@ static PartComparison compare_uncached(const PartSurface& before, const Componen
     // none does, their ranking by mean distance, a closest-point search per sample, is not needed.
     const double so_far = *std::max_element(overlaps.begin(), overlaps.end());
     if (std::none_of(turns.begin(), turns.end(), [&](const RigidMotion& m) {
-          return coarse_overlap(from, to, m, reach, kCoarseSamples) > so_far;
+          return overlap(from, to, m, reach, kCoarseSamples) > so_far;
         }))
       turns.clear();
     std::vector<RigidMotion> starts;
