@@ -19,25 +19,12 @@ inline void hash_mix(uint64_t& h, uint64_t w) {
   h ^= h >> 29;
 }
 
-// Eight bytes at a time, each word mixed in by hash_mix, then the last 0-7 bytes with the length.
-inline uint64_t hash_bytes(const void* data, size_t size, uint64_t h = kHashSeed) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  size_t i = 0;
-  for (; i + 8 <= size; i += 8) {
-    uint64_t w;
-    std::memcpy(&w, p + i, 8);
-    hash_mix(h, w);
-  }
-  uint64_t tail = size;  // the length, so "ab" and "ab\0" differ
-  std::memcpy(&tail, p + i, size - i);
-  hash_mix(h, tail ^ (uint64_t(size) << 56));
-  return h;
-}
-
-// hash_bytes of bytes that come in pieces: after add(a), add(b), ... value() is hash_bytes of
-// their concatenation (so a record written in pieces needs no copy to be hashed).
+// Bytes that may come in pieces, eight at a time, each word mixed in by hash_mix, then the last
+// 0-7 bytes with the length: after add(a), add(b), ... value() is the hash of their
+// concatenation (so a record written in pieces needs no copy to be hashed).
 class HashStream {
  public:
+  explicit HashStream(uint64_t seed = kHashSeed) : h_(seed) {}
   void add(const void* data, size_t size) {
     const auto* p = static_cast<const unsigned char*>(data);
     total_ += size;
@@ -70,10 +57,17 @@ class HashStream {
   }
 
  private:
-  uint64_t h_ = kHashSeed;
+  uint64_t h_;
   uint64_t total_ = 0;
   unsigned char word_[8] = {};
   size_t held_ = 0;
 };
+
+// The hash of one run of bytes.
+inline uint64_t hash_bytes(const void* data, size_t size, uint64_t h = kHashSeed) {
+  HashStream stream(h);
+  stream.add(data, size);
+  return stream.value();
+}
 
 }  // namespace meshlog

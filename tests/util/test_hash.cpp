@@ -28,5 +28,14 @@ TEST_CASE("HashStream: any cut of the bytes hashes as hash_bytes of the whole", 
   }
 }
 
+TEST_CASE("hash_bytes: the values of the one-run implementation it replaced", "[util]") {
+  // Computed with hash_bytes as it was before HashStream served it (b0aad57's util/hash.hpp):
+  // surfaces hashed before and after the change must agree.
+  const std::string ten = "abcdefghij", seventeen = "0123456789abcdefg";
+  CHECK(hash_bytes(ten.data(), 0) == 0x90f8749b0fb13233ull);
+  CHECK(hash_bytes(ten.data(), ten.size()) == 0xeb0a72ebe6e16ee9ull);
+  CHECK(hash_bytes(seventeen.data(), seventeen.size()) == 0xae9c5aaf1e857062ull);
+}
+
 }  // namespace
 }  // namespace meshlog
