@@ -68,10 +68,7 @@ Timeline build_flows(const std::vector<Keyframe>& frames, const Correspondence& 
     flow.group = flow.id;
     const auto& [last_frame, last_component] = flow.components.back();
     const Keyframe& newest = frames[last_frame];
-    const int32_t name = newest.components[last_component].name;
-    if (name >= 0 && static_cast<size_t>(name) < newest.names.size()) {
-      flow.name = newest.names[static_cast<size_t>(name)];
-    }
+    if (const std::string* name = newest.name_of(last_component)) flow.name = *name;
     for (const auto& [f, c] : flow.components) timeline.flow_of[f][c] = flow.id;
   }
   timeline.flows = std::move(flows);

@@ -77,6 +77,12 @@ struct Keyframe {
     if (c >= surfaces.size()) return {};
     return {surfaces[c]->positions, surfaces[c]->triangles, surfaces[c]->content};
   }
+
+  // Part c's name from the file, or null when it has none.
+  const std::string* name_of(uint32_t c) const {
+    const int64_t name = components[c].name;
+    return name >= 0 && size_t(name) < names.size() ? &names[size_t(name)] : nullptr;
+  }
 };
 
 }  // namespace meshlog

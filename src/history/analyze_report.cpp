@@ -97,8 +97,7 @@ Timeline join_chains(const std::vector<Keyframe>& keyframes, const std::vector<C
     id_of_root[root] = flow.id;
     const auto& [last_frame, last_component] = flow.components.back();
     const Keyframe& newest = keyframes[last_frame];
-    const int32_t name = newest.components[last_component].name;
-    if (name >= 0 && size_t(name) < newest.names.size()) flow.name = newest.names[size_t(name)];
+    if (const std::string* name = newest.name_of(last_component)) flow.name = *name;
     for (auto [k, component] : flow.components) whole.flow_of[k][component] = flow.id;
     whole.flows.push_back(std::move(flow));
   }

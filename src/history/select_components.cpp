@@ -16,8 +16,8 @@ namespace meshlog {
 namespace {
 
 std::string name_of(const Keyframe& k, uint32_t c) {
-  const int64_t name = k.components[c].name;
-  return name >= 0 && size_t(name) < k.names.size() ? k.names[size_t(name)] : "";
+  const std::string* name = k.name_of(c);
+  return name ? *name : "";
 }
 
 SelectedComponent selected(const Keyframe& k, uint32_t c, std::optional<uint32_t> flow) {

@@ -25,14 +25,14 @@ std::string render_summary(const Keyframe& keyframe, const std::string& format) 
 
   std::vector<std::string> lines;
   lines.reserve(keyframe.components.size());
-  for (const Component& c : keyframe.components) {
+  for (uint32_t i = 0; i < keyframe.components.size(); ++i) {
+    const Component& c = keyframe.components[i];
+    const std::string* name = keyframe.name_of(i);
     // Unnamed parts are not labelled by their self-similarity group: groups are numbered in file
     // order, so adding one part early in the file would renumber, and change the line of, every
     // unnamed part after it. Quoting names keeps a part named "unnamed" apart.
     std::string label =
-        c.name >= 0 && size_t(c.name) < keyframe.names.size()
-            ? fmt::format("part \"{}\"", escape_text(keyframe.names[size_t(c.name)]))
-            : std::string("part unnamed");
+        name ? fmt::format("part \"{}\"", escape_text(*name)) : std::string("part unnamed");
     // The box a user measures: axis-aligned, in the file's axes (the log's size events print the
     // same one), not the tilted PCA box.
     const Vec3 size = c.bounds_max - c.bounds_min;
