@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "git/libgit2_allocator.hpp"
 #include "util/errors.hpp"
 
 namespace meshlog {
@@ -63,8 +64,12 @@ class Libgit2Session {
   // Objects are read as git cat-file reads them, without hashing each again: every version of
   // the model is read, and re-hashing them cost as much as parsing them (a corrupt blob still
   // fails to parse, as a frame with its error).
+  // Its memory comes from libgit2_allocator, set once, after the first init (which sets the
+  // default allocator, and before which libgit2 1.5 allocates nothing).
   Libgit2Session() {
     check(git_libgit2_init(), "initialising libgit2");
+    static const int allocator_set = git_libgit2_opts(GIT_OPT_SET_ALLOCATOR, libgit2_allocator());
+    (void)allocator_set;
     git_libgit2_opts(GIT_OPT_ENABLE_STRICT_HASH_VERIFICATION, 0);
   }
   ~Libgit2Session() { git_libgit2_shutdown(); }

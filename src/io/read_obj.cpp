@@ -10,7 +10,6 @@
 #include <string>
 #include <unordered_map>
 
-#include "io/reserve_pages.hpp"
 #include "io/text_cursor.hpp"
 #include "util/parallel.hpp"
 
@@ -287,12 +286,12 @@ LoadResult read_obj(std::string_view bytes, size_t pieces_wanted) {
   }
   // Sized once; the pieces fill them in place. Vec3 has no initialisation to pay for; the
   // indices are zeroed once.
-  reserve_pages(mesh.positions, vertices);
-  reserve_pages(mesh.triangles, triangles);
+  mesh.positions.reserve(vertices);
+  mesh.triangles.reserve(triangles);
   mesh.positions.resize(vertices);
   mesh.triangles.resize(triangles);
   if (named) {
-    reserve_pages(mesh.triangle_names, triangles);
+    mesh.triangle_names.reserve(triangles);
     mesh.triangle_names.resize(triangles);
   }
 

@@ -7,7 +7,6 @@
 #include <limits>
 #include <string>
 
-#include "io/reserve_pages.hpp"
 #include "io/text_cursor.hpp"
 
 namespace meshlog {
@@ -55,7 +54,7 @@ LoadResult read_off(std::string_view bytes) {
     return fail(
         fmt::format("{} vertices cannot fit in the {} bytes left", vertex_count, remaining()));
   }
-  reserve_pages(mesh.positions, vertex_count);
+  mesh.positions.reserve(vertex_count);
   for (uint64_t i = 0; i < vertex_count; ++i) {
     in.skip_space('#');
     double xyz[3];
@@ -71,7 +70,7 @@ LoadResult read_off(std::string_view bytes) {
   if (face_count > (remaining() + 1) / 8) {  // "3 0 1 2\n"
     return fail(fmt::format("{} faces cannot fit in the {} bytes left", face_count, remaining()));
   }
-  reserve_pages(mesh.triangles, face_count);
+  mesh.triangles.reserve(face_count);
   for (uint64_t i = 0; i < face_count; ++i) {
     in.skip_space('#');
     int64_t n;

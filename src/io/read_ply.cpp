@@ -12,7 +12,6 @@
 #include <string>
 #include <vector>
 
-#include "io/reserve_pages.hpp"
 #include "io/text_cursor.hpp"
 
 namespace meshlog {
@@ -325,7 +324,7 @@ std::string read_body(Reader& r, const Header& h, Mesh& mesh) {
           e.line, e.name.substr(0, 40), e.count, r.remaining(), max);
     }
     if (&e == vertex) {
-      reserve_pages(mesh.positions, e.count);
+      mesh.positions.reserve(e.count);
       for (uint64_t i = 0; i < e.count; ++i) {
         size_t at = r.mark();
         double xyz[3] = {0, 0, 0};
@@ -357,7 +356,7 @@ std::string read_body(Reader& r, const Header& h, Mesh& mesh) {
       }
     } else if (&e == face) {
       const Property& indices = e.properties[static_cast<size_t>(indices_at)];
-      reserve_pages(mesh.triangles, std::min<uint64_t>(e.count, r.max_polygons(e, indices)));
+      mesh.triangles.reserve(std::min<uint64_t>(e.count, r.max_polygons(e, indices)));
       for (uint64_t i = 0; i < e.count; ++i) {
         for (size_t j = 0; j < e.properties.size(); ++j) {
           const Property& prop = e.properties[j];

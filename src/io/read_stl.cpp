@@ -11,7 +11,6 @@
 #include <string>
 #include <unordered_map>
 
-#include "io/reserve_pages.hpp"
 #include "io/text_cursor.hpp"
 
 namespace meshlog {
@@ -37,8 +36,8 @@ LoadResult read_binary(std::string_view bytes, uint64_t count) {
   mesh.format = "stl";
   // The size check in the caller bounds `count` by the bytes present, so this reserve is at most
   // (72 + 12) / 50 = 1.7x the file.
-  reserve_pages(mesh.positions, 3 * count);
-  reserve_pages(mesh.triangles, count);
+  mesh.positions.reserve(3 * count);
+  mesh.triangles.reserve(count);
   const char* facet = bytes.data() + kHeaderBytes;
   for (uint64_t f = 0; f < count; ++f, facet += kFacetBytes) {
     const char* v = facet + 12;  // skip the normal: the analysis derives its own from positions
@@ -72,9 +71,9 @@ LoadResult read_ascii(std::string_view bytes) {
   // endfacet", single-spaced) is 86 bytes, so this is an upper bound for ordinary files and costs
   // (72 + 12 + 4) / 80 = 1.1x the file.
   size_t max_facets = bytes.size() / 80 + 1;
-  reserve_pages(mesh.positions, 3 * max_facets);
-  reserve_pages(mesh.triangles, max_facets);
-  reserve_pages(mesh.triangle_names, max_facets);
+  mesh.positions.reserve(3 * max_facets);
+  mesh.triangles.reserve(max_facets);
+  mesh.triangle_names.reserve(max_facets);
   std::unordered_map<std::string, uint32_t> name_index;
 
   TextCursor in(bytes);
