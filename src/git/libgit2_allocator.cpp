@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "util/huge_pages.hpp"
+#include "util/keep_freed_memory.hpp"
 
 namespace meshlog {
 
@@ -17,7 +18,8 @@ void* git_malloc(size_t n, const char*, int) {
 // advice still applies to all of it.
 void* git_calloc(size_t count, size_t size, const char*, int) {
   void* p = std::calloc(count, size);
-  if (p) advise_huge_pages(p, count * size);  // calloc checked that the product fits
+  if (p && count * size >= kOwnMappingBytes)  // calloc checked that the product fits
+    advise_huge_pages(p, count * size);
   return p;
 }
 

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <new>
 
+#include "util/keep_freed_memory.hpp"
+
 #if defined(__linux__)
 #include <sys/mman.h>
 #endif
@@ -29,15 +31,17 @@ void advise_huge_pages(void* p, size_t bytes) {
 #endif
 }
 
+// Only blocks with a mapping of their own: advice given to a heap's pages would stay with them
+// when the block is freed and small blocks take its place, each keeping 2 MB resident.
 void* allocate_advised(size_t bytes) {
   void* p = std::malloc(bytes);
-  if (p) advise_huge_pages(p, bytes);
+  if (p && bytes >= kOwnMappingBytes) advise_huge_pages(p, bytes);
   return p;
 }
 
 void* reallocate_advised(void* p, size_t bytes) {
   void* q = std::realloc(p, bytes);
-  if (q) advise_huge_pages(q, bytes);
+  if (q && bytes >= kOwnMappingBytes) advise_huge_pages(q, bytes);
   return q;
 }
 

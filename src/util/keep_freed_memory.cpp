@@ -10,7 +10,7 @@ void keep_freed_memory() {
 #if defined(__GLIBC__)
   // Fixed thresholds also turn off glibc's own adjustment, which raises the mmap threshold only
   // after the first large block has been freed, and per process, not per thread arena.
-  mallopt(M_MMAP_THRESHOLD, 4 << 20);
+  mallopt(M_MMAP_THRESHOLD, int(kOwnMappingBytes));
   mallopt(M_TRIM_THRESHOLD, 64 << 20);
 #endif
 }

@@ -7,7 +7,12 @@
 // still mapped and unmapped on their own, so the peak memory of a big model does not grow.
 #pragma once
 
+#include <cstddef>
+
 namespace meshlog {
+
+// From this size on a block is a mapping of its own, unmapped when it is freed.
+inline constexpr size_t kOwnMappingBytes = size_t{4} << 20;
 
 // Call once, first thing in main(). Does nothing where the C library is not glibc.
 void keep_freed_memory();
