@@ -19,11 +19,12 @@ struct Components {
 // a cross product of exactly zero (collinear or coincident corners).
 bool is_degenerate(std::span<const Vec3> positions, const std::array<uint32_t, 3>& t);
 
-// Connected components over shared vertices, by union-find (path halving, union by size).
+// Connected components over shared vertices, by union-find (util/union_find.hpp).
 //   positions: #V welded points (equal points must share one index, see weld_positions).
 //   triangles: #F index triples; degenerate ones (is_degenerate) belong to no component and do
 //              not connect anything.
-// Components are numbered in the order of their first triangle in `triangles`. O(#V + #F).
+// Components are numbered in the order of their first triangle in `triangles`. Near-linear in
+// #V + #F.
 Components connected_components(std::span<const Vec3> positions,
                                 std::span<const std::array<uint32_t, 3>> triangles);
 

@@ -96,7 +96,7 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, Surface
   const std::span<const Vec3> positions = weld.unchanged ? unwelded : weld.positions;
   const std::span<const std::array<uint32_t, 3>> triangles =
       weld.unchanged ? std::span<const std::array<uint32_t, 3>>(mesh.triangles) : welded_triangles;
-  const Components parts = connected_components(positions, triangles);
+  Components parts = connected_components(positions, triangles);
   const uint32_t count = parts.count;
   if (count == 0) return frame;
 
@@ -113,6 +113,7 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, Surface
       if (parts.triangle_component[f] >= 0)
         order[next[parts.triangle_component[f]]++] = static_cast<uint32_t>(f);
   }
+  parts = Components{};  // `order` says it all now; its memory is the parts' to come
 
   const bool named = !mesh.names.empty() && mesh.triangle_names.size() == mesh.triangles.size();
   // Parts are described on every core: a welded vertex belongs to exactly one part, so the
@@ -125,16 +126,19 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, Surface
   parallel_for(slices, [&](size_t slice) {
     std::vector<uint32_t> name_count(named ? mesh.names.size() : 0, 0);
     for (size_t c = slice; c < count; c += slices) {
-      std::vector<Vec3> points;
+      // Numbered in the order the part's triangles first name them, then sized exactly: the
+      // points are kept for the whole history, so they are neither grown nor shrunk to fit.
+      uint32_t used = 0;
+      for (uint32_t i = start[c]; i < start[c + 1]; ++i)
+        for (uint32_t v : triangles[order[i]])
+          if (local[v] == kOutOfRange) local[v] = used++;
+      std::vector<Vec3> points(used);
       std::vector<std::array<uint32_t, 3>> part_triangles;
       part_triangles.reserve(start[c + 1] - start[c]);
       for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
         std::array<uint32_t, 3> t = triangles[order[i]];
         for (uint32_t& v : t) {
-          if (local[v] == kOutOfRange) {
-            local[v] = static_cast<uint32_t>(points.size());
-            points.push_back(positions[v]);
-          }
+          points[local[v]] = positions[v];
           v = local[v];
         }
         part_triangles.push_back(t);
@@ -155,7 +159,6 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, Surface
         part.bounds_max = part.bounds_max.cwiseMax(p);
       }
       part.hash = surface_hash(points, part_triangles);
-      points.shrink_to_fit();  // kept for the whole history: no slack
       SurfaceData surface{std::move(points), std::move(part_triangles)};
       frame.surfaces[c] = pool ? pool->intern(std::move(surface))
                                : std::make_shared<const SurfaceData>(std::move(surface));
