@@ -2,10 +2,11 @@
 // measured on, a page fault and a TLB miss cost so much that filling a fresh 76 MB buffer with
 // 4 KB pages took longer than parsing it (read() of a 76 MB file: 245 ms, 15 ms on 2 MB pages;
 // walking it once afterwards: 110 ms, 6 ms). The kernel here hands out 2 MB pages only where they
-// are asked for (transparent_hugepage=madvise), so the whole 2 MB pages inside every block of
-// 2 MB and more are advised: this program's own (operator new is replaced in huge_pages.cpp)
-// and libgit2's (git/libgit2_allocator.hpp). Smaller blocks are left alone: glibc reuses them
-// (util/keep_freed_memory.hpp), and rounding them up to 2 MB would only grow the peak memory.
+// are asked for (transparent_hugepage=madvise), so the whole 2 MB pages inside every block with
+// a mapping of its own (kOwnMappingBytes, 4 MB, and more) are advised: this program's own
+// (operator new is replaced in huge_pages.cpp) and libgit2's (git/libgit2_allocator.hpp).
+// Smaller blocks lie in glibc's heaps, where advised pages would outlive the block under the
+// small blocks that take its place, each 2 MB page resident whole.
 #pragma once
 
 #include <cstddef>
@@ -34,7 +35,7 @@ inline constexpr bool kNewAdvisesHugePages = !MESHLOG_SANITIZED;
 // where it is refused or unsupported nothing changes.
 void advise_huge_pages(void* p, size_t bytes);
 
-// malloc(bytes), advised as above when it is big; nullptr when out of memory, as malloc.
+// malloc(bytes), advised as above from kOwnMappingBytes on; nullptr when out of memory, as malloc.
 // Freed with free().
 void* allocate_advised(size_t bytes);
 void* reallocate_advised(void* p, size_t bytes);
