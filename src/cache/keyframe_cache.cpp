@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "analysis/engine_id.hpp"
+#include "util/read_up_to.hpp"
 #include "util/sha256.hpp"
 
 namespace meshlog {
@@ -28,21 +29,14 @@ constexpr std::string_view kTemporaryPrefix = ".tmp-";
 constexpr int64_t kStaleTemporarySeconds = 3600;
 
 // The whole file, or nothing when it cannot be read.
-std::optional<std::string> read_file(const std::string& path) {
+std::optional<Bytes> read_file(const std::string& path) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return std::nullopt;
-  std::optional<std::string> out;
+  std::optional<Bytes> out;
   struct stat st;
   if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
-    std::string bytes(size_t(st.st_size), '\0');
-    size_t done = 0;
-    while (done < bytes.size()) {
-      const ssize_t n = ::read(fd, bytes.data() + done, bytes.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) break;
-      done += size_t(n);
-    }
-    if (done == bytes.size()) out = std::move(bytes);
+    ReadUpTo got = read_up_to(fd, size_t(st.st_size));
+    if (!got.error && got.bytes.size() == size_t(st.st_size)) out = std::move(got.bytes);
   }
   ::close(fd);
   return out;
@@ -124,7 +118,7 @@ std::string KeyframeCache::path_of(const std::string& key) const {
 }
 
 std::optional<StoredKeyframe> KeyframeCache::find(const std::string& key, SurfacePool* pool) {
-  std::optional<std::string> bytes = read(key);
+  std::optional<Bytes> bytes = read(key);
   if (!bytes) return std::nullopt;
   std::optional<StoredKeyframe> stored = decode_keyframe(*bytes, key, pool);
   if (!stored) erase(key);  // corrupt or from a colliding key: it would never be read
@@ -138,9 +132,9 @@ void KeyframeCache::store(const std::string& key, const StoredKeyframe& stored) 
   write(key, record.pieces());
 }
 
-std::optional<std::string> KeyframeCache::read(const std::string& key) {
+std::optional<Bytes> KeyframeCache::read(const std::string& key) {
   const std::string path = path_of(key);
-  std::optional<std::string> bytes = read_file(path);
+  std::optional<Bytes> bytes = read_file(path);
   if (bytes && writable_) ::utimensat(AT_FDCWD, path.c_str(), nullptr, 0);  // recently used
   return bytes;
 }

@@ -18,6 +18,7 @@
 #include "analysis/keyframe_wire.hpp"
 #include "analysis/options.hpp"
 #include "io/load_mesh.hpp"
+#include "util/bytes.hpp"
 
 namespace meshlog {
 
@@ -48,7 +49,7 @@ class KeyframeCache {
   void store(const std::string& key, const StoredKeyframe& stored);
   // Any other entry, as bytes (the comparisons into a keyframe's parts: analyze_report); the
   // reader checks what it gets. erase() removes one found to be corrupt.
-  std::optional<std::string> read(const std::string& key);
+  std::optional<Bytes> read(const std::string& key);
   void write(const std::string& key, std::string_view bytes);
   void write(const std::string& key, const std::vector<std::string_view>& pieces);  // in order
   void erase(const std::string& key);

@@ -47,7 +47,7 @@ std::optional<NoteEntries> decode_note(std::string_view text) {
   return entries;
 }
 
-bool valid_entry(const std::string& key, const std::string& bytes) {
+bool valid_entry(const std::string& key, std::string_view bytes) {
   const std::string_view k = key;
   if (k.ends_with("comparisons\n")) return ComparisonMemo().decode(bytes);
   return decode_keyframe(bytes, key).has_value();
@@ -57,8 +57,8 @@ VersionNote version_note(KeyframeCache& cache, const std::string& key,
                          const std::string* old_note) {
   NoteEntries mine;
   for (const std::string& entry : {key, KeyframeCache::comparisons_key(key)})
-    if (std::optional<std::string> b = cache.read(entry); b && valid_entry(entry, *b))
-      mine[entry] = std::move(*b);
+    if (std::optional<Bytes> b = cache.read(entry); b && valid_entry(entry, *b))
+      mine[entry] = std::move(*b).take();
   VersionNote note;
   if (mine.empty()) return note;  // not stored (over the cache's bound, or not cacheable)
   // Entries of other builds or settings already in the note stay.

@@ -27,7 +27,7 @@ std::optional<NoteEntries> decode_note(std::string_view text);
 
 // Whether `bytes` are a good entry for `key` as the log would read it: a keyframe
 // (decode_keyframe), or the comparisons into its parts for a key ending in "comparisons\n".
-bool valid_entry(const std::string& key, const std::string& bytes);
+bool valid_entry(const std::string& key, std::string_view bytes);
 
 // What --export writes for one version, whose keyframe has the cache key `key`.
 struct VersionNote {

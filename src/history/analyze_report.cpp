@@ -202,7 +202,7 @@ void analyze_report(Report& report, const AnalysisOptions& options, KeyframeCach
   for (const std::string& key : report.cache_keys) {
     if (key.empty()) continue;
     const std::string comparisons = KeyframeCache::comparisons_key(key);
-    std::optional<std::string> bytes = cache->read(comparisons);
+    std::optional<Bytes> bytes = cache->read(comparisons);
     if (bytes && !memo.decode(*bytes)) cache->erase(comparisons);
   }
   {

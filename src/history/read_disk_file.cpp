@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "util/errors.hpp"
+#include "util/read_up_to.hpp"
 
 namespace meshlog {
 namespace {
@@ -62,19 +63,9 @@ FrameBytes read_disk_file(const std::string& path, const ReadLimits& limits) {
   Fd file = open_regular_file(path, size);
   if (std::string why = size_limit_error(size, limits); !why.empty())
     return FrameStatus{FrameStatus::Kind::unreadable, why};
-  // Not zero-filled first: read() writes every byte kept, and a big model's zero fill cost as much
-  // as reading it.
-  std::shared_ptr<char[]> bytes = std::make_shared_for_overwrite<char[]>(size);
-  size_t got = 0;
-  while (got < size) {
-    ssize_t n = read(file.fd, bytes.get() + got, size - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw fatal(fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
-    if (n == 0) break;  // shrank while being read
-    got += size_t(n);
-  }
-  const std::string_view view(bytes.get(), got);
-  return Bytes(std::move(bytes), view);
+  ReadUpTo got = read_up_to(file.fd, size);
+  if (got.error) throw fatal(fmt::format("cannot read '{}': {}", path, std::strerror(got.error)));
+  return std::move(got.bytes);
 }
 
 SiblingReader disk_siblings(const std::string& model_path, const ReadLimits& limits) {

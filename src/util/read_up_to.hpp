@@ -1,0 +1,20 @@
+// read_up_to: the bytes of an open file, into a buffer that is not zero-filled first: read()
+// writes every byte kept, and a big model's zero fill (or a cache entry's, 40 MB for a
+// 1.6M-triangle version) cost as much as reading it.
+#pragma once
+
+#include <cstddef>
+
+#include "util/bytes.hpp"
+
+namespace meshlog {
+
+struct ReadUpTo {
+  Bytes bytes;    // what was read: `size` bytes, fewer when the file ended first
+  int error = 0;  // errno of a read that failed (bytes then hold what came before), 0 if none
+};
+
+// Reads up to `size` bytes from `fd` where it stands, retrying when interrupted.
+ReadUpTo read_up_to(int fd, size_t size);
+
+}  // namespace meshlog
