@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <tuple>
 
 #include "analysis/connected_components.hpp"
@@ -81,7 +82,21 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, Surface
   // sized for that, and nothing is copied when no two positions are equal. A soup (STL, 3 fresh
   // corners a triangle) holds ~6 copies of each vertex.
   const bool soup = mesh.positions.size() >= 3 * mesh.triangles.size();
-  const Weld weld = weld_positions(unwelded, soup ? unwelded.size() / 6 : unwelded.size());
+  const size_t expected_unique = soup ? unwelded.size() / 6 : unwelded.size();
+  // An indexed file's weld is nearly always empty, and then the components over its own vertices
+  // are the answer: a big one's are found on another core while the weld runs.
+  Weld weld;
+  std::optional<Components> unwelded_parts;
+  if (!soup && mesh.triangles.size() >= kParallelTriangles && max_threads() > 1) {
+    parallel_for(2, [&](size_t k) {
+      if (k == 0)
+        weld = weld_positions(unwelded, expected_unique);
+      else
+        unwelded_parts = connected_components(unwelded, mesh.triangles);
+    });
+  } else {
+    weld = weld_positions(unwelded, expected_unique);
+  }
   constexpr uint32_t kOutOfRange = std::numeric_limits<uint32_t>::max();
   std::vector<std::array<uint32_t, 3>> welded_triangles;
   if (!weld.unchanged) {
@@ -96,7 +111,9 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, Surface
   const std::span<const Vec3> positions = weld.unchanged ? unwelded : weld.positions;
   const std::span<const std::array<uint32_t, 3>> triangles =
       weld.unchanged ? std::span<const std::array<uint32_t, 3>>(mesh.triangles) : welded_triangles;
-  Components parts = connected_components(positions, triangles);
+  Components parts = weld.unchanged && unwelded_parts ? std::move(*unwelded_parts)
+                                                      : connected_components(positions, triangles);
+  unwelded_parts.reset();
   const uint32_t count = parts.count;
   if (count == 0) return frame;
 

@@ -161,3 +161,28 @@ TEST_CASE("make_keyframe: a big model is the same keyframe on one thread and on 
   }
   set_max_threads(0);
 }
+
+TEST_CASE("make_keyframe: a big indexed model that repeats a vertex welds it on every thread count",
+          "[analysis]") {
+  // An indexed file past 100,000 triangles has its components found beside the weld, over its
+  // own vertices; they are the answer only when nothing is welded. Here one triangle of the
+  // first sphere names a second copy of a corner, so the weld joins them and the sphere stays
+  // one part, as on one thread.
+  Mesh mesh;
+  for (int i = 0; i < 24; ++i)
+    test::append(mesh, test::icosphere({3.0 * (i % 6), 3.0 * (i / 6), 0}, 1, 4));
+  REQUIRE(mesh.triangles.size() > 100000);
+  const uint32_t corner = mesh.triangles[0][0];
+  mesh.positions.push_back(mesh.positions[corner]);
+  mesh.triangles[0][0] = static_cast<uint32_t>(mesh.positions.size() - 1);
+  set_max_threads(1);
+  const Keyframe serial = make_keyframe(mesh);
+  const std::string one = keyframe_bytes(serial);
+  CHECK(serial.components.size() == 24);
+  CHECK(serial.surface(0).positions.size() == 2562);  // the copy welded away: 10 * 4^4 + 2
+  for (size_t threads : {2, 3}) {
+    set_max_threads(threads);
+    CHECK(keyframe_bytes(make_keyframe(mesh)) == one);
+  }
+  set_max_threads(0);
+}
