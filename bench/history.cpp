@@ -236,7 +236,8 @@ void print_header() {
 }
 
 // The scale history's newest version on its own: --no-index and Assimp's import of the same
-// bytes, in this process, against the history's peak memory.
+// bytes, in this process, against the history's peak memory. This process links the library, so
+// Assimp's big blocks are on 2 MB pages here as git-meshlog's are (util/huge_pages.hpp).
 void bench_alone(const Context& ctx, const Repo& repo, const Timing& history) {
   const fs::path file = repo.dir / repo.file;
   Timing alone = best_of(3, {ctx.meshlog.string(), "--no-index", "--format=json", "--quiet",
