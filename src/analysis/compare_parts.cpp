@@ -12,6 +12,8 @@
 //   and the centroid's shift only when the part's old and new boxes are mostly apart and the
 //   shift explains the surface clearly better than staying put.
 // - A turn or a move the overlap does not need (it stays within 3% without it) is dropped.
+// - A part whose PCA box changed is first tried as scaled along the model's axes (see
+//   scaled_motion): a stretched part did not turn, and its move is not its centroid's shift.
 // - The same triangulation on both sides (vertex i is vertex i) is fitted from the vertices; when
 //   that fit explains every vertex within the tolerance, no surface search is made at all, and
 //   otherwise the vertices' moves bound the distance and give the changed faces.
@@ -224,19 +226,91 @@ Score score(const Side& from, const Side& to, const RigidMotion& motion, double 
 
 // Score::overlap alone, on about `limit` samples per side (all by default): whether a sample
 // has surface within reach needs no closest point, only the first triangle found within reach.
-double overlap(const Side& from, const Side& to, const RigidMotion& motion, double reach,
-               size_t limit = std::numeric_limits<size_t>::max()) {
-  const RigidMotion back = inverse(motion);
+// `forward` maps the old side onto the new one and `back` the new onto the old.
+template <class Forward, class Back>
+double overlap_mapped(const Side& from, const Side& to, const Forward& forward, const Back& back,
+                      double reach, size_t limit) {
   size_t within = 0, count = 0;
-  auto run = [&](const std::vector<Vec3>& samples, const TriangleTree& tree, const RigidMotion& m) {
+  auto run = [&](const std::vector<Vec3>& samples, const TriangleTree& tree, const auto& map) {
     const size_t stride = sample_stride(samples, limit);
     TriangleTree::Cursor cursor;
     for (size_t i = 0; i < samples.size(); i += stride, ++count)
-      within += tree.within(m.apply(samples[i]), reach, cursor);
+      within += tree.within(map(samples[i]), reach, cursor);
   };
-  run(from.samples, to.tree, motion);
+  run(from.samples, to.tree, forward);
   run(to.samples, from.tree, back);
   return count == 0 ? 0 : double(within) / double(count);
+}
+
+double overlap(const Side& from, const Side& to, const RigidMotion& motion, double reach,
+               size_t limit = std::numeric_limits<size_t>::max()) {
+  const RigidMotion back = inverse(motion);
+  return overlap_mapped(
+      from, to, [&](const Vec3& p) { return motion.apply(p); },
+      [&](const Vec3& p) { return back.apply(p); }, reach, limit);
+}
+
+struct Box {
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  Vec3 hi = -lo;
+};
+
+Box box_of(std::span<const Vec3> points) {
+  Box box;
+  for (const Vec3& p : points) {
+    box.lo = box.lo.cwiseMin(p);
+    box.hi = box.hi.cwiseMax(p);
+  }
+  return box;
+}
+
+// A part scaled or stretched along the model's axes (a size change): the map that takes the old
+// box onto the new one, axis by axis, lays the old surface onto the new, where every rigid fit
+// would turn or shift it to trade one end's overlap against the other's. Then the part did not
+// turn. Scaled alike on every axis, it moved by its centroid's shift, the paper's measure (a
+// uniform scale keeps the centroid). Stretched, it moved only along the axes where it kept its
+// size or grew about a point outside its old box, there by how far the box's centre went: a
+// stretch shifts the centroid of an uneven shape, and a part extruded from one face keeps that
+// face. Nothing when the boxes differ by no more than the tolerance or the map leaves too much
+// surface apart.
+std::optional<RigidMotion> scaled_motion(const Side& from, const Side& to, const Box& old_box,
+                                         const Box& new_box, double reach, double tolerance,
+                                         double min_overlap) {
+  const Vec3 old_size = old_box.hi - old_box.lo, new_size = new_box.hi - new_box.lo;
+  Vec3 scale = Vec3::Ones(), shift = Vec3::Zero(), move = Vec3::Zero();
+  bool stretched = false;
+  double lowest = std::numeric_limits<double>::infinity(), highest = 0;
+  const Vec3 centre_shift = 0.5 * (new_box.lo + new_box.hi - old_box.lo - old_box.hi);
+  for (int k = 0; k < 3; ++k) {
+    if (!(std::abs(new_size[k] - old_size[k]) > tolerance)) {
+      shift[k] = centre_shift[k];
+      if (std::abs(shift[k]) > tolerance) move[k] = shift[k];
+      if (old_size[k] > tolerance) {
+        lowest = std::min(lowest, 1.0);
+        highest = std::max(highest, 1.0);
+      }
+      continue;
+    }
+    if (!(old_size[k] > tolerance) || !(new_size[k] > tolerance)) return std::nullopt;
+    stretched = true;
+    scale[k] = new_size[k] / old_size[k];
+    shift[k] = new_box.lo[k] - scale[k] * old_box.lo[k];
+    lowest = std::min(lowest, scale[k]);
+    highest = std::max(highest, scale[k]);
+    const double fixed = shift[k] / (1 - scale[k]);  // the point the stretch keeps in place
+    if (fixed < old_box.lo[k] - tolerance || fixed > old_box.hi[k] + tolerance)
+      move[k] = centre_shift[k];
+  }
+  if (!stretched) return std::nullopt;
+  if ((highest - lowest) * old_size.maxCoeff() <= tolerance) move = to.centroid - from.centroid;
+  const double shared = overlap_mapped(
+      from, to, [&](const Vec3& p) { return Vec3(scale.cwiseProduct(p) + shift); },
+      [&](const Vec3& p) { return Vec3((p - shift).cwiseQuotient(scale)); }, reach,
+      std::numeric_limits<size_t>::max());
+  if (shared < min_overlap) return std::nullopt;
+  RigidMotion motion;
+  motion.translation = move;
+  return motion;
 }
 
 // Trimmed point-to-plane ICP from `start`, old samples against the new surface. The trimming
@@ -727,6 +801,14 @@ static PartComparison compare_uncached(const PartSurface& before, const Componen
     return overlaps.back();
   };
   bool settled = consider(RigidMotion{}) >= 1 - kTie;
+  const Box old_box = box_of(from.positions), new_box{new_part.bounds_min, new_part.bounds_max};
+  // A scale changes the PCA box; a turn, which can map a box onto a box stretched (a cuboid
+  // turned 90°), does not.
+  std::optional<RigidMotion> scaled;
+  if (!settled && (from.extents - to.extents).cwiseAbs().maxCoeff() > tolerance) {
+    scaled = scaled_motion(from, to, old_box, new_box, reach, tolerance, 1 - kTie);
+    settled = scaled.has_value();
+  }
   size_t shift_index = 0;  // the unrefined centroid shift among the candidates (0: none)
   if (!settled) {
     RigidMotion shift;
@@ -805,13 +887,8 @@ static PartComparison compare_uncached(const PartSurface& before, const Componen
     // about its centre, or remodelled): no turn; the centroid's shift only when the part went
     // elsewhere (its old and new boxes mostly apart) and the shift explains the surface clearly
     // better than staying put. A part remodelled in place shifts its centroid without moving.
-    Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-    for (const Vec3& p : from.positions) {
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
     const std::optional<double> boxes =
-        box_overlap(lo, hi, new_part.bounds_min, new_part.bounds_max, tolerance);
+        box_overlap(old_box.lo, old_box.hi, new_box.lo, new_box.hi, tolerance);
     const bool apart = boxes && *boxes < 0.5;
     if (apart && score(from, to, candidates[shift_index], reach, cap, kFitSamples).mean <
                      0.8 * score(from, to, candidates[0], reach, cap, kFitSamples).mean)
@@ -843,6 +920,7 @@ static PartComparison compare_uncached(const PartSurface& before, const Componen
     }
   }
 
+  if (scaled) motion = *scaled;
   motion = below_tolerance_is_none(motion, from.centroid, radius, tolerance);
   describe_motion(out, motion);
 

@@ -7,6 +7,7 @@
 
 #include "analysis/compare_parts.hpp"
 #include "analysis/make_keyframe.hpp"
+#include "subdivide_midpoints.hpp"
 #include "support/mesh_builders.hpp"
 
 using namespace meshlog;
@@ -66,4 +67,95 @@ TEST_CASE("compare_parts: a moved copy is a move, a turned copy a turn about its
   CHECK(std::abs(turned.axis.z()) == Approx(1).margin(1e-9));
   CHECK(turned.size_after.x() == Approx(2));
   CHECK(turned.size_after.y() == Approx(4));
+}
+
+namespace {
+
+// An uneven, tilted body: an ellipsoid turned off the model's axes with a bump on one side, so
+// its area centroid is not its box centre and its PCA axes are not the model's.
+Mesh uneven_body() {
+  Mesh body = icosphere({0, 0, 0}, 1, 3);
+  const Eigen::Matrix3d tilt = random_rotation(7);
+  for (Vec3& p : body.positions) {
+    Vec3 q(3 * p.x(), 1.2 * p.y(), 0.6 * p.z());
+    if (p.x() > 0.6) q.x() += 1.5 * (p.x() - 0.6);  // the bump
+    p = tilt * q + Vec3(5, -2, 1);
+  }
+  return body;
+}
+
+// `mesh` with x_k -> fixed_k + factor_k (x_k - fixed_k) on each model axis k, then moved.
+Mesh scaled(Mesh mesh, const Vec3& fixed, const Vec3& factor, const Vec3& move = Vec3::Zero()) {
+  for (Vec3& p : mesh.positions) p = fixed + factor.cwiseProduct(p - fixed) + move;
+  return mesh;
+}
+
+Vec3 box_size(const Mesh& mesh) {
+  Vec3 lo = Vec3::Constant(1e300), hi = -lo;
+  for (const Vec3& p : mesh.positions) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  return hi - lo;
+}
+
+// `mesh` with every triangle split in four at its edge midpoints: the same surface, another
+// triangulation.
+Mesh split_in_four(const Mesh& mesh) {
+  PartGeometry split = subdivide_midpoints({mesh.positions, mesh.triangles});
+  Mesh out;
+  out.positions = std::move(split.positions);
+  out.triangles = std::move(split.triangles);
+  return out;
+}
+
+}  // namespace
+
+// Issue 7: a part stretched along one axis changed size and did not move or turn, although its
+// centroid shifts and every rigid fit of it turns or shifts it.
+TEST_CASE("compare_parts: a part stretched along an axis is a size change, not a move or a turn",
+          "[analysis]") {
+  const Mesh before = uneven_body();
+  const Vec3 size = box_size(before);
+  const double tolerance = 1e-3;
+  auto no_motion = [](const PartComparison& c) {
+    CHECK(c.translation.norm() == 0);
+    CHECK(c.degrees == 0);
+  };
+  SECTION("about its centroid") {
+    const Vec3 centre = make_keyframe(before).components[0].centroid;
+    const PartComparison c = compare(before, scaled(before, centre, {1.4, 1, 1}), tolerance);
+    CHECK(!c.same_shape);
+    no_motion(c);
+    CHECK(c.size_before.x() == Approx(size.x()));
+    CHECK(c.size_after.x() == Approx(1.4 * size.x()));
+    CHECK(c.size_after.y() == Approx(size.y()));
+  }
+  SECTION("from its lowest point up (an extrusion that keeps the bottom face)") {
+    Vec3 bottom = before.positions[0];
+    for (const Vec3& p : before.positions) bottom = p.z() < bottom.z() ? p : bottom;
+    no_motion(compare(before, scaled(before, bottom, {1, 1, 1.3}), tolerance));
+    no_motion(compare(before, scaled(before, bottom, {1, 1, 0.7}), tolerance));
+  }
+  SECTION("in another triangulation") {
+    const Vec3 centre = make_keyframe(before).components[0].centroid;
+    const PartComparison c =
+        compare(before, split_in_four(scaled(before, centre, {1, 0.75, 1})), tolerance);
+    no_motion(c);
+    CHECK(c.size_after.y() == Approx(0.75 * size.y()));
+  }
+  SECTION("and moved: the move along the axes it kept") {
+    const Vec3 centre = make_keyframe(before).components[0].centroid;
+    const PartComparison c =
+        compare(before, scaled(before, centre, {1.4, 1, 1}, Vec3(0, 2.5, -1)), tolerance);
+    CHECK((c.translation - Vec3(0, 2.5, -1)).norm() < 1e-9);
+    CHECK(c.degrees == 0);
+  }
+  SECTION("scaled alike on every axis and moved: the centroid's move, no turn") {
+    const Vec3 centre = make_keyframe(before).components[0].centroid;
+    const PartComparison c =
+        compare(before, scaled(before, centre, {0.6, 0.6, 0.6}, Vec3(0.3, -0.2, 0.1)), tolerance);
+    CHECK((c.translation - Vec3(0.3, -0.2, 0.1)).norm() < 1e-6);
+    CHECK(c.degrees == 0);
+  }
 }
