@@ -102,6 +102,8 @@ foreach(src ${MESHLOG_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(bench-${name} ${src})
   target_link_libraries(bench-${name} PRIVATE meshlog_fixtures)
+  target_compile_definitions(bench-${name} PRIVATE
+    MESHLOG_SHARED_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../shared")
 endforeach()
 
 # The seed corpus of the fuzz targets (tests/fuzz/) is written by this program, from the test
