@@ -261,7 +261,8 @@ and the largest deviation. Parts with the same name and the same operations in o
 folded into one line ("16 × "link" (parts 3, 4, ...) turned 90° about z"); JSON stays per part.
 A version whose geometry equals an earlier one's says "restores the version of" that commit.
 A part missing from some versions and back later with its own shape (hidden, or joined to
-another part for a while) keeps its flow; the log says "◌ part N not in this version (back in
+another part for a while), where it was or moved by less than a quarter of its size, keeps its
+flow; the log says "◌ part N not in this version (back in
 _commit_)" where it went and "◌ part N back, after K versions without it" where it came back
 (*--oneline*: "N missing", "N back"; JSON: the gap in the flow's *components*).
 

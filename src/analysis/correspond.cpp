@@ -694,9 +694,11 @@ OpenParts open_parts(const Keyframe& frame, uint32_t index, const std::vector<Li
 }
 
 // Frame skipping (§4.1): part p of frame k, continued by nothing in frame k+1, rejoins the open
-// part of the earliest later frame whose descriptor is unchanged: box and centroid each within
-// epsilon × the larger scale, and the same polygon count. Anything less strict would let a new
-// part that merely resembles a long-deleted one inherit its history. Returns the link or none.
+// part of the earliest later frame whose descriptor is unchanged: box each within epsilon × the
+// larger scale, the same polygon count, and the centroid within that too or moved by less than
+// a quarter of the part's own PCA box diagonal (a piece left out of one export and back a little
+// moved: mendel90 dd06aec). Anything less strict would let a new part that merely resembles a
+// long-deleted one inherit its history. Returns the link or none.
 Link rejoin(const std::vector<Keyframe>& frames, uint32_t k, uint32_t p,
             std::vector<OpenParts>& open, double epsilon) {
   const Component& part = frames[k].components[p];
@@ -710,14 +712,17 @@ Link rejoin(const std::vector<Keyframe>& frames, uint32_t k, uint32_t p,
     const Keyframe& frame = frames[later.frame];
     const double tolerance =
         epsilon * std::max(safe_scale(frames[k].scale), safe_scale(frame.scale));
-    // Both 3-vectors within `tolerance` puts the 6-point within sqrt(2) tolerance.
-    for (const Neighbor& n : later.index.within(point, std::sqrt(2.0) * tolerance, kTwinLimit)) {
+    const double moved = std::max(tolerance, 0.25 * part.extents.norm());
+    // Extents within `tolerance` and the centroid within `moved` puts the 6-point within their
+    // root sum of squares.
+    const double radius = std::hypot(tolerance, moved);
+    for (const Neighbor& n : later.index.within(point, radius, kTwinLimit)) {
       if (later.taken[n.index]) continue;
       const uint32_t c = later.parts[n.index];
       const Component& other = frame.components[c];
       if (other.polygons != part.polygons) continue;
       if ((other.extents - part.extents).norm() > tolerance) continue;
-      if ((other.centroid - part.centroid).norm() > tolerance) continue;
+      if ((other.centroid - part.centroid).norm() > moved) continue;
       later.taken[n.index] = 1;
       --later.remaining;
       return {static_cast<int32_t>(later.frame), static_cast<int32_t>(c)};

@@ -278,6 +278,21 @@ TEST_CASE("correspond: a part hidden for two frames rejoins its flow unchanged",
     CHECK(post.components[1] == std::pair<uint32_t, uint32_t>{1, 2});
     CHECK(post.components[2] == std::pair<uint32_t, uint32_t>{4, 2});
   }
+  SECTION("back a little moved (less than a quarter of its box diagonal): the same flow") {
+    std::vector<Part> moved = all;
+    moved[2].center.x() += 0.2 * moved[2].size.norm();
+    const std::vector<Keyframe> frames = {frame(all), frame(all), frame(hidden), frame(hidden),
+                                          frame(moved)};
+    const Correspondence r = correspond(frames);
+    check_link(r, 4, 2, 1, 2);
+  }
+  SECTION("back far from where it was: a new flow") {
+    std::vector<Part> moved = all;
+    moved[2].center.x() += 0.3 * moved[2].size.norm();
+    const std::vector<Keyframe> frames = {frame(all), frame(all), frame(hidden), frame(hidden),
+                                          frame(moved)};
+    CHECK_FALSE(correspond(frames).pred[4][2].ok());
+  }
   SECTION("back changed: a new flow") {
     std::vector<Part> changed = all;
     changed[2].size *= 1.5;

@@ -225,6 +225,25 @@ TEST_CASE("real histories: mendel90 19631e8 removes the washer and the idler pie
   CHECK(before.size() == 2);
 }
 
+TEST_CASE("real histories: mendel90 dd06aec puts both pieces back, the idler piece 1 mm along x",
+          "[real]") {
+  // Measured on the files: dd06aec has the washer again as it was, and a 680-triangle 26.42 x 37
+  // x 12 piece at (97, 32.5, 5.87): the idler piece of 51399f4 (the same triangle count and box,
+  // at (96, 32.5, 5.87)), 1 mm further along x. Both are their flows back after one version
+  // without them, not a new part and a deletion.
+  LOAD_OR_SKIP(h, "mendel90-wades", "wades_extruder.stl");
+  const int frame = h->frame_of("dd06aec");
+  REQUIRE(frame > 1);
+  REQUIRE(h->frames[frame].components.size() == 3);
+  const auto events = h->events_at(frame);
+  CHECK(count_op(events, Op::added) == 0);
+  CHECK(count_op(h->events_at(frame - 1), Op::deleted) == 0);
+  CHECK(flows_at(*h, frame) == flows_at(*h, frame - 2));
+  REQUIRE(count_op(events, Op::translated) == 1);
+  for (const Event* e : events)
+    if (e->op == Op::translated) CHECK((e->translation - Vec3(1, 0, 0)).norm() < 1e-3);
+}
+
 TEST_CASE("real histories: prusa aa7f08d fills the eleven shells inside the body", "[real]") {
   // Measured on the files: before, the body and eleven small closed shells at z 1.2 to 7.2
   // inside its box (the trapezoid nut's pieces, 8 to 92 triangles each); after, the body alone,
