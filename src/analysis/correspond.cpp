@@ -78,6 +78,8 @@ struct FramePair {
   double epsilon;
   std::vector<Vec3> cur_offset;   // offsets_to_parent(cur)
   std::vector<Vec3> prev_offset;  // offsets_to_parent(prev)
+  std::vector<uint8_t>
+      copied;  // [cur component]: a copy of an old part that stayed (copies_of_old)
 
   const std::vector<Vec3>& offsets(const Keyframe& frame) const {
     return &frame == &cur ? cur_offset : prev_offset;
@@ -174,14 +176,30 @@ double parts_overlap(const Component& a, const Component& b) {
 // the smaller box lies inside the larger one, the pair is the same part edited in place.
 constexpr double kSamePlace = 0.5;
 
+// Neither the PCA box nor the axis-aligned box within 1% of the part's size: not the same part
+// moved or turned, whatever float noise does to a PCA box.
+bool clearly_other_shape(const Component& a, const Component& b) {
+  constexpr double kOtherShape = 0.01;
+  const double size = std::max(a.extents.norm(), b.extents.norm());
+  const Vec3 box_a = a.bounds_max - a.bounds_min, box_b = b.bounds_max - b.bounds_min;
+  return (a.extents - b.extents).norm() > kOtherShape * size &&
+         (box_a - box_b).norm() > kOtherShape * size;
+}
+
+// A part that is a translated copy of an old part still there unchanged is a duplicate of it,
+// not a moved edit of an old part of another shape: a part deleted while a twin of another was
+// pasted nearby read as "moved and shrank" when the two had the same proportions. A shape no old
+// part had (four legs shortened alike), or a twin that moved (its old place is empty), is free
+// to continue any part.
 bool plausible_edit(const FramePair& pair, uint32_t c, uint32_t p) {
   const Component& a = pair.cur.components[c];
   const Component& b = pair.prev.components[p];
   const double moved =
       pair.aligned ? (a.centroid - b.centroid).norm()
                    : std::abs(pair.cur_offset[c].norm() - pair.prev_offset[p].norm());
-  return moved <= kStayedPut * pair.scale || same_proportions(a, b) ||
-         (pair.aligned && parts_overlap(a, b) >= kSamePlace);
+  if (moved <= kStayedPut * pair.scale) return true;
+  if (pair.copied[c] && clearly_other_shape(a, b)) return false;
+  return same_proportions(a, b) || (pair.aligned && parts_overlap(a, b) >= kSamePlace);
 }
 
 void add_candidate(const FramePair& pair, uint32_t c, uint32_t p, std::vector<Candidate>& out) {
@@ -570,20 +588,60 @@ void rescue_moved_twins(const FramePair& pair, Assignment& assignment) {
 }
 
 // One matching of `cur` to `prev` with the given mode.
+// FramePair::copied: for each part of `cur`, whether it is a translated copy (translated_twin,
+// the same polygon count) of a part of `prev` that continues unchanged (the same exact_key) into
+// `cur`. Only in aligned mode, where "unchanged" means in place.
+std::vector<uint8_t> copies_of_old(const Keyframe& cur, const Keyframe& prev, bool aligned,
+                                   double tolerance) {
+  std::vector<uint8_t> out(cur.components.size(), 0);
+  if (!aligned) return out;
+  std::vector<ExactKey> stayed;
+  for (const Component& a : cur.components)
+    if (finite(a)) stayed.push_back(exact_key(a));
+  std::sort(stayed.begin(), stayed.end());
+  std::vector<double> coordinates;
+  std::vector<uint32_t> index;
+  for (uint32_t p = 0; p < prev.components.size(); ++p) {
+    const Component& b = prev.components[p];
+    if (!finite(b) || !std::binary_search(stayed.begin(), stayed.end(), exact_key(b))) continue;
+    index.push_back(p);
+    coordinates.insert(coordinates.end(), {b.extents.x(), b.extents.y(), b.extents.z()});
+  }
+  if (index.empty()) return out;
+  const KdTree shapes(std::move(coordinates), 3);
+  for (uint32_t c = 0; c < cur.components.size(); ++c) {
+    const Component& a = cur.components[c];
+    if (!finite(a)) continue;
+    const double query[3] = {a.extents.x(), a.extents.y(), a.extents.z()};
+    const double radius = 1.001 * std::max(tolerance, 1e-4 * a.extents.norm());
+    for (const Neighbor& n : shapes.within(query, radius, kTwinLimit)) {
+      const Component& b = prev.components[index[n.index]];
+      if (b.polygons == a.polygons && self_similar(a, b, tolerance) &&
+          translated_twin(a, b, tolerance) && exact_key(a) != exact_key(b)) {
+        out[c] = 1;
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 std::vector<int32_t> match_with(const Keyframe& cur, const Keyframe& prev, bool aligned,
                                 double alpha, double epsilon) {
   const size_t n = cur.components.size();
   const size_t m = prev.components.size();
   const double larger = std::max(safe_scale(cur.scale), safe_scale(prev.scale));
   // Both frames degenerate to a point: any unit will do, every shape error is 0 anyway.
-  const FramePair pair{.cur = cur,
-                       .prev = prev,
-                       .scale = larger > 0 ? larger : 1.0,
-                       .aligned = aligned,
-                       .alpha = alpha,
-                       .epsilon = epsilon,
-                       .cur_offset = offsets_to_parent(cur),
-                       .prev_offset = offsets_to_parent(prev)};
+  const FramePair pair{
+      .cur = cur,
+      .prev = prev,
+      .scale = larger > 0 ? larger : 1.0,
+      .aligned = aligned,
+      .alpha = alpha,
+      .epsilon = epsilon,
+      .cur_offset = offsets_to_parent(cur),
+      .prev_offset = offsets_to_parent(prev),
+      .copied = copies_of_old(cur, prev, aligned, epsilon * (larger > 0 ? larger : 1.0))};
   Assignment assignment{std::vector<int32_t>(n, -1), std::vector<int32_t>(m, -1),
                         std::vector<uint8_t>(n, 0)};
   match_identical(pair, assignment);

@@ -473,3 +473,28 @@ TEST_CASE("correspond: twins hidden one after the other each rejoin their own fl
   check_link(r, 5, 2, 3, 1);
   check_link(r, 5, 1, 4, 1);
 }
+
+TEST_CASE("correspond: a deleted leg and a pasted copy of another are not one leg moved",
+          "[analysis]") {
+  // A large leg at (-0.9, -0.4) and a small one of the same proportions at (0.9, 0.4). The large
+  // one is deleted and a copy of the small one pasted 0.2 beside where it stood: by S that is the
+  // large leg moved and shrunk to two thirds, but it is a copy of a part still there.
+  auto table_mesh = [](bool edited) {
+    Mesh m = test::box({0, 0, 1.6}, {2, 1, 0.1});
+    test::append(m, test::box({0.9, 0.4, 0.5}, {0.1, 0.1, 1}));
+    if (edited)
+      test::append(m, test::box({-0.7, -0.4, 0.5}, {0.1, 0.1, 1}));
+    else
+      test::append(m, test::box({-0.9, -0.4, 0.75}, {0.15, 0.15, 1.5}));
+    return m;
+  };
+  const std::vector<Keyframe> frames = {make_keyframe(table_mesh(false)),
+                                        make_keyframe(table_mesh(true))};
+  REQUIRE(frames[1].components.size() == 3);
+  const Correspondence r = correspond(frames);
+  for (uint32_t c = 0; c < 3; ++c) {
+    const Component& part = frames[1].components[c];
+    INFO("part at " << part.centroid.transpose());
+    CHECK(r.pred[1][c].ok() == (part.centroid.x() > -0.5));
+  }
+}
