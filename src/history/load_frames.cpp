@@ -70,18 +70,10 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
   SurfacePool pool;  // unchanged parts are kept once over the history
   std::atomic<size_t> finished{0};
   std::atomic<uint64_t> polygons{0};
-  parallel_for(todo.size(), [&](size_t t) {
-    struct Tick {  // after each version, whichever way it ends
-      std::atomic<size_t>& finished;
-      Progress* progress;
-      size_t total;
-      std::atomic<uint64_t>& polygons;
-      ~Tick() {
-        size_t done = finished.fetch_add(1) + 1;
-        if (progress) progress->update(done, total, polygons.load());
-      }
-    } tick{finished, progress, todo.size(), polygons};
-    size_t i = todo[t];
+  // Whether a version's model read files beside it (a glTF's buffers): then another version
+  // with the same key (the same .gltf blob) may have other buffers, and is read on its own.
+  std::vector<uint8_t> with_siblings(n, 0);
+  auto load = [&](size_t i) {
     const FrameSource& src = sources[i];
     FrameInfo& f = frames[i];
     if (!src.status.ok()) {
@@ -135,6 +127,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       Keyframe k = make_keyframe(loaded.mesh, options, &pool);
       loaded = LoadResult{};  // the mesh goes before the keyframe is written to the cache
       mesh_hold.release();
+      with_siblings[i] = read_siblings;
       if (!cache_key.empty() && !read_siblings)
         cache->store(cache_key, {k, f.format, f.warning});
       f.components = uint32_t(k.components.size());
@@ -149,7 +142,29 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       // One bad version must not stop the history: mark it and go on.
       f.status = {FrameStatus::Kind::unreadable, e.what()};
     }
+  };
+  parallel_for(todo.size(), [&](size_t t) {
+    struct Tick {  // after each version, whichever way it ends
+      std::atomic<size_t>& finished;
+      Progress* progress;
+      size_t total;
+      std::atomic<uint64_t>& polygons;
+      ~Tick() {
+        size_t done = finished.fetch_add(1) + 1;
+        if (progress) progress->update(done, total, polygons.load());
+      }
+    } tick{finished, progress, todo.size(), polygons};
+    load(todo[t]);
   });
+  std::vector<size_t> again;
+  for (size_t i = 0; i < n; ++i) {
+    if (leader[i] != i && with_siblings[leader[i]]) {
+      sizes[i] = sizes[leader[i]];  // the same blob
+      leader[i] = i;
+      again.push_back(i);
+    }
+  }
+  parallel_for(again.size(), [&](size_t t) { load(again[t]); });
 
   for (size_t i = 0; i < n; ++i) {
     if (leader[i] != i) {

@@ -1,8 +1,10 @@
 // End-to-end: `git meshlog check` alone and under a real `git bisect run`, in throwaway
 // repositories.
 #include <catch2/catch.hpp>
+#include <cstring>
 #include <filesystem>
 
+#include "io/model_bytes.hpp"
 #include "support/git_repo.hpp"
 #include "support/mesh_builders.hpp"
 #include "support/meshlog_runner.hpp"
@@ -228,4 +230,22 @@ TEST_CASE("check: malformed input gives a clear message and the documented exit 
   ProcessResult help = run({"-h"});
   CHECK(help.exit_code == 0);
   CHECK(contains(help.out, "usage: git meshlog check [<options>] <path> --part <selector>"));
+}
+
+// A glTF's geometry can live in its .bin: a commit that changes only the .bin leaves the .gltf's
+// blob as it was, and each revision's own .bin must be read.
+TEST_CASE("check: a .gltf whose .bin changed is checked with each revision's .bin", "[cli]") {
+  GitRepo repo;
+  repo.write("m.gltf", instanced_gltf("tri.bin"));
+  repo.write("tri.bin", triangle_buffer());
+  const std::string good = repo.commit("first");
+  std::string moved = triangle_buffer();
+  const float x = 0.5f;
+  std::memcpy(moved.data() + 12, &x, 4);  // the second corner moves from x 1 to 0.5
+  repo.write("tri.bin", moved);
+  repo.commit("move a corner");
+  ProcessResult r = git_meshlog(repo.dir(), {"check", "m.gltf", "--part", "1", "--against", good});
+  INFO(r.out << r.err);
+  CHECK(r.exit_code == 1);
+  CHECK(contains(r.out, "bad: part 1"));
 }

@@ -1,5 +1,6 @@
 // End-to-end: `git meshlog <path>` through the real git, in throwaway repositories.
 #include <catch2/catch.hpp>
+#include <cstring>
 #include <filesystem>
 
 #include "io/model_bytes.hpp"
@@ -284,6 +285,34 @@ TEST_CASE("log: a glTF reads its .bin from the same commit, not from the work tr
   REQUIRE(r.exit_code == 0);
   CHECK(contains(r.out, "\"right\" moved by (4, 0, 0)"));
   CHECK(!contains(r.out, "unreadable"));
+}
+
+TEST_CASE("log: two versions with the same .gltf blob and other buffers are read apart", "[cli]") {
+  // The .gltf goes back to its first bytes in the third commit while its buffer has moved a
+  // corner since the first: the first and the third version are not the same model.
+  GitRepo repo;
+  const std::string gltf = meshlog::test::instanced_gltf("tri.bin");
+  repo.write("scene.gltf", gltf);
+  repo.write("tri.bin", meshlog::test::triangle_buffer());
+  repo.commit("Scene");
+  std::string moved = gltf;
+  const std::string from = "\"translation\": [10, 0, 0]";
+  const size_t at = moved.find(from);
+  REQUIRE(at != std::string::npos);
+  moved.replace(at, from.size(), "\"translation\": [12, 0, 0]");
+  repo.write("scene.gltf", moved);
+  repo.commit("Move the right one");
+  std::string buffer = meshlog::test::triangle_buffer();
+  const float x = 0.5f;
+  std::memcpy(buffer.data() + 12, &x, 4);  // the second corner from x 1 to 0.5
+  repo.write("scene.gltf", gltf);
+  repo.write("tri.bin", buffer);
+  repo.commit("Back, with a corner moved");
+  ProcessResult r = git_meshlog(repo.dir(), {"--color=never", "--format=json", "scene.gltf"});
+  INFO(r.out << r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK(!contains(r.out, "\"restores\""));
+  CHECK(contains(r.out, "\"op\": \"size_decreased\""));
 }
 
 TEST_CASE("log: a part missing from one version and back in the next is named both times",
