@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <utility>
 
@@ -464,16 +465,47 @@ void detect_instances(const Context& context, const std::vector<int64_t>& templa
     const size_t k = events[i].flow - 1;
     if (k < by_flow.size() && context.ids[k] == events[i].flow) by_flow[k].push_back(i);
   }
+  // Flows by the frame and op of each of their shape edits. A twin that shares a duplicate's life
+  // has the duplicate's first shape edit, so beyond the nearest kMaxTwins only the flows with
+  // that edit are tried: in a group of hundreds of legs the one the copy shares its edits with
+  // is seldom among the nearest.
+  std::map<std::pair<uint32_t, Op>, std::vector<size_t>> by_shape_edit;
+  for (size_t k = 0; k < by_flow.size(); ++k)
+    for (size_t i : by_flow[k])
+      if (is_shape_op(events[i].op)) by_shape_edit[{events[i].frame, events[i].op}].push_back(k);
+  // Flow t's component at `frame`, if it has one.
+  auto component_at = [&](size_t t, uint32_t frame) -> std::optional<uint32_t> {
+    for (const auto& [f, c] : context.presence[t])
+      if (f == frame) return c;
+    return std::nullopt;
+  };
   std::vector<Event> found;
   for (size_t d = 0; d < templates.size(); ++d) {
     if (templates[d] < 0) continue;
+    const uint32_t born = context.first(d);
+    const uint32_t own = context.presence[d].front().second;
     std::vector<size_t> sources = {static_cast<size_t>(templates[d])};
     sources.insert(sources.end(), twins[d].begin(), twins[d].end());
+    if (twins[d].size() == kMaxTwins) {
+      const auto mine = later_ops(events, by_flow[d], born);
+      const auto edit =
+          std::find_if(mine.begin(), mine.end(), [](const Event* e) { return is_shape_op(e->op); });
+      if (edit != mine.end()) {
+        const uint32_t group = context.component(born, own).group;
+        for (size_t t : by_shape_edit[{(*edit)->frame, (*edit)->op}]) {
+          const std::optional<uint32_t> there = component_at(t, born);
+          if (t == d || context.first(t) >= born || !there ||
+              context.component(born, *there).group != group ||
+              std::find(sources.begin(), sources.end(), t) != sources.end())
+            continue;
+          sources.push_back(t);
+        }
+      }
+    }
     for (size_t t : sources) {
       if (!shares_life(context, events, by_flow, d, t)) continue;
-      const uint32_t born = context.first(d);
-      Event event = make_event(born, Op::instanced, context.ids[d],
-                               context.component(born, context.presence[d].front().second).centroid);
+      Event event =
+          make_event(born, Op::instanced, context.ids[d], context.component(born, own).centroid);
       event.template_flow = static_cast<int32_t>(context.ids[t]);
       found.push_back(event);
       break;

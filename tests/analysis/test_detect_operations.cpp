@@ -417,3 +417,24 @@ TEST_CASE("detect_operations: an instance of a farther twin names that twin", "[
   REQUIRE(inst.size() == 1);
   CHECK(inst[0].template_flow == 1);
 }
+
+TEST_CASE("detect_operations: an instance of a twin beyond the nearest 63 names that twin",
+          "[analysis]") {
+  // 100 equal twins in a row at x = 0, 3, 6, ...; the copy C appears beside the last one and is
+  // later refined together with the first alone, which is 97 twins farther than the nearest.
+  std::vector<Component> before, born, refined;
+  std::vector<Entries> rows;
+  for (uint32_t k = 0; k < 100; ++k) {
+    before.push_back(part({3.0 * k, 0, 0}));
+    rows.push_back({{0, k}, {1, k}, {2, k}});
+  }
+  born = before;
+  born.push_back(part({3.0 * 99 + 1.5, 4, 0}));
+  refined = born;
+  refined[0].polygons = refined[100].polygons = 48;
+  rows.push_back({{1, 100}, {2, 100}});
+  const Timeline t = run({frame(before, 400), frame(born, 400), frame(refined, 400)}, rows);
+  const auto inst = find(t, 1, 101, Op::instanced);
+  REQUIRE(inst.size() == 1);
+  CHECK(inst[0].template_flow == 1);
+}
