@@ -587,7 +587,57 @@ void rescue_moved_twins(const FramePair& pair, Assignment& assignment) {
   }
 }
 
-// One matching of `cur` to `prev` with the given mode.
+// A part scaled alike on every axis and moved, further than S allows for its change of size:
+// by S a new part and its old self deleted. Among the parts still unmatched after every pass, a
+// new one with the same polygon count and proportions (same_proportions) as an old one, at
+// most 4 times larger or smaller and within kMoveAllowance of the model size, continues it,
+// nearest pairs first. Not a copy of a part still there (FramePair::copied), and aligned mode
+// only, where distances compare.
+void rescue_scaled_parts(const FramePair& pair, Assignment& assignment) {
+  if (!pair.aligned) return;
+  constexpr double kMaxScale = 4;
+  constexpr double kSameSize = 0.05;  // |log| of the size ratio
+  std::vector<uint32_t> prev;
+  std::vector<double> coordinates;  // unit extents: the proportions' first test
+  for (uint32_t p = 0; p < assignment.cur_of.size(); ++p) {
+    const Component& b = pair.prev.components[p];
+    if (assignment.cur_of[p] >= 0 || !finite(b) || !(b.extents.norm() > 0)) continue;
+    prev.push_back(p);
+    const Vec3 unit = b.extents / b.extents.norm();
+    coordinates.insert(coordinates.end(), {unit.x(), unit.y(), unit.z()});
+  }
+  if (prev.empty()) return;
+  const KdTree aspects(std::move(coordinates), 3);
+  std::vector<std::tuple<double, uint32_t, uint32_t>> candidates;  // (distance, cur, prev)
+  for (uint32_t c = 0; c < assignment.prev_of.size(); ++c) {
+    const Component& a = pair.cur.components[c];
+    if (assignment.prev_of[c] >= 0 || pair.copied[c] || !finite(a) || !(a.extents.norm() > 0))
+      continue;
+    const Vec3 unit = a.extents / a.extents.norm();
+    const double query[3] = {unit.x(), unit.y(), unit.z()};
+    for (const Neighbor& n : aspects.within(query, kSameAspect, kTwinLimit)) {
+      const uint32_t p = prev[n.index];
+      const Component& b = pair.prev.components[p];
+      const double ratio = a.extents.norm() / b.extents.norm();
+      const double distance = (a.centroid - b.centroid).norm();
+      // A part that kept its size may have gone anywhere within the allowance; one that was
+      // resized too, only as far as twice its size: resized parts of a kind are many.
+      const double reach = std::abs(std::log(ratio)) < kSameSize
+                               ? kMoveAllowance * pair.scale
+                               : 2 * std::max(a.extents.norm(), b.extents.norm());
+      if (a.polygons != b.polygons || ratio > kMaxScale || ratio < 1 / kMaxScale ||
+          distance > reach || !same_proportions(a, b))
+        continue;
+      candidates.emplace_back(distance, c, p);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  for (const auto& [distance, c, p] : candidates) {
+    if (assignment.prev_of[c] >= 0 || assignment.cur_of[p] >= 0) continue;
+    assignment.link(c, p);
+  }
+}
+
 // FramePair::copied: for each part of `cur`, whether it is a translated copy (translated_twin,
 // the same polygon count) of a part of `prev` that continues unchanged (the same exact_key) into
 // `cur`. Only in aligned mode, where "unchanged" means in place.
@@ -626,6 +676,7 @@ std::vector<uint8_t> copies_of_old(const Keyframe& cur, const Keyframe& prev, bo
   return out;
 }
 
+// One matching of `cur` to `prev` with the given mode.
 std::vector<int32_t> match_with(const Keyframe& cur, const Keyframe& prev, bool aligned,
                                 double alpha, double epsilon) {
   const size_t n = cur.components.size();
@@ -649,6 +700,7 @@ std::vector<int32_t> match_with(const Keyframe& cur, const Keyframe& prev, bool 
   enforce_group_votes(pair, assignment);
   reassign_twins(pair, assignment);
   rescue_moved_twins(pair, assignment);
+  rescue_scaled_parts(pair, assignment);
   return assignment.prev_of;
 }
 

@@ -498,3 +498,22 @@ TEST_CASE("correspond: a deleted leg and a pasted copy of another are not one le
     CHECK(r.pred[1][c].ok() == (part.centroid.x() > -0.5));
   }
 }
+
+TEST_CASE("correspond: a part scaled alike on every axis and moved away continues its flow",
+          "[analysis]") {
+  // The desk's block doubled in size and moved by 1.2 (twice its old size is 1.1, its new one
+  // 2.2): further than S accepts for such a change, but nothing else has its proportions.
+  const std::vector<Part> all = desk();
+  std::vector<Part> scaled = all;
+  scaled[3].size *= 2;
+  scaled[3].center += Vec3(0, 1.2, 0);
+  std::vector<Part> far = all;  // the same, moved by more than twice its new size
+  far[3].size *= 2;
+  far[3].center += Vec3(0, 5, 0);
+  SECTION("near") {
+    check_link(correspond({frame(all), frame(scaled)}), 1, 3, 0, 3);
+  }
+  SECTION("far") {
+    CHECK_FALSE(correspond({frame(all), frame(far)}).pred[1][3].ok());
+  }
+}
