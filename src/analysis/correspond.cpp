@@ -78,8 +78,8 @@ struct FramePair {
   double epsilon;
   std::vector<Vec3> cur_offset;   // offsets_to_parent(cur)
   std::vector<Vec3> prev_offset;  // offsets_to_parent(prev)
-  std::vector<uint8_t>
-      copied;  // [cur component]: a copy of an old part that stayed (copies_of_old)
+  // [cur component]: a translated copy of an old part that stayed (copies_of_old)
+  std::vector<uint8_t> copied;
 
   const std::vector<Vec3>& offsets(const Keyframe& frame) const {
     return &frame == &cur ? cur_offset : prev_offset;
@@ -590,9 +590,9 @@ void rescue_moved_twins(const FramePair& pair, Assignment& assignment) {
 // A part scaled alike on every axis and moved, further than S allows for its change of size:
 // by S a new part and its old self deleted. Among the parts still unmatched after every pass, a
 // new one with the same polygon count and proportions (same_proportions) as an old one, at
-// most 4 times larger or smaller and within kMoveAllowance of the model size, continues it,
-// nearest pairs first. Not a copy of a part still there (FramePair::copied), and aligned mode
-// only, where distances compare.
+// most 4 times larger or smaller, continues it, nearest pairs first: within kMoveAllowance of
+// the model size when it kept its size, within twice its size when it was resized. Not a copy
+// of a part still there (FramePair::copied), and aligned mode only, where distances compare.
 void rescue_scaled_parts(const FramePair& pair, Assignment& assignment) {
   if (!pair.aligned) return;
   constexpr double kMaxScale = 4;
