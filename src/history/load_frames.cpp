@@ -116,6 +116,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       }
       ByteBudget::Hold mesh_hold = building.take(sizes[i]);
       LoadResult loaded = load_mesh(read.bytes, src.file_name, read_sibling, limits);
+      with_siblings[i] = read_siblings;  // also when it failed: a missing buffer, say
       read.bytes = Bytes();
       hold.release();
       if (!loaded.ok()) {
@@ -127,7 +128,6 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       Keyframe k = make_keyframe(loaded.mesh, options, &pool);
       loaded = LoadResult{};  // the mesh goes before the keyframe is written to the cache
       mesh_hold.release();
-      with_siblings[i] = read_siblings;
       if (!cache_key.empty() && !read_siblings)
         cache->store(cache_key, {k, f.format, f.warning});
       f.components = uint32_t(k.components.size());
