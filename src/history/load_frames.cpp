@@ -106,6 +106,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       if (src.read_sibling)
         read_sibling = [&](std::string_view name) {
           read_siblings = true;
+          with_siblings[i] = 1;  // also when reading it fails: a missing buffer, say
           return src.read_sibling(name);
         };
       ByteBudget::Hold hold = in_flight.take(sizes[i]);
@@ -116,7 +117,6 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       }
       ByteBudget::Hold mesh_hold = building.take(sizes[i]);
       LoadResult loaded = load_mesh(read.bytes, src.file_name, read_sibling, limits);
-      with_siblings[i] = read_siblings;  // also when it failed: a missing buffer, say
       read.bytes = Bytes();
       hold.release();
       if (!loaded.ok()) {
