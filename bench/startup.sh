@@ -1,0 +1,51 @@
+#!/usr/bin/env bash
+# bench/startup.sh: what a git-meshlog process costs before it reads anything — the dynamic
+# libraries it links and git_libgit2_init — measured on stand-alone programs that link the same
+# Debian libraries and do nothing else, against `git-meshlog --version` itself.
+#
+#   bench/startup.sh [runs]
+#
+# Builds the programs in a temporary folder (g++, the installed libgit2 and Assimp headers), runs
+# each `runs` times (default 50) and prints the mean wall time per run in ms.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+runs=${1:-50}
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+cat >"$tmp/empty.cpp" <<'CPP'
+int main() { return 0; }
+CPP
+cat >"$tmp/git.cpp" <<'CPP'
+#include <git2.h>
+int main(int argc, char**) { if (argc > 1) git_libgit2_init(); return 0; }
+CPP
+cat >"$tmp/assimp.cpp" <<'CPP'
+#include <assimp/Importer.hpp>
+#include <git2.h>
+int main(int argc, char**) {
+  if (argc > 2) Assimp::Importer importer;
+  if (argc > 1) git_libgit2_init();
+  return 0;
+}
+CPP
+g++ -O2 "$tmp/empty.cpp" -o "$tmp/empty"
+g++ -O2 "$tmp/git.cpp" -o "$tmp/git" -lgit2
+g++ -O2 "$tmp/assimp.cpp" -o "$tmp/assimp" -Wl,--no-as-needed -lgit2 -lassimp
+mean_ms() {  # command...: mean wall ms over $runs runs
+  local start end
+  start=$(date +%s%N)
+  for ((i = 0; i < runs; i++)); do "$@" >/dev/null; done
+  end=$(date +%s%N)
+  echo $(((end - start) / runs / 1000)) | awk '{ printf "%.1f", $1 / 1000 }'
+}
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+printf '%-44s %8s\n' "program" "ms/run"
+printf '%-44s %8s\n' "empty" "$(mean_ms "$tmp/empty")"
+printf '%-44s %8s\n' "linking libgit2" "$(mean_ms "$tmp/git")"
+printf '%-44s %8s\n' "linking libgit2, git_libgit2_init" "$(mean_ms "$tmp/git" x)"
+printf '%-44s %8s\n' "linking libgit2 and Assimp" "$(mean_ms "$tmp/assimp")"
+printf '%-44s %8s\n' "linking libgit2 and Assimp, git_libgit2_init" "$(mean_ms "$tmp/assimp" x)"
+if [ -x build/git-meshlog ]; then
+  printf '%-44s %8s\n' "git-meshlog --version" "$(mean_ms build/git-meshlog --version)"
+fi
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
