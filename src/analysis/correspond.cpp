@@ -78,6 +78,8 @@ struct FramePair {
   double epsilon;
   std::vector<Vec3> cur_offset;   // offsets_to_parent(cur)
   std::vector<Vec3> prev_offset;  // offsets_to_parent(prev)
+  // [cur component]: a translated copy of an old part that stayed (copies_of_old)
+  std::vector<uint8_t> copied;
 
   const std::vector<Vec3>& offsets(const Keyframe& frame) const {
     return &frame == &cur ? cur_offset : prev_offset;
@@ -174,14 +176,30 @@ double parts_overlap(const Component& a, const Component& b) {
 // the smaller box lies inside the larger one, the pair is the same part edited in place.
 constexpr double kSamePlace = 0.5;
 
+// Neither the PCA box nor the axis-aligned box within 1% of the part's size: not the same part
+// moved or turned, whatever float noise does to a PCA box.
+bool clearly_other_shape(const Component& a, const Component& b) {
+  constexpr double kOtherShape = 0.01;
+  const double size = std::max(a.extents.norm(), b.extents.norm());
+  const Vec3 box_a = a.bounds_max - a.bounds_min, box_b = b.bounds_max - b.bounds_min;
+  return (a.extents - b.extents).norm() > kOtherShape * size &&
+         (box_a - box_b).norm() > kOtherShape * size;
+}
+
+// A part that is a translated copy of an old part still there unchanged is a duplicate of it,
+// not a moved edit of an old part of another shape: a part deleted while a twin of another was
+// pasted nearby read as "moved and shrank" when the two had the same proportions. A shape no old
+// part had (four legs shortened alike), or a twin that moved (its old place is empty), is free
+// to continue any part.
 bool plausible_edit(const FramePair& pair, uint32_t c, uint32_t p) {
   const Component& a = pair.cur.components[c];
   const Component& b = pair.prev.components[p];
   const double moved =
       pair.aligned ? (a.centroid - b.centroid).norm()
                    : std::abs(pair.cur_offset[c].norm() - pair.prev_offset[p].norm());
-  return moved <= kStayedPut * pair.scale || same_proportions(a, b) ||
-         (pair.aligned && parts_overlap(a, b) >= kSamePlace);
+  if (moved <= kStayedPut * pair.scale) return true;
+  if (pair.copied[c] && clearly_other_shape(a, b)) return false;
+  return same_proportions(a, b) || (pair.aligned && parts_overlap(a, b) >= kSamePlace);
 }
 
 void add_candidate(const FramePair& pair, uint32_t c, uint32_t p, std::vector<Candidate>& out) {
@@ -569,6 +587,95 @@ void rescue_moved_twins(const FramePair& pair, Assignment& assignment) {
   }
 }
 
+// A part scaled alike on every axis and moved, further than S allows for its change of size:
+// by S a new part and its old self deleted. Among the parts still unmatched after every pass, a
+// new one with the same polygon count and proportions (same_proportions) as an old one, at
+// most 4 times larger or smaller, continues it, nearest pairs first: within kMoveAllowance of
+// the model size when it kept its size, within twice its size when it was resized. Not a copy
+// of a part still there (FramePair::copied), and aligned mode only, where distances compare.
+void rescue_scaled_parts(const FramePair& pair, Assignment& assignment) {
+  if (!pair.aligned) return;
+  constexpr double kMaxScale = 4;
+  constexpr double kSameSize = 0.05;  // |log| of the size ratio
+  std::vector<uint32_t> prev;
+  std::vector<double> coordinates;  // unit extents: the proportions' first test
+  for (uint32_t p = 0; p < assignment.cur_of.size(); ++p) {
+    const Component& b = pair.prev.components[p];
+    if (assignment.cur_of[p] >= 0 || !finite(b) || !(b.extents.norm() > 0)) continue;
+    prev.push_back(p);
+    const Vec3 unit = b.extents / b.extents.norm();
+    coordinates.insert(coordinates.end(), {unit.x(), unit.y(), unit.z()});
+  }
+  if (prev.empty()) return;
+  const KdTree aspects(std::move(coordinates), 3);
+  std::vector<std::tuple<double, uint32_t, uint32_t>> candidates;  // (distance, cur, prev)
+  for (uint32_t c = 0; c < assignment.prev_of.size(); ++c) {
+    const Component& a = pair.cur.components[c];
+    if (assignment.prev_of[c] >= 0 || pair.copied[c] || !finite(a) || !(a.extents.norm() > 0))
+      continue;
+    const Vec3 unit = a.extents / a.extents.norm();
+    const double query[3] = {unit.x(), unit.y(), unit.z()};
+    for (const Neighbor& n : aspects.within(query, kSameAspect, kTwinLimit)) {
+      const uint32_t p = prev[n.index];
+      const Component& b = pair.prev.components[p];
+      const double ratio = a.extents.norm() / b.extents.norm();
+      const double distance = (a.centroid - b.centroid).norm();
+      // A part that kept its size may have gone anywhere within the allowance; one that was
+      // resized too, only as far as twice its size: resized parts of a kind are many.
+      const double reach = std::abs(std::log(ratio)) < kSameSize
+                               ? kMoveAllowance * pair.scale
+                               : 2 * std::max(a.extents.norm(), b.extents.norm());
+      if (a.polygons != b.polygons || ratio > kMaxScale || ratio < 1 / kMaxScale ||
+          distance > reach || !same_proportions(a, b))
+        continue;
+      candidates.emplace_back(distance, c, p);
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  for (const auto& [distance, c, p] : candidates) {
+    if (assignment.prev_of[c] >= 0 || assignment.cur_of[p] >= 0) continue;
+    assignment.link(c, p);
+  }
+}
+
+// FramePair::copied: for each part of `cur`, whether it is a translated copy (translated_twin,
+// the same polygon count) of a part of `prev` that continues unchanged (the same exact_key) into
+// `cur`. Only in aligned mode, where "unchanged" means in place.
+std::vector<uint8_t> copies_of_old(const Keyframe& cur, const Keyframe& prev, bool aligned,
+                                   double tolerance) {
+  std::vector<uint8_t> out(cur.components.size(), 0);
+  if (!aligned) return out;
+  std::vector<ExactKey> stayed;
+  for (const Component& a : cur.components)
+    if (finite(a)) stayed.push_back(exact_key(a));
+  std::sort(stayed.begin(), stayed.end());
+  std::vector<double> coordinates;
+  std::vector<uint32_t> index;
+  for (uint32_t p = 0; p < prev.components.size(); ++p) {
+    const Component& b = prev.components[p];
+    if (!finite(b) || !std::binary_search(stayed.begin(), stayed.end(), exact_key(b))) continue;
+    index.push_back(p);
+    coordinates.insert(coordinates.end(), {b.extents.x(), b.extents.y(), b.extents.z()});
+  }
+  if (index.empty()) return out;
+  const KdTree shapes(std::move(coordinates), 3);
+  for (uint32_t c = 0; c < cur.components.size(); ++c) {
+    const Component& a = cur.components[c];
+    if (!finite(a)) continue;
+    const double query[3] = {a.extents.x(), a.extents.y(), a.extents.z()};
+    const double radius = 1.001 * std::max(tolerance, 1e-4 * a.extents.norm());
+    for (const Neighbor& n : shapes.within(query, radius, kTwinLimit)) {
+      const Component& b = prev.components[index[n.index]];
+      if (b.polygons == a.polygons && self_similar(a, b, tolerance) &&
+          translated_twin(a, b, tolerance) && exact_key(a) != exact_key(b)) {
+        out[c] = 1;
+        break;
+      }
+    }
+  }
+  return out;
+}
+
 // One matching of `cur` to `prev` with the given mode.
 std::vector<int32_t> match_with(const Keyframe& cur, const Keyframe& prev, bool aligned,
                                 double alpha, double epsilon) {
@@ -576,14 +683,16 @@ std::vector<int32_t> match_with(const Keyframe& cur, const Keyframe& prev, bool 
   const size_t m = prev.components.size();
   const double larger = std::max(safe_scale(cur.scale), safe_scale(prev.scale));
   // Both frames degenerate to a point: any unit will do, every shape error is 0 anyway.
-  const FramePair pair{.cur = cur,
-                       .prev = prev,
-                       .scale = larger > 0 ? larger : 1.0,
-                       .aligned = aligned,
-                       .alpha = alpha,
-                       .epsilon = epsilon,
-                       .cur_offset = offsets_to_parent(cur),
-                       .prev_offset = offsets_to_parent(prev)};
+  const FramePair pair{
+      .cur = cur,
+      .prev = prev,
+      .scale = larger > 0 ? larger : 1.0,
+      .aligned = aligned,
+      .alpha = alpha,
+      .epsilon = epsilon,
+      .cur_offset = offsets_to_parent(cur),
+      .prev_offset = offsets_to_parent(prev),
+      .copied = copies_of_old(cur, prev, aligned, epsilon * (larger > 0 ? larger : 1.0))};
   Assignment assignment{std::vector<int32_t>(n, -1), std::vector<int32_t>(m, -1),
                         std::vector<uint8_t>(n, 0)};
   match_identical(pair, assignment);
@@ -591,6 +700,7 @@ std::vector<int32_t> match_with(const Keyframe& cur, const Keyframe& prev, bool 
   enforce_group_votes(pair, assignment);
   reassign_twins(pair, assignment);
   rescue_moved_twins(pair, assignment);
+  rescue_scaled_parts(pair, assignment);
   return assignment.prev_of;
 }
 
@@ -694,9 +804,11 @@ OpenParts open_parts(const Keyframe& frame, uint32_t index, const std::vector<Li
 }
 
 // Frame skipping (§4.1): part p of frame k, continued by nothing in frame k+1, rejoins the open
-// part of the earliest later frame whose descriptor is unchanged: box and centroid each within
-// epsilon × the larger scale, and the same polygon count. Anything less strict would let a new
-// part that merely resembles a long-deleted one inherit its history. Returns the link or none.
+// part of the earliest later frame whose descriptor is unchanged: box each within epsilon × the
+// larger scale, the same polygon count, and the centroid within that too or moved by less than
+// a quarter of the part's own PCA box diagonal (a piece left out of one export and back a little
+// moved: mendel90 dd06aec). Anything less strict would let a new part that merely resembles a
+// long-deleted one inherit its history. Returns the link or none.
 Link rejoin(const std::vector<Keyframe>& frames, uint32_t k, uint32_t p,
             std::vector<OpenParts>& open, double epsilon) {
   const Component& part = frames[k].components[p];
@@ -710,14 +822,17 @@ Link rejoin(const std::vector<Keyframe>& frames, uint32_t k, uint32_t p,
     const Keyframe& frame = frames[later.frame];
     const double tolerance =
         epsilon * std::max(safe_scale(frames[k].scale), safe_scale(frame.scale));
-    // Both 3-vectors within `tolerance` puts the 6-point within sqrt(2) tolerance.
-    for (const Neighbor& n : later.index.within(point, std::sqrt(2.0) * tolerance, kTwinLimit)) {
+    const double moved = std::max(tolerance, 0.25 * part.extents.norm());
+    // Extents within `tolerance` and the centroid within `moved` puts the 6-point within their
+    // root sum of squares.
+    const double radius = std::hypot(tolerance, moved);
+    for (const Neighbor& n : later.index.within(point, radius, kTwinLimit)) {
       if (later.taken[n.index]) continue;
       const uint32_t c = later.parts[n.index];
       const Component& other = frame.components[c];
       if (other.polygons != part.polygons) continue;
       if ((other.extents - part.extents).norm() > tolerance) continue;
-      if ((other.centroid - part.centroid).norm() > tolerance) continue;
+      if ((other.centroid - part.centroid).norm() > moved) continue;
       later.taken[n.index] = 1;
       --later.remaining;
       return {static_cast<int32_t>(later.frame), static_cast<int32_t>(c)};

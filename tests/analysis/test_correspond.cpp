@@ -278,6 +278,21 @@ TEST_CASE("correspond: a part hidden for two frames rejoins its flow unchanged",
     CHECK(post.components[1] == std::pair<uint32_t, uint32_t>{1, 2});
     CHECK(post.components[2] == std::pair<uint32_t, uint32_t>{4, 2});
   }
+  SECTION("back a little moved (less than a quarter of its box diagonal): the same flow") {
+    std::vector<Part> moved = all;
+    moved[2].center.x() += 0.2 * moved[2].size.norm();
+    const std::vector<Keyframe> frames = {frame(all), frame(all), frame(hidden), frame(hidden),
+                                          frame(moved)};
+    const Correspondence r = correspond(frames);
+    check_link(r, 4, 2, 1, 2);
+  }
+  SECTION("back far from where it was: a new flow") {
+    std::vector<Part> moved = all;
+    moved[2].center.x() += 0.3 * moved[2].size.norm();
+    const std::vector<Keyframe> frames = {frame(all), frame(all), frame(hidden), frame(hidden),
+                                          frame(moved)};
+    CHECK_FALSE(correspond(frames).pred[4][2].ok());
+  }
   SECTION("back changed: a new flow") {
     std::vector<Part> changed = all;
     changed[2].size *= 1.5;
@@ -457,4 +472,48 @@ TEST_CASE("correspond: twins hidden one after the other each rejoin their own fl
   check_link(r, 4, 1, 1, 1);
   check_link(r, 5, 2, 3, 1);
   check_link(r, 5, 1, 4, 1);
+}
+
+TEST_CASE("correspond: a deleted leg and a pasted copy of another are not one leg moved",
+          "[analysis]") {
+  // A large leg at (-0.9, -0.4) and a small one of the same proportions at (0.9, 0.4). The large
+  // one is deleted and a copy of the small one pasted 0.2 beside where it stood: by S that is the
+  // large leg moved and shrunk to two thirds, but it is a copy of a part still there.
+  auto table_mesh = [](bool edited) {
+    Mesh m = test::box({0, 0, 1.6}, {2, 1, 0.1});
+    test::append(m, test::box({0.9, 0.4, 0.5}, {0.1, 0.1, 1}));
+    if (edited)
+      test::append(m, test::box({-0.7, -0.4, 0.5}, {0.1, 0.1, 1}));
+    else
+      test::append(m, test::box({-0.9, -0.4, 0.75}, {0.15, 0.15, 1.5}));
+    return m;
+  };
+  const std::vector<Keyframe> frames = {make_keyframe(table_mesh(false)),
+                                        make_keyframe(table_mesh(true))};
+  REQUIRE(frames[1].components.size() == 3);
+  const Correspondence r = correspond(frames);
+  for (uint32_t c = 0; c < 3; ++c) {
+    const Component& part = frames[1].components[c];
+    INFO("part at " << part.centroid.transpose());
+    CHECK(r.pred[1][c].ok() == (part.centroid.x() > -0.5));
+  }
+}
+
+TEST_CASE("correspond: a part scaled alike on every axis and moved away continues its flow",
+          "[analysis]") {
+  // The desk's block doubled in size and moved by 1.2 (twice its old size is 1.1, its new one
+  // 2.2): further than S accepts for such a change, but nothing else has its proportions.
+  const std::vector<Part> all = desk();
+  std::vector<Part> scaled = all;
+  scaled[3].size *= 2;
+  scaled[3].center += Vec3(0, 1.2, 0);
+  std::vector<Part> far = all;  // the same, moved by more than twice its new size
+  far[3].size *= 2;
+  far[3].center += Vec3(0, 5, 0);
+  SECTION("near") {
+    check_link(correspond({frame(all), frame(scaled)}), 1, 3, 0, 3);
+  }
+  SECTION("far") {
+    CHECK_FALSE(correspond({frame(all), frame(far)}).pred[1][3].ok());
+  }
 }
