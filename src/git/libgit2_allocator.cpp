@@ -15,11 +15,13 @@ void* git_malloc(size_t n, const char*, int) {
 }
 
 // An object's inflated bytes are allocated here: calloc leaves a fresh mapping untouched, so the
-// advice still applies to all of it.
+// advice still applies to all of it. A product that does not fit is refused here, as libgit2
+// expects (nullptr), not left to calloc (which a sanitizer's calloc reports instead).
 void* git_calloc(size_t count, size_t size, const char*, int) {
+  size_t bytes = 0;
+  if (__builtin_mul_overflow(count, size, &bytes)) return nullptr;
   void* p = std::calloc(count, size);
-  if (p && count * size >= kOwnMappingBytes)  // calloc checked that the product fits
-    advise_huge_pages(p, count * size);
+  if (p && bytes >= kOwnMappingBytes) advise_huge_pages(p, bytes);
   return p;
 }
 
