@@ -286,14 +286,9 @@ LoadResult read_obj(std::string_view bytes, size_t pieces_wanted) {
   }
   // Sized once; the pieces fill them in place. Vec3 has no initialisation to pay for; the
   // indices are zeroed once.
-  mesh.positions.reserve(vertices);
-  mesh.triangles.reserve(triangles);
   mesh.positions.resize(vertices);
   mesh.triangles.resize(triangles);
-  if (named) {
-    mesh.triangle_names.reserve(triangles);
-    mesh.triangle_names.resize(triangles);
-  }
+  if (named) mesh.triangle_names.resize(triangles);
 
   std::vector<Slots> slots;
   slots.reserve(n);
