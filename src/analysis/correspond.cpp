@@ -537,21 +537,54 @@ bool translated_twin(const Component& a, const Component& b, double tolerance) {
          ((a.centroid - a.bounds_min) - (b.centroid - b.bounds_min)).norm() <= tolerance;
 }
 
+// The parts of one frame that pass a filter, indexed by their PCA extents, so that an old part's
+// translated twins (the same polygon count, self_similar and translated_twin) are found without
+// a pass over all of them.
+class TwinIndex {
+ public:
+  template <class Keep>
+  TwinIndex(const Keyframe& frame, Keep keep) : frame_(frame) {
+    std::vector<double> coordinates;
+    for (uint32_t p = 0; p < frame.components.size(); ++p) {
+      const Component& b = frame.components[p];
+      if (!finite(b) || !keep(p)) continue;
+      parts_.push_back(p);
+      coordinates.insert(coordinates.end(), {b.extents.x(), b.extents.y(), b.extents.z()});
+    }
+    tree_ = KdTree(std::move(coordinates), 3);
+  }
+  bool empty() const { return parts_.empty(); }
+
+  // The indexed parts that are translated twins of `a`, nearest in extents first, from at most
+  // `limit` candidates.
+  std::vector<uint32_t> twins_of(const Component& a, double tolerance, uint32_t limit) const {
+    std::vector<uint32_t> out;
+    const double query[3] = {a.extents.x(), a.extents.y(), a.extents.z()};
+    // self_similar's own relative tolerance, and a hair more for rounding.
+    const double radius = 1.001 * std::max(tolerance, 1e-4 * a.extents.norm());
+    for (const Neighbor& n : tree_.within(query, radius, limit)) {
+      const uint32_t p = parts_[n.index];
+      const Component& b = frame_.components[p];
+      if (b.polygons == a.polygons && self_similar(a, b, tolerance) &&
+          translated_twin(a, b, tolerance))
+        out.push_back(p);
+    }
+    return out;
+  }
+
+ private:
+  const Keyframe& frame_;
+  std::vector<uint32_t> parts_;
+  KdTree tree_;
+};
+
 // See kTwinMoveAllowance. Runs after the greedy pass and the group vote.
 void rescue_moved_twins(const FramePair& pair, Assignment& assignment) {
   if (!pair.aligned) return;
   const double tolerance = pair.epsilon * pair.scale;
   const double allowance = kTwinMoveAllowance * pair.scale;
-  std::vector<double> coordinates;
-  std::vector<uint32_t> prev;
-  for (uint32_t p = 0; p < pair.prev.components.size(); ++p) {
-    const Component& b = pair.prev.components[p];
-    if (!finite(b)) continue;
-    prev.push_back(p);
-    coordinates.insert(coordinates.end(), {b.extents.x(), b.extents.y(), b.extents.z()});
-  }
-  if (prev.empty()) return;
-  const KdTree shapes(std::move(coordinates), 3);
+  const TwinIndex old(pair.prev, [](uint32_t) { return true; });
+  if (old.empty()) return;
   // Groups of the current frame with a member that continues an old part: a new member of such a
   // group is a duplicate of it.
   std::vector<uint32_t> continuing;
@@ -562,16 +595,10 @@ void rescue_moved_twins(const FramePair& pair, Assignment& assignment) {
     if (assignment.prev_of[c] >= 0) continue;
     const Component& a = pair.cur.components[c];
     if (!finite(a) || std::binary_search(continuing.begin(), continuing.end(), a.group)) continue;
-    const double query[3] = {a.extents.x(), a.extents.y(), a.extents.z()};
-    const double radius = 1.001 * std::max(tolerance, 1e-4 * a.extents.norm());
     int64_t best = -1;
     double best_distance = allowance;
-    for (const Neighbor& n : shapes.within(query, radius, kTwinLimit * 2)) {
-      const uint32_t p = prev[n.index];
+    for (const uint32_t p : old.twins_of(a, tolerance, kTwinLimit * 2)) {
       const Component& b = pair.prev.components[p];
-      if (b.polygons != a.polygons || !self_similar(a, b, tolerance) ||
-          !translated_twin(a, b, tolerance))
-        continue;
       const int32_t other = assignment.cur_of[p];
       if (other >= 0 && self_similar(pair.cur.components[uint32_t(other)], b, tolerance)) continue;
       const double distance = (a.centroid - b.centroid).norm();
@@ -649,25 +676,15 @@ std::vector<uint8_t> copies_of_old(const Keyframe& cur, const Keyframe& prev, bo
   for (const Component& a : cur.components)
     if (finite(a)) stayed.push_back(exact_key(a));
   std::sort(stayed.begin(), stayed.end());
-  std::vector<double> coordinates;
-  std::vector<uint32_t> index;
-  for (uint32_t p = 0; p < prev.components.size(); ++p) {
-    const Component& b = prev.components[p];
-    if (!finite(b) || !std::binary_search(stayed.begin(), stayed.end(), exact_key(b))) continue;
-    index.push_back(p);
-    coordinates.insert(coordinates.end(), {b.extents.x(), b.extents.y(), b.extents.z()});
-  }
-  if (index.empty()) return out;
-  const KdTree shapes(std::move(coordinates), 3);
+  const TwinIndex old(prev, [&](uint32_t p) {
+    return std::binary_search(stayed.begin(), stayed.end(), exact_key(prev.components[p]));
+  });
+  if (old.empty()) return out;
   for (uint32_t c = 0; c < cur.components.size(); ++c) {
     const Component& a = cur.components[c];
     if (!finite(a)) continue;
-    const double query[3] = {a.extents.x(), a.extents.y(), a.extents.z()};
-    const double radius = 1.001 * std::max(tolerance, 1e-4 * a.extents.norm());
-    for (const Neighbor& n : shapes.within(query, radius, kTwinLimit)) {
-      const Component& b = prev.components[index[n.index]];
-      if (b.polygons == a.polygons && self_similar(a, b, tolerance) &&
-          translated_twin(a, b, tolerance) && exact_key(a) != exact_key(b)) {
+    for (const uint32_t p : old.twins_of(a, tolerance, kTwinLimit)) {
+      if (exact_key(a) != exact_key(prev.components[p])) {
         out[c] = 1;
         break;
       }
