@@ -80,8 +80,14 @@ add_library(meshlog STATIC ${MESHLOG_SOURCES} ${MESHLOG_ENGINE_ID}
 target_include_directories(meshlog PUBLIC src)
 target_compile_options(meshlog PRIVATE -Wall -Wextra)
 target_compile_definitions(meshlog PUBLIC MESHLOG_VERSION="${PROJECT_VERSION}")
-target_link_libraries(meshlog PUBLIC PkgConfig::LIBGIT2 assimp::assimp Eigen3::Eigen
-                      OpenMeshCore fmt::fmt PNG::PNG)
+target_link_libraries(meshlog PUBLIC PkgConfig::LIBGIT2 Eigen3::Eigen OpenMeshCore fmt::fmt PNG::PNG
+                      ${CMAKE_DL_LIBS})
+# Assimp is not linked: io/assimp_library loads it (dlopen) in the processes that read a format
+# the native readers do not take, by the SONAME of the library found here.
+target_include_directories(meshlog PUBLIC
+  $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
+set_property(SOURCE src/io/assimp_library.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  MESHLOG_ASSIMP_LIBRARY="$<TARGET_SONAME_FILE_NAME:assimp::assimp>")
 
 add_executable(git-meshlog src/cli/main.cpp)
 target_link_libraries(git-meshlog PRIVATE meshlog)

@@ -1,6 +1,7 @@
 // Based on: the paper's §3.2 "a collection of consecutive models is loaded" and §4 (parts are what
 // the artist modelled: scene nodes name them, and instanced nodes are separate copies where they
-// are drawn); Assimp's documented scene structure (aiScene, aiNode, aiMesh) and IOSystem hook.
+// are drawn); Assimp's documented scene structure (aiScene, aiNode, aiMesh) and its C interface for
+// custom files (aiFileIO), through assimp_library.
 #include "io/read_assimp.hpp"
 
 #include <assimp/postprocess.h>
@@ -9,15 +10,14 @@
 
 #include <Eigen/Core>
 #include <algorithm>
-#include <assimp/IOStream.hpp>
-#include <assimp/IOSystem.hpp>
-#include <assimp/Importer.hpp>
 #include <cstring>
 #include <map>
 #include <memory>
 #include <string>
 #include <unordered_map>
 #include <vector>
+
+#include "io/assimp_library.hpp"
 
 namespace meshlog {
 namespace {
@@ -26,6 +26,9 @@ namespace {
 // could otherwise turn a small file into tens of gigabytes. 2^26 triangles is far above any
 // model the analysis handles, and about 2.4 GB of Mesh.
 constexpr uint64_t kMaxElements = uint64_t{1} << 26;
+
+// The model's own name in the import, as Importer::ReadFileFromMemory names a buffer.
+constexpr std::string_view kModelName = "$$$___magic___$$$";
 
 // Turns what the model asked for into a path inside its own directory, or nothing: absolute
 // paths, drive letters, URLs ("file:", "http:") and any ".." segment are refused so a model
@@ -51,80 +54,105 @@ std::optional<std::string> safe_relative(std::string_view path) {
   return out;
 }
 
-// A read-only stream over bytes shared with the IO system's cache.
-class BytesStream : public Assimp::IOStream {
- public:
-  explicit BytesStream(std::shared_ptr<const std::string> bytes) : bytes_(std::move(bytes)) {}
-
-  size_t Read(void* buffer, size_t size, size_t count) override {
-    if (size == 0) return 0;
-    size_t n = std::min(count, (bytes_->size() - pos_) / size);
-    std::memcpy(buffer, bytes_->data() + pos_, n * size);
-    pos_ += n * size;
-    return n;
-  }
-  size_t Write(const void*, size_t, size_t) override { return 0; }
-  aiReturn Seek(size_t offset, aiOrigin origin) override {
-    size_t base = origin == aiOrigin_SET ? 0 : origin == aiOrigin_CUR ? pos_ : bytes_->size();
-    if (offset > bytes_->size() - base) return aiReturn_FAILURE;
-    pos_ = base + offset;
-    return aiReturn_SUCCESS;
-  }
-  size_t Tell() const override { return pos_; }
-  size_t FileSize() const override { return bytes_->size(); }
-  void Flush() override {}
-
- private:
-  std::shared_ptr<const std::string> bytes_;
-  size_t pos_ = 0;
-};
-
-// Serves the files a model refers to through `read_sibling`. The model itself is served from
-// memory by Importer::ReadFileFromMemory, which wraps this system and answers for its own magic
-// file name; everything else reaches Exists/Open here. Nothing touches the file system.
-class SiblingIOSystem : public Assimp::IOSystem {
- public:
-  explicit SiblingIOSystem(const SiblingReader& read_sibling) : read_sibling_(read_sibling) {}
-
-  bool Exists(const char* path) const override { return fetch(path) != nullptr; }
-  char getOsSeparator() const override { return '/'; }
-  Assimp::IOStream* Open(const char* path, const char* mode) override {
-    if (mode && (std::strchr(mode, 'w') || std::strchr(mode, 'a') || std::strchr(mode, '+'))) {
-      return nullptr;
-    }
-    auto bytes = fetch(path);
-    return bytes ? new BytesStream(std::move(bytes)) : nullptr;
-  }
-  void Close(Assimp::IOStream* stream) override { delete stream; }
-
- private:
+// The files of one import, served to Assimp through its C file callbacks (aiFileIO): the model
+// itself from memory under `model_name`, and the files it refers to through `read_sibling`.
+// Nothing touches the file system. Assimp hands back the pointers it was given, so each struct
+// starts with the C struct it is known by.
+struct ImportFiles {
+  aiFileIO io{};
+  std::string model_name;
+  std::string_view model;
+  const SiblingReader* read_sibling = nullptr;
   // Exists then Open is Assimp's habit: the cache keeps read_sibling to one call per path.
-  std::shared_ptr<const std::string> fetch(const char* path) const {
-    if (!path || !read_sibling_) return nullptr;
-    auto relative = safe_relative(path);
-    if (!relative) return nullptr;
-    auto it = cache_.find(*relative);
-    if (it == cache_.end()) {
-      std::shared_ptr<const std::string> bytes;
-      if (auto got = read_sibling_(*relative)) {
-        bytes = std::make_shared<const std::string>(std::move(*got));
-      }
-      it = cache_.emplace(*relative, std::move(bytes)).first;
-    }
-    return it->second;
-  }
-
-  const SiblingReader& read_sibling_;
-  mutable std::map<std::string, std::shared_ptr<const std::string>> cache_;
+  std::map<std::string, std::shared_ptr<const std::string>> cache;
 };
+
+struct OpenFile {
+  aiFile file{};
+  std::shared_ptr<const std::string> owner;  // a sibling's bytes; empty for the model
+  std::string_view bytes;
+  size_t pos = 0;
+};
+
+OpenFile& open_file(aiFile* file) {
+  return *reinterpret_cast<OpenFile*>(file->UserData);
+}
+
+size_t file_read(aiFile* file, char* buffer, size_t size, size_t count) {
+  OpenFile& f = open_file(file);
+  if (size == 0) return 0;
+  const size_t n = std::min(count, (f.bytes.size() - f.pos) / size);
+  std::memcpy(buffer, f.bytes.data() + f.pos, n * size);
+  f.pos += n * size;
+  return n;
+}
+size_t file_write(aiFile*, const char*, size_t, size_t) {
+  return 0;
+}
+size_t file_tell(aiFile* file) {
+  return open_file(file).pos;
+}
+size_t file_size(aiFile* file) {
+  return open_file(file).bytes.size();
+}
+void file_flush(aiFile*) {}
+aiReturn file_seek(aiFile* file, size_t offset, aiOrigin origin) {
+  OpenFile& f = open_file(file);
+  const size_t base = origin == aiOrigin_SET ? 0 : origin == aiOrigin_CUR ? f.pos : f.bytes.size();
+  if (offset > f.bytes.size() - base) return aiReturn_FAILURE;
+  f.pos = base + offset;
+  return aiReturn_SUCCESS;
+}
+
+std::shared_ptr<const std::string> fetch_sibling(ImportFiles& files, const char* path) {
+  if (!path || !files.read_sibling || !*files.read_sibling) return nullptr;
+  auto relative = safe_relative(path);
+  if (!relative) return nullptr;
+  auto it = files.cache.find(*relative);
+  if (it == files.cache.end()) {
+    std::shared_ptr<const std::string> bytes;
+    if (auto got = (*files.read_sibling)(*relative)) {
+      bytes = std::make_shared<const std::string>(std::move(*got));
+    }
+    it = files.cache.emplace(*relative, std::move(bytes)).first;
+  }
+  return it->second;
+}
+
+aiFile* files_open(aiFileIO* io, const char* path, const char* mode) {
+  ImportFiles& files = *reinterpret_cast<ImportFiles*>(io->UserData);
+  if (mode && (std::strchr(mode, 'w') || std::strchr(mode, 'a') || std::strchr(mode, '+'))) {
+    return nullptr;
+  }
+  auto file = std::make_unique<OpenFile>();
+  if (path && files.model_name == path) {
+    file->bytes = files.model;
+  } else {
+    file->owner = fetch_sibling(files, path);
+    if (!file->owner) return nullptr;
+    file->bytes = *file->owner;
+  }
+  file->file = aiFile{file_read,
+                      file_write,
+                      file_tell,
+                      file_size,
+                      file_seek,
+                      file_flush,
+                      reinterpret_cast<aiUserData>(file.get())};
+  return &file.release()->file;
+}
+
+void files_close(aiFileIO*, aiFile* file) {
+  if (file) delete &open_file(file);
+}
 
 std::string one_line(std::string s) {
   for (char& c : s) {
     if (c == '\n' || c == '\r') c = ' ';
   }
-  // ReadFileFromMemory names the buffer "$$$___magic___$$$.<ext>": say "this file" instead,
+  // The model is served as "$$$___magic___$$$.<ext>" (kModelName): say "this file" instead,
   // since the frame already carries the user's name ('of file "$$$…"' -> 'of this file').
-  const std::string_view magic = "$$$___magic___$$$";
+  const std::string_view magic = kModelName;
   for (size_t at; (at = s.find(magic)) != std::string::npos;) {
     size_t from = at, to = at + magic.size();
     while (to < s.size() && s[to] != '"' && s[to] != ' ') ++to;  // the extension
@@ -233,15 +261,27 @@ LoadResult read_assimp(std::string_view bytes, std::string_view hint,
     result.error = label + ": empty file";
     return result;
   }
+  std::string why;
+  const AssimpLibrary* assimp = assimp_library(&why);
+  if (!assimp) {
+    result.error = fmt::format("{}: {}", label, why);
+    return result;
+  }
   try {
-    // No DefaultLogger is ever created, so Assimp logs to its NullLogger and stays silent.
-    Assimp::Importer importer;
-    importer.SetIOHandler(new SiblingIOSystem(read_sibling));  // the importer owns it
-    const aiScene* scene =
-        importer.ReadFileFromMemory(bytes.data(), bytes.size(), aiProcess_Triangulate, ext.c_str());
+    ImportFiles files;  // the extension of the model's name picks the importer
+    files.model_name = std::string(kModelName) + "." + ext;
+    files.model = bytes;
+    files.read_sibling = &read_sibling;
+    files.io = aiFileIO{files_open, files_close, reinterpret_cast<aiUserData>(&files)};
+    // No log stream is ever attached, so Assimp logs to its NullLogger and stays silent.
+    std::unique_ptr<const aiScene, decltype(assimp->release_import)> scene(
+        assimp->import_file(files.model_name.c_str(), aiProcess_Triangulate, &files.io),
+        assimp->release_import);
     if (!scene || !scene->mRootNode) {
-      std::string why = one_line(importer.GetErrorString());
-      result.error = fmt::format("{}: {}", label, why.empty() ? "Assimp could not read it" : why);
+      const char* error = scene ? nullptr : assimp->error_string();
+      std::string message = one_line(error ? error : "");
+      result.error =
+          fmt::format("{}: {}", label, message.empty() ? "Assimp could not read it" : message);
       return result;
     }
     result.error = flatten_scene(*scene, label, result.mesh);
@@ -260,10 +300,11 @@ LoadResult read_assimp(std::string_view bytes, std::string_view hint,
 
 bool assimp_knows_extension(std::string_view extension) {
   if (extension.empty() || extension.size() > 32) return false;
-  Assimp::Importer importer;
+  const AssimpLibrary* assimp = assimp_library();
+  if (!assimp) return false;
   std::string dotted = lowercase(extension);
   dotted.insert(dotted.begin(), '.');
-  return importer.IsExtensionSupported(dotted);
+  return assimp->is_extension_supported(dotted.c_str()) == AI_TRUE;
 }
 
 }  // namespace meshlog

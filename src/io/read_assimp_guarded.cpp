@@ -20,6 +20,7 @@
 #include <cstring>
 #include <new>
 
+#include "io/assimp_library.hpp"
 #include "io/mesh_wire.hpp"
 #include "io/read_assimp.hpp"
 #include "util/format_bytes.hpp"
@@ -209,6 +210,14 @@ LoadResult read_assimp_guarded(std::string_view bytes, std::string_view hint,
     result.error = fmt::format("{}: the {} importer {}", label, importer, why);
     return result;
   };
+
+  // Loaded here, before fork(): the child of a process with other threads must not load a
+  // library itself (another thread may have held the loader's lock at the fork).
+  std::string missing;
+  if (!assimp_library(&missing)) {
+    result.error = fmt::format("{}: {}", label, missing);
+    return result;
+  }
 
   uint64_t resident_before = statm_bytes(1);
   int fds[2];
