@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # bench/startup.sh: what a git-meshlog process costs before it reads anything — the dynamic
 # libraries it links and git_libgit2_init — measured on stand-alone programs that link the same
-# Debian libraries and do nothing else, against `git-meshlog --version` itself.
+# Debian libraries and do nothing else, against `git-meshlog --version` itself (which links
+# libgit2 but not Assimp, and skips the CA bundle: io/assimp_library, git/start_libgit2).
 #
 #   bench/startup.sh [runs]
 #
@@ -19,6 +20,12 @@ cat >"$tmp/git.cpp" <<'CPP'
 #include <git2.h>
 int main(int argc, char**) { if (argc > 1) git_libgit2_init(); return 0; }
 CPP
+# git-meshlog's stand-in for mbedTLS's CA bundle reader (git/start_libgit2.cpp).
+cat >"$tmp/git_no_ca.cpp" <<'CPP'
+#include <git2.h>
+extern "C" int mbedtls_x509_crt_parse_file(void*, const char*) { return -0x2900; }
+int main(int argc, char**) { if (argc > 1) git_libgit2_init(); return 0; }
+CPP
 cat >"$tmp/assimp.cpp" <<'CPP'
 #include <assimp/Importer.hpp>
 #include <git2.h>
@@ -30,6 +37,7 @@ int main(int argc, char**) {
 CPP
 g++ -O2 "$tmp/empty.cpp" -o "$tmp/empty"
 g++ -O2 "$tmp/git.cpp" -o "$tmp/git" -lgit2
+g++ -O2 "$tmp/git_no_ca.cpp" -o "$tmp/git_no_ca" -lgit2
 g++ -O2 "$tmp/assimp.cpp" -o "$tmp/assimp" -Wl,--no-as-needed -lgit2 -lassimp
 mean_ms() {  # command...: mean wall ms over $runs runs
   local start end
@@ -43,6 +51,7 @@ printf '%-44s %8s\n' "program" "ms/run"
 printf '%-44s %8s\n' "empty" "$(mean_ms "$tmp/empty")"
 printf '%-44s %8s\n' "linking libgit2" "$(mean_ms "$tmp/git")"
 printf '%-44s %8s\n' "linking libgit2, git_libgit2_init" "$(mean_ms "$tmp/git" x)"
+printf '%-44s %8s\n' "linking libgit2, git_libgit2_init, no CA file" "$(mean_ms "$tmp/git_no_ca" x)"
 printf '%-44s %8s\n' "linking libgit2 and Assimp" "$(mean_ms "$tmp/assimp")"
 printf '%-44s %8s\n' "linking libgit2 and Assimp, git_libgit2_init" "$(mean_ms "$tmp/assimp" x)"
 if [ -x build/git-meshlog ]; then

@@ -7,7 +7,7 @@
 #include <memory>
 #include <string>
 
-#include "git/libgit2_allocator.hpp"
+#include "git/start_libgit2.hpp"
 #include "util/errors.hpp"
 
 namespace meshlog {
@@ -61,17 +61,7 @@ using OdbHandle = std::unique_ptr<git_odb, Git2Free<git_odb_free>>;
 // may overlap). A Repository owns one, so no caller has to remember git_libgit2_init.
 class Libgit2Session {
  public:
-  // Objects are read as git cat-file reads them, without hashing each again: every version of
-  // the model is read, and re-hashing them cost as much as parsing them (a corrupt blob still
-  // fails to parse, as a frame with its error).
-  // Its memory comes from libgit2_allocator, set once, after the first init (which sets the
-  // default allocator, and before which libgit2 1.5 allocates nothing).
-  Libgit2Session() {
-    check(git_libgit2_init(), "initialising libgit2");
-    static const int allocator_set = git_libgit2_opts(GIT_OPT_SET_ALLOCATOR, libgit2_allocator());
-    (void)allocator_set;
-    git_libgit2_opts(GIT_OPT_ENABLE_STRICT_HASH_VERIFICATION, 0);
-  }
+  Libgit2Session() { start_libgit2(); }
   ~Libgit2Session() { git_libgit2_shutdown(); }
   Libgit2Session(const Libgit2Session&) { git_libgit2_init(); }
   Libgit2Session& operator=(const Libgit2Session&) = default;
