@@ -6,11 +6,11 @@
 #include "analysis/correspond.hpp"
 
 #include <algorithm>
-#include <map>
 #include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <span>
 #include <tuple>
@@ -96,9 +96,9 @@ double affinity(const FramePair& pair, uint32_t c, uint32_t p) {
   const Component& a = pair.cur.components[c];
   const Component& b = pair.prev.components[p];
   const double location =
-      pair.aligned ? location_error_aligned(pair.cur_offset[c], pair.prev_offset[p], a.centroid,
-                                            b.centroid)
-                   : location_error(pair.cur_offset[c], pair.prev_offset[p]);
+      pair.aligned
+          ? location_error_aligned(pair.cur_offset[c], pair.prev_offset[p], a.centroid, b.centroid)
+          : location_error(pair.cur_offset[c], pair.prev_offset[p]);
   return meshlog::affinity(shape_error(a, b), location, pair.alpha, pair.scale);
 }
 
@@ -155,9 +155,9 @@ struct Candidate {
 // (area over the squared box diagonal). The paper's S alone accepts any such pair within its
 // threshold, so a part deleted while another is added nearby read as "moved, resized, refined".
 // A part that stays in place may change its proportions freely (a stretch, a remodel).
-constexpr double kStayedPut = 0.01;      // of the model size: below this the part did not move
-constexpr double kSameAspect = 0.1;      // norm of the difference of the unit extent vectors
-constexpr double kSameFill = 0.15;       // |log| of the ratio of the area fill factors
+constexpr double kStayedPut = 0.01;  // of the model size: below this the part did not move
+constexpr double kSameAspect = 0.1;  // norm of the difference of the unit extent vectors
+constexpr double kSameFill = 0.15;   // |log| of the ratio of the area fill factors
 
 bool same_proportions(const Component& a, const Component& b) {
   const double na = a.extents.norm(), nb = b.extents.norm();
@@ -194,9 +194,9 @@ bool clearly_other_shape(const Component& a, const Component& b) {
 bool plausible_edit(const FramePair& pair, uint32_t c, uint32_t p) {
   const Component& a = pair.cur.components[c];
   const Component& b = pair.prev.components[p];
-  const double moved =
-      pair.aligned ? (a.centroid - b.centroid).norm()
-                   : std::abs(pair.cur_offset[c].norm() - pair.prev_offset[p].norm());
+  const double moved = pair.aligned
+                           ? (a.centroid - b.centroid).norm()
+                           : std::abs(pair.cur_offset[c].norm() - pair.prev_offset[p].norm());
   if (moved <= kStayedPut * pair.scale) return true;
   if (pair.copied[c] && clearly_other_shape(a, b)) return false;
   return same_proportions(a, b) || (pair.aligned && parts_overlap(a, b) >= kSamePlace);
@@ -229,8 +229,12 @@ using ExactKey = std::array<double, 7>;
 // Box, centroid and polygon count to the bit: equal keys are an unchanged part.
 ExactKey exact_key(const Component& part) {
   // + 0.0 turns -0.0 into 0.0, which compares equal but should also sort equal.
-  return {part.extents.x() + 0.0, part.extents.y() + 0.0, part.extents.z() + 0.0,
-          part.centroid.x() + 0.0, part.centroid.y() + 0.0, part.centroid.z() + 0.0,
+  return {part.extents.x() + 0.0,
+          part.extents.y() + 0.0,
+          part.extents.z() + 0.0,
+          part.centroid.x() + 0.0,
+          part.centroid.y() + 0.0,
+          part.centroid.z() + 0.0,
           static_cast<double>(part.polygons)};
 }
 
@@ -525,9 +529,9 @@ void enforce_group_votes(const FramePair& pair, Assignment& assignment) {
 // A part that would be "added" (unmatched, and no other part of its shape in its frame continues
 // an old one, which would make it a duplicate) while it is an exact translated copy of an old part
 // (the same box and the same place of its centroid in it) that the greedy pass gave to a part of
-// another shape nearby: the old part moved, as it is, up to twice the usual allowance away, and the part of
-// another shape is the new one. Only translated copies: print plates and assemblies lay twins
-// out turned against each other, so a turned twin far away is the other twin, not this one
+// another shape nearby: the old part moved, as it is, up to twice the usual allowance away, and the
+// part of another shape is the new one. Only translated copies: print plates and assemblies lay
+// twins out turned against each other, so a turned twin far away is the other twin, not this one
 // moved, and an edit in place is kept where every part has one.
 constexpr double kTwinMoveAllowance = 2 * kMoveAllowance;
 
@@ -667,11 +671,13 @@ void rescue_scaled_parts(const FramePair& pair, Assignment& assignment) {
 
 // FramePair::copied: for each part of `cur`, whether it is a translated copy (translated_twin,
 // the same polygon count) of a part of `prev` that continues unchanged (the same exact_key) into
-// `cur`. Only in aligned mode, where "unchanged" means in place.
+// `cur`. Only in aligned mode, where "unchanged" means in place. Parts `fixed` by match_identical
+// are not looked at (0): they stay matched through every later pass, which asks only about
+// unmatched parts, and they are most parts of a history.
 std::vector<uint8_t> copies_of_old(const Keyframe& cur, const Keyframe& prev, bool aligned,
-                                   double tolerance) {
+                                   double tolerance, const std::vector<uint8_t>& fixed) {
   std::vector<uint8_t> out(cur.components.size(), 0);
-  if (!aligned) return out;
+  if (!aligned || std::find(fixed.begin(), fixed.end(), 0) == fixed.end()) return out;
   std::vector<ExactKey> stayed;
   for (const Component& a : cur.components)
     if (finite(a)) stayed.push_back(exact_key(a));
@@ -682,7 +688,7 @@ std::vector<uint8_t> copies_of_old(const Keyframe& cur, const Keyframe& prev, bo
   if (old.empty()) return out;
   for (uint32_t c = 0; c < cur.components.size(); ++c) {
     const Component& a = cur.components[c];
-    if (!finite(a)) continue;
+    if (fixed[c] || !finite(a)) continue;
     for (const uint32_t p : old.twins_of(a, tolerance, kTwinLimit)) {
       if (exact_key(a) != exact_key(prev.components[p])) {
         out[c] = 1;
@@ -700,19 +706,19 @@ std::vector<int32_t> match_with(const Keyframe& cur, const Keyframe& prev, bool 
   const size_t m = prev.components.size();
   const double larger = std::max(safe_scale(cur.scale), safe_scale(prev.scale));
   // Both frames degenerate to a point: any unit will do, every shape error is 0 anyway.
-  const FramePair pair{
-      .cur = cur,
-      .prev = prev,
-      .scale = larger > 0 ? larger : 1.0,
-      .aligned = aligned,
-      .alpha = alpha,
-      .epsilon = epsilon,
-      .cur_offset = offsets_to_parent(cur),
-      .prev_offset = offsets_to_parent(prev),
-      .copied = copies_of_old(cur, prev, aligned, epsilon * (larger > 0 ? larger : 1.0))};
+  FramePair pair{.cur = cur,
+                 .prev = prev,
+                 .scale = larger > 0 ? larger : 1.0,
+                 .aligned = aligned,
+                 .alpha = alpha,
+                 .epsilon = epsilon,
+                 .cur_offset = offsets_to_parent(cur),
+                 .prev_offset = offsets_to_parent(prev),
+                 .copied = {}};
   Assignment assignment{std::vector<int32_t>(n, -1), std::vector<int32_t>(m, -1),
                         std::vector<uint8_t>(n, 0)};
   match_identical(pair, assignment);
+  pair.copied = copies_of_old(cur, prev, aligned, epsilon * pair.scale, assignment.fixed);
   match_nearest(pair, assignment);
   enforce_group_votes(pair, assignment);
   reassign_twins(pair, assignment);
@@ -883,9 +889,8 @@ void rejoin_unchanged(const std::vector<Keyframe>& frames, Correspondence& resul
       if (!finite(part)) continue;
       const ExactKey key = exact_key(part);
       const Link pred = result.pred[i][c];
-      if (pred.ok() &&
-          exact_key(frames[static_cast<uint32_t>(pred.frame)]
-                        .components[static_cast<uint32_t>(pred.component)]) == key) {
+      if (pred.ok() && exact_key(frames[static_cast<uint32_t>(pred.frame)]
+                                     .components[static_cast<uint32_t>(pred.component)]) == key) {
         continue;  // an unchanged continuation already
       }
       auto it = ends.find(key);
