@@ -9,6 +9,7 @@
 #include <cstring>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace meshlog {
@@ -28,7 +29,8 @@ inline void put_string(std::string& out, std::string_view s) {
 // The doubles of an Eigen vector or matrix, in storage (column-major) order.
 template <typename Derived>
 void put_doubles(std::string& out, const Eigen::PlainObjectBase<Derived>& m) {
-  for (Eigen::Index i = 0; i < m.size(); ++i) put<double>(out, m.data()[i]);
+  static_assert(std::is_same_v<typename Derived::Scalar, double>);
+  out.append(reinterpret_cast<const char*>(m.data()), size_t(m.size()) * sizeof(double));
 }
 
 // A run of trivially copyable elements, count first.
