@@ -179,8 +179,8 @@ _revision-range_
 	*check*. Default: *meshlog.lfsFetch*, else off.
 
 *--cache*, *--no-cache*
-	Read and store each version's keyframe and the comparisons into its parts in the keyframe
-	cache (see KEYFRAME CACHE), or neither read nor store them. Also taken by *blame* and
+	Read and store each version's keyframe, the comparisons into its parts and its matching
+	in the keyframe cache (see KEYFRAME CACHE), or neither read nor store them. Also taken by *blame* and
 	*check*. Default: *meshlog.cache*, else on.
 
 *--alpha*=_a_
@@ -379,9 +379,9 @@ GIT_CONFIG_COUNT) win over the config files and are checked the same way.
 The log, *blame* and *check* keep what they computed from each version in
 _common git dir_*/meshlog/cache/*: its keyframe (the parts' descriptors, names, hierarchy and
 groups, and each part's welded surface, which the comparison of matched parts measures
-distances to; never the file's mesh) and the comparisons of matched parts that lead into it. A
-later run takes them from there instead of reading the blob and registering the parts again,
-and prints exactly what it would have printed without the cache. It is the only place
+distances to; never the file's mesh), the comparisons of matched parts that lead into it, and
+its matching to the version before it. A later run takes them from there instead of reading the
+blob, registering the parts and matching the versions again, and prints exactly what it would have printed without the cache. It is the only place
 *git meshlog* writes in a repository, and it may be deleted at any time.
 
 A keyframe is keyed by the blob id, the reader the file's extension picks, the read limits

@@ -20,6 +20,7 @@
 #include "analysis/descriptor_errors.hpp"
 #include "analysis/fit_model_transform.hpp"
 #include "analysis/frames_aligned.hpp"
+#include "analysis/match_memo.hpp"
 #include "analysis/self_similarity_groups.hpp"
 #include "util/kd_tree.hpp"
 #include "util/parallel.hpp"
@@ -768,11 +769,6 @@ Keyframe mapped_descriptors(const Keyframe& frame, const Similarity& t) {
 // mode, so twins are told apart across a turned-over model too; when they share none, the parts
 // moved each on its own and aligned mode is right after all (keyframes without surfaces, where no
 // turn can be registered, keep the rotation-blind matching).
-struct FrameMatch {
-  std::vector<int32_t> prev_of;     // [cur component] -> prev component or -1
-  std::optional<Similarity> model;  // the model transform it was matched across
-};
-
 FrameMatch match_frames(const Keyframe& cur, const Keyframe& prev, const AnalysisOptions& options,
                         double alpha, double epsilon) {
   const size_t n = cur.components.size();
@@ -798,6 +794,18 @@ FrameMatch match_frames(const Keyframe& cur, const Keyframe& prev, const Analysi
     return {aligned || registrable ? match_with(cur, prev, true, alpha, epsilon) : blind,
             std::nullopt};
   return {match_with(cur, mapped_descriptors(prev, *model), true, alpha, epsilon), model};
+}
+
+// A remembered match fits the two frames: one entry per part of `cur`, each an index into
+// `prev` or -1, none twice (a cache entry, or a note someone else wrote, is checked before use).
+bool well_formed(const FrameMatch& match, const Keyframe& cur, const Keyframe& prev) {
+  if (match.prev_of.size() != cur.components.size()) return false;
+  std::vector<uint8_t> taken(prev.components.size(), 0);
+  for (int32_t p : match.prev_of) {
+    if (p < -1 || p >= int64_t(prev.components.size())) return false;
+    if (p >= 0 && taken[size_t(p)]++) return false;
+  }
+  return true;
 }
 
 // The parts of one later frame that still have no predecessor, indexed for frame skipping.
@@ -936,9 +944,23 @@ Correspondence correspond(const std::vector<Keyframe>& frames, const AnalysisOpt
   }
   // Each frame's matching to the one before it depends on those two frames alone: all of them
   // at once, on every core; the walk below joins them up in order.
+  // With a memo (analyze_report's, from the keyframe cache), pairs matched in an earlier run are
+  // taken from it.
+  MatchMemo* memo = active_match_memo();
+  std::vector<uint64_t> digests(memo ? frames.size() : 0);
+  parallel_for(digests.size(), [&](size_t k) { digests[k] = match_digest(frames[k]); });
   std::vector<FrameMatch> matches(frames.size());
   parallel_for(frames.size() > 0 ? frames.size() - 1 : 0, [&](size_t k) {
+    std::optional<MemoKey> key;
+    if (memo) key = match_key(digests[k + 1], digests[k], options);
+    if (key)
+      if (std::optional<FrameMatch> known = memo->find(*key);
+          known && well_formed(*known, frames[k + 1], frames[k])) {
+        matches[k + 1] = std::move(*known);
+        return;
+      }
     matches[k + 1] = match_frames(frames[k + 1], frames[k], options, alpha, epsilon);
+    if (key) memo->insert(*key, digests[k + 1], matches[k + 1]);
   });
   std::vector<OpenParts> open;  // newest frame first
   for (size_t i = frames.size(); i-- > 1;) {

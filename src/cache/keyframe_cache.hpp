@@ -41,6 +41,8 @@ class KeyframeCache {
 
   // The key of the comparisons into the parts of the keyframe with key `key` (analyze_report).
   static std::string comparisons_key(const std::string& key) { return key + "comparisons\n"; }
+  // The key of the matches of the keyframe with key `key` to the frames before it.
+  static std::string matches_key(const std::string& key) { return key + "matches\n"; }
   // Whether `key` is one of this build's (its engine line is engine_id()).
   static bool ours(std::string_view key);
 

@@ -2,6 +2,7 @@
 
 #include "analysis/comparison_memo.hpp"
 #include "analysis/keyframe_wire.hpp"
+#include "analysis/match_memo.hpp"
 #include "util/base64.hpp"
 #include "util/byte_wire.hpp"
 
@@ -50,13 +51,15 @@ std::optional<NoteEntries> decode_note(std::string_view text) {
 bool valid_entry(const std::string& key, std::string_view bytes) {
   const std::string_view k = key;
   if (k.ends_with("comparisons\n")) return ComparisonMemo().decode(bytes);
+  if (k.ends_with("matches\n")) return MatchMemo().decode(bytes);
   return decode_keyframe(bytes, key).has_value();
 }
 
 VersionNote version_note(KeyframeCache& cache, const std::string& key,
                          const std::string* old_note) {
   NoteEntries mine;
-  for (const std::string& entry : {key, KeyframeCache::comparisons_key(key)})
+  for (const std::string& entry :
+       {key, KeyframeCache::comparisons_key(key), KeyframeCache::matches_key(key)})
     if (std::optional<Bytes> b = cache.read(entry); b && valid_entry(entry, *b))
       mine[entry] = std::move(*b).take();
   VersionNote note;

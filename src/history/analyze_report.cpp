@@ -10,6 +10,7 @@
 #include "analysis/analyze.hpp"
 #include "analysis/comparison_memo.hpp"
 #include "analysis/correspond.hpp"
+#include "analysis/match_memo.hpp"
 #include "analysis/unit_exponent.hpp"
 #include "util/union_find.hpp"
 
@@ -43,8 +44,10 @@ Timeline join_chains(const std::vector<Keyframe>& keyframes, const std::vector<C
     for (size_t f = 0; f < parts[c].flows.size(); ++f) {
       for (auto [frame, component] : parts[c].flows[f].components) {
         int64_t& node = node_at[chains[c][frame]][component];
-        if (node < 0) node = offset[c] + f;
-        else flows.join(uint32_t(node), uint32_t(offset[c] + f));
+        if (node < 0)
+          node = offset[c] + f;
+        else
+          flows.join(uint32_t(node), uint32_t(offset[c] + f));
       }
     }
   }
@@ -108,7 +111,8 @@ Timeline join_chains(const std::vector<Keyframe>& keyframes, const std::vector<C
   for (size_t c = 0; c < chains.size(); ++c) {
     for (const Flow& flow : parts[c].flows) {
       Flow& joined = whole.flows[global_id(c, flow.id) - 1];
-      if (flow.group != flow.id && joined.group == joined.id) joined.group = global_id(c, flow.group);
+      if (flow.group != flow.id && joined.group == joined.id)
+        joined.group = global_id(c, flow.group);
     }
     for (Event e : parts[c].events) {
       e.frame = chains[c][e.frame];
@@ -199,14 +203,19 @@ void analyze_graph(Report& report, const AnalysisOptions& options) {
 void analyze_report(Report& report, const AnalysisOptions& options, KeyframeCache* cache) {
   if (!cache) return analyze_graph(report, options);
   ComparisonMemo memo;
+  MatchMemo matches;
   for (const std::string& key : report.cache_keys) {
     if (key.empty()) continue;
     const std::string comparisons = KeyframeCache::comparisons_key(key);
     std::optional<Bytes> bytes = cache->read(comparisons);
     if (bytes && !memo.decode(*bytes)) cache->erase(comparisons);
+    const std::string matched = KeyframeCache::matches_key(key);
+    bytes = cache->read(matched);
+    if (bytes && !matches.decode(*bytes)) cache->erase(matched);
   }
   {
     UseComparisonMemo use(&memo);
+    UseMatchMemo use_matches(&matches);
     analyze_graph(report, options);
   }
   // Each comparison is kept once, with the newest keyframe that has its new surface (an
@@ -225,6 +234,15 @@ void analyze_report(Report& report, const AnalysisOptions& options, KeyframeCach
     if (std::optional<std::string> bytes = memo.encode(owned[k], true))
       cache->write(KeyframeCache::comparisons_key(report.cache_keys[k]), *bytes);
   }
+  // Each frame pair's match is kept with its newer keyframe, the newest of those with the same
+  // digest (a version restored later has the same).
+  std::unordered_map<uint64_t, size_t> newest;
+  for (size_t k = 0; k < n; ++k)
+    if (!report.cache_keys[k].empty())
+      if (const uint64_t digest = match_digest(report.keyframes[k])) newest[digest] = k;
+  for (const auto& [digest, k] : newest)
+    if (std::optional<std::string> bytes = matches.encode({digest}, true))
+      cache->write(KeyframeCache::matches_key(report.cache_keys[k]), *bytes);
 }
 
 }  // namespace meshlog

@@ -1,0 +1,74 @@
+#include "analysis/match_memo.hpp"
+
+#include "analysis/comparison_memo.hpp"
+#include "util/byte_wire.hpp"
+#include "util/hash.hpp"
+
+namespace meshlog {
+
+// Inside MatchWire, `put` is its own: byte_wire's is meshlog::put.
+void MatchWire::put(std::string& out, const FrameMatch& m) {
+  meshlog::put<uint64_t>(out, m.prev_of.size());
+  for (int32_t p : m.prev_of) meshlog::put<int32_t>(out, p);
+  meshlog::put<uint8_t>(out, m.model.has_value());
+  if (m.model) {
+    put_doubles(out, m.model->rotation);
+    meshlog::put<double>(out, m.model->scale);
+    put_doubles(out, m.model->translation);
+  }
+}
+
+FrameMatch MatchWire::get(NumberReader& r) {
+  FrameMatch m;
+  m.prev_of.resize(r.count(4));
+  for (int32_t& p : m.prev_of) p = r.get<int32_t>();
+  if (r.get<uint8_t>() != 0) {
+    Similarity s;
+    s.rotation = r.doubles<Eigen::Matrix3d>();
+    s.scale = r.number();
+    s.translation = r.doubles<Vec3>();
+    m.model = s;
+  }
+  return m;
+}
+
+uint64_t match_digest(const Keyframe& frame) {
+  std::string in;
+  in.reserve(64 + frame.components.size() * 200);
+  put<uint64_t>(in, frame.components.size());
+  for (const Component& c : frame.components) {
+    put_component(in, c);
+    put<int32_t>(in, c.parent);
+    put<uint32_t>(in, c.group);
+    put<int32_t>(in, c.name);
+  }
+  put<uint64_t>(in, frame.names.size());
+  for (const std::string& name : frame.names) put_string(in, name);
+  put<uint64_t>(in, frame.polygons);
+  put<uint32_t>(in, frame.groups);
+  put_doubles(in, frame.bbox_min);
+  put_doubles(in, frame.bbox_max);
+  put<double>(in, frame.scale);
+  put<int32_t>(in, frame.unit_exponent);
+  put<uint64_t>(in, frame.surfaces.size());
+  for (const auto& surface : frame.surfaces) {
+    if (surface->content == 0) return 0;
+    put<uint64_t>(in, surface->content);
+  }
+  put<uint64_t>(in, frame.geometry_hash);
+  const uint64_t digest = hash_bytes(in.data(), in.size());
+  return digest != 0 ? digest : 1;
+}
+
+std::optional<MemoKey> match_key(uint64_t cur, uint64_t prev, const AnalysisOptions& options) {
+  if (cur == 0 || prev == 0) return std::nullopt;
+  std::string in;
+  put<uint64_t>(in, cur);
+  put<uint64_t>(in, prev);
+  for (double v :
+       {options.alpha, options.sigma, options.epsilon, options.size_tolerance, options.tolerance})
+    put<double>(in, v);
+  return memo_key_of(in);
+}
+
+}  // namespace meshlog
