@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "analysis/surface_pool.hpp"
 #include "util/byte_wire.hpp"
 #include "util/hash.hpp"
 
@@ -60,6 +61,8 @@ KeyframeRecord encode_keyframe_pieces(std::string_view key, const StoredKeyframe
   }
   put<uint64_t>(out, k.surfaces.size());
   for (const auto& s : k.surfaces) {
+    // Where decode looks for it in the pool (the same bytes whether or not a pool made it).
+    put<uint64_t>(out, s->content != 0 ? s->content : surface_content(*s));
     put_run(s->positions);
     put_run(s->triangles);
   }
@@ -134,21 +137,34 @@ std::optional<StoredKeyframe> decode_keyframe(std::string_view bytes, std::strin
   if (!r.ok || !r.numbers_ok) return std::nullopt;
   uint64_t polygons = 0;
   for (const Component& c : k.components) {
-    if (c.parent < -1 || c.parent >= int64_t(n) || c.group >= k.groups ||
-        c.name < -1 || c.name >= int64_t(k.names.size()))
+    if (c.parent < -1 || c.parent >= int64_t(n) || c.group >= k.groups || c.name < -1 ||
+        c.name >= int64_t(k.names.size()))
       return std::nullopt;
     polygons += c.polygons;
   }
   if (polygons != k.polygons || k.groups > n) return std::nullopt;
 
-  const uint64_t surfaces = r.count(16);
+  const uint64_t surfaces = r.count(24);
   if (surfaces != 0 && surfaces != n) return std::nullopt;
   k.surfaces.reserve(surfaces);
   for (uint64_t c = 0; c < surfaces && r.ok; ++c) {
+    const uint64_t content = r.get<uint64_t>();
+    const std::string_view positions = r.array_bytes(sizeof(Vec3));
+    const std::string_view triangles = r.array_bytes(sizeof(std::array<uint32_t, 3>));
+    if (!r.ok || triangles.size() != k.components[c].polygons * sizeof(std::array<uint32_t, 3>))
+      return std::nullopt;
+    // A surface the pool has (an unchanged part, read in another version's record) was checked
+    // when it came in.
+    if (pool)
+      if (std::shared_ptr<const SurfaceData> known = pool->find(content, positions, triangles)) {
+        k.surfaces.push_back(std::move(known));
+        continue;
+      }
     SurfaceData s;
-    s.positions = r.array<Vec3>();
-    s.triangles = r.array<std::array<uint32_t, 3>>();
-    if (!r.ok || s.triangles.size() != k.components[c].polygons) return std::nullopt;
+    s.positions.resize(positions.size() / sizeof(Vec3));
+    s.triangles.resize(triangles.size() / sizeof(std::array<uint32_t, 3>));
+    if (!positions.empty()) std::memcpy(s.positions.data(), positions.data(), positions.size());
+    if (!triangles.empty()) std::memcpy(s.triangles.data(), triangles.data(), triangles.size());
     for (const Vec3& p : s.positions)
       if (!p.allFinite()) return std::nullopt;
     for (const auto& t : s.triangles)

@@ -5,11 +5,16 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <string_view>
 #include <unordered_map>
 
 #include "analysis/keyframe.hpp"
 
 namespace meshlog {
+
+// The content hash a pool gives a surface (SurfaceData::content): of its positions' and
+// triangles' bytes, never 0.
+uint64_t surface_content(const SurfaceData& surface);
 
 class SurfacePool {
  public:
@@ -17,6 +22,13 @@ class SurfacePool {
   // the pool, with its content hash set. Surfaces with equal hashes are compared in full, so a
   // collision costs a comparison, never a wrong surface. Safe from several threads.
   std::shared_ptr<const SurfaceData> intern(SurfaceData&& surface);
+
+  // The pool's surface with content hash `content` whose positions and triangles are exactly
+  // these bytes (as SurfaceData holds them), or null: a surface read back from the cache is
+  // found without copying, checking or hashing it again. The hash only says where to look; the
+  // bytes decide. Safe from several threads.
+  std::shared_ptr<const SurfaceData> find(uint64_t content, std::string_view positions,
+                                          std::string_view triangles);
 
  private:
   std::mutex mutex_;

@@ -72,6 +72,13 @@ struct ByteReader {
     in.remove_prefix(n);
     return s;
   }
+  // The bytes of a put_array run of elements of `element_bytes` each, not copied.
+  std::string_view array_bytes(size_t element_bytes) {
+    const uint64_t n = count(element_bytes);
+    const std::string_view bytes = in.substr(0, n * element_bytes);
+    in.remove_prefix(n * element_bytes);
+    return bytes;
+  }
   // The counterpart of put_array.
   template <typename T>
   std::vector<T> array() {

@@ -35,16 +35,17 @@ void check_same(const Keyframe& a, const Keyframe& b) {
     CHECK(x.name == y.name);
     CHECK(x.hash == y.hash);
     const PartSurface s = a.surface(uint32_t(c)), t = b.surface(uint32_t(c));
-    CHECK(std::equal(s.positions.begin(), s.positions.end(), t.positions.begin(),
-                     t.positions.end()));
-    CHECK(std::equal(s.triangles.begin(), s.triangles.end(), t.triangles.begin(),
-                     t.triangles.end()));
+    CHECK(
+        std::equal(s.positions.begin(), s.positions.end(), t.positions.begin(), t.positions.end()));
+    CHECK(
+        std::equal(s.triangles.begin(), s.triangles.end(), t.triangles.begin(), t.triangles.end()));
   }
 }
 
 }  // namespace
 
-TEST_CASE("keyframe_wire: a keyframe comes back exactly, its surfaces shared", "[analysis][cache]") {
+TEST_CASE("keyframe_wire: a keyframe comes back exactly, its surfaces shared",
+          "[analysis][cache]") {
   SurfacePool pool;
   const StoredKeyframe stored = table_keyframe(pool);
   const std::string bytes = encode_keyframe("key", stored);
@@ -59,6 +60,45 @@ TEST_CASE("keyframe_wire: a keyframe comes back exactly, its surfaces shared", "
     CHECK(back->keyframe.surfaces[c]->content != 0);
   }
   CHECK(!decode_keyframe(bytes, "another key", &pool));
+}
+
+TEST_CASE("keyframe_wire: the pool is searched by the stored hash, but the bytes decide",
+          "[analysis][cache]") {
+  // A record whose surface hashes are all wrong (they say only where to look) reads the same
+  // surfaces, shared through the pool all the same, and a pool with other surfaces under the
+  // stored hashes gives none of them.
+  SurfacePool pool;
+  const StoredKeyframe stored = table_keyframe(pool);
+  Keyframe misfiled = stored.keyframe;
+  for (auto& surface : misfiled.surfaces) {
+    SurfaceData copy = *surface;
+    copy.content = 12345;
+    surface = std::make_shared<const SurfaceData>(std::move(copy));
+  }
+  const std::string bytes = encode_keyframe("key", {misfiled, "obj", ""});
+  SurfacePool fresh;
+  std::optional<StoredKeyframe> first = decode_keyframe(bytes, "key", &fresh);
+  std::optional<StoredKeyframe> second = decode_keyframe(bytes, "key", &fresh);
+  REQUIRE(first);
+  REQUIRE(second);
+  check_same(stored.keyframe, first->keyframe);
+  for (size_t c = 0; c < stored.keyframe.surfaces.size(); ++c) {
+    CHECK(first->keyframe.surfaces[c]->content == stored.keyframe.surfaces[c]->content);
+    CHECK(second->keyframe.surfaces[c] == first->keyframe.surfaces[c]);
+  }
+  // A surface filed under the hash of another one the pool has (the top's, here) is read as
+  // itself, not as that one.
+  Keyframe swapped = stored.keyframe;
+  REQUIRE(swapped.surfaces.size() >= 2);
+  SurfaceData leg = *swapped.surfaces[1];
+  REQUIRE(leg.positions != swapped.surfaces[0]->positions);
+  leg.content = swapped.surfaces[0]->content;
+  swapped.surfaces[1] = std::make_shared<const SurfaceData>(std::move(leg));
+  std::optional<StoredKeyframe> back =
+      decode_keyframe(encode_keyframe("key", {swapped, "obj", ""}), "key", &pool);
+  REQUIRE(back);
+  check_same(stored.keyframe, back->keyframe);
+  CHECK(back->keyframe.surfaces[1] == stored.keyframe.surfaces[1]);
 }
 
 TEST_CASE("keyframe_wire: the record in pieces is the record, its surfaces not copied",
@@ -78,7 +118,8 @@ TEST_CASE("keyframe_wire: the record in pieces is the record, its surfaces not c
   CHECK(referred);
 }
 
-TEST_CASE("keyframe_wire: cut short or changed anywhere, a record is refused", "[analysis][cache]") {
+TEST_CASE("keyframe_wire: cut short or changed anywhere, a record is refused",
+          "[analysis][cache]") {
   SurfacePool pool;
   const std::string bytes = encode_keyframe("key", table_keyframe(pool));
   for (size_t n = 0; n < bytes.size(); ++n) {
