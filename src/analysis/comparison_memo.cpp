@@ -74,8 +74,8 @@ std::optional<MemoKey> memo_key(const PartSurface& before, const Component& old_
                                 const PartSurface& after, const Component& new_part,
                                 const CompareOptions& options, const Similarity& model) {
   if (before.content == 0 || after.content == 0) return std::nullopt;
-  std::string in;
-  in.reserve(512);
+  thread_local std::string in;  // one buffer a thread, not an allocation a call
+  in.clear();
   put<uint64_t>(in, before.content);
   put<uint64_t>(in, after.content);
   put_component(in, old_part);

@@ -53,6 +53,13 @@ class KeyedMemo {
     std::lock_guard lock(mutex_);
     return entries_.size();
   }
+  // Whether an entry was computed in this run (inserted, not decoded): something to store.
+  bool any_fresh() const {
+    std::lock_guard lock(mutex_);
+    for (const auto& [key, entry] : entries_)
+      if (entry.fresh) return true;
+    return false;
+  }
 
   // The entries whose owner is one of `owners`, as bytes for a cache entry; `fresh_only` says
   // whether to give nothing when none of them was computed in this run (nothing new to store).

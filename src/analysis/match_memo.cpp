@@ -33,8 +33,8 @@ FrameMatch MatchWire::get(NumberReader& r) {
 }
 
 uint64_t match_digest(const Keyframe& frame) {
-  std::string in;
-  in.reserve(64 + frame.components.size() * 200);
+  thread_local std::string in;  // one buffer a thread, not an allocation a call
+  in.clear();
   put<uint64_t>(in, frame.components.size());
   for (const Component& c : frame.components) {
     put_component(in, c);

@@ -237,7 +237,8 @@ void analyze_report(Report& report, const AnalysisOptions& options, KeyframeCach
   // Each frame pair's match is kept with its newer keyframe, the newest of those with the same
   // digest (a version restored later has the same).
   std::unordered_map<uint64_t, size_t> newest;
-  for (size_t k = 0; k < n; ++k)
+  const bool matched_now = matches.any_fresh();  // else there is nothing to store
+  for (size_t k = 0; k < n && matched_now; ++k)
     if (!report.cache_keys[k].empty())
       if (const uint64_t digest = match_digest(report.keyframes[k])) newest[digest] = k;
   for (const auto& [digest, k] : newest)

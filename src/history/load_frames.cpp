@@ -128,8 +128,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
       Keyframe k = make_keyframe(loaded.mesh, options, &pool);
       loaded = LoadResult{};  // the mesh goes before the keyframe is written to the cache
       mesh_hold.release();
-      if (!cache_key.empty() && !read_siblings)
-        cache->store(cache_key, {k, f.format, f.warning});
+      if (!cache_key.empty() && !read_siblings) cache->store(cache_key, {k, f.format, f.warning});
       f.components = uint32_t(k.components.size());
       f.polygons = k.polygons;
       polygons += k.polygons;
@@ -178,12 +177,19 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
     }
   }
   report.frames = std::move(frames);
+  // A keyframe is moved into the report by the last version that has it, copied by the others.
+  std::vector<size_t> last_use(n, 0);
+  for (size_t i = 0; i < n; ++i) last_use[leader[i]] = i;
+  report.keyframes.reserve(n);
   for (size_t i = 0; i < n; ++i) {
-    const std::optional<Keyframe>& k = keyframes[leader[i]];
+    std::optional<Keyframe>& k = keyframes[leader[i]];
     if (!k) continue;
     report.analysed.push_back(uint32_t(i));
-    report.keyframes.push_back(*k);
     report.cache_keys.push_back(cache_keys[leader[i]]);
+    if (last_use[leader[i]] == i)
+      report.keyframes.push_back(std::move(*k));
+    else
+      report.keyframes.push_back(*k);
   }
 }
 
