@@ -9,6 +9,7 @@
 
 #include "analysis/compare_parts.hpp"
 #include "util/kd_tree.hpp"
+#include "util/parallel.hpp"
 
 namespace meshlog {
 
@@ -22,7 +23,9 @@ bool unchanged(const Component& a, const Component& b) {
   return a.polygons == b.polygons && a.centroid == b.centroid && a.extents == b.extents;
 }
 
-Vec3 apply(const Similarity& s, const Vec3& x) { return s.scale * (s.rotation * x) + s.translation; }
+Vec3 apply(const Similarity& s, const Vec3& x) {
+  return s.scale * (s.rotation * x) + s.translation;
+}
 
 // Counts the old parts (evenly sampled, at most kInlierSample) that a transform lays onto some
 // new part: centroid and scaled PCA extents within `reach`. Counted against the new frame itself,
@@ -132,16 +135,16 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
   // Most parts where they were: the model did not move (model_in_place, on the index built here).
   if (2 * counter.count(Similarity{}).first >= needed) return std::nullopt;
 
-  std::optional<Similarity> best;
-  std::pair<size_t, double> best_count{0, 0};
-  for (const auto& [p, c] : tries) {
+  // The model's transform as one try registers it; nothing for a pair that would not be an
+  // inlier of its own transform (its boxes differ beyond what the scale explains), on which no
+  // registration is spent.
+  auto transform_of = [&](const std::pair<uint32_t, uint32_t>& tried) -> std::optional<Similarity> {
+    const auto [p, c] = tried;
     const Component& a = before.components[p];
     const Component& b = after.components[c];
     double s = a.area > 0 && b.area > 0 ? std::sqrt(b.area / a.area) : 1.0;
     if (!std::isfinite(s) || std::abs(s - 1) <= 1e-6) s = 1;
-    // A pair that would not be an inlier of its own transform (its boxes differ beyond what the
-    // scale explains) cannot give the model's: no registration is spent on it.
-    if ((s * a.extents - b.extents).norm() > reach) continue;
+    if ((s * a.extents - b.extents).norm() > reach) return std::nullopt;
     // The old part scaled about its centroid, then registered rigidly.
     Similarity pre;
     pre.scale = s;
@@ -156,13 +159,31 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
     t.rotation = fit.motion.rotation;
     t.scale = s;
     t.translation = fit.motion.rotation * pre.translation + fit.motion.translation;
-    const auto count = counter.count(t);
-    if (count.first > best_count.first ||
-        (count.first == best_count.first && count.second > best_count.second)) {
-      best = t;
-      best_count = count;
+    return t;
+  };
+  // The tries are registered a batch at a time, one on each core, and taken in order: the choice
+  // and the early stop are those of one thread, at the cost of at most a batch's registrations
+  // past the stop.
+  std::optional<Similarity> best;
+  std::pair<size_t, double> best_count{0, 0};
+  const size_t batch = std::max<size_t>(1, max_threads());
+  bool done = false;
+  for (size_t begin = 0; begin < tries.size() && !done; begin += batch) {
+    std::vector<std::optional<Similarity>> fits(std::min(batch, tries.size() - begin));
+    parallel_for(fits.size(), [&](size_t k) { fits[k] = transform_of(tries[begin + k]); });
+    for (const std::optional<Similarity>& t : fits) {
+      if (!t) continue;
+      const auto count = counter.count(*t);
+      if (count.first > best_count.first ||
+          (count.first == best_count.first && count.second > best_count.second)) {
+        best = *t;
+        best_count = count;
+      }
+      if (best_count.first >= counter.sampled()) {  // every sampled part is an inlier
+        done = true;
+        break;
+      }
     }
-    if (best_count.first >= counter.sampled()) break;  // every sampled part is an inlier
   }
   if (!best || best_count.first < 2 || 2 * best_count.first <= needed) return std::nullopt;
 
