@@ -700,22 +700,28 @@ std::vector<uint8_t> copies_of_old(const Keyframe& cur, const Keyframe& prev, bo
   return out;
 }
 
+// The pair `cur`, `prev` in the given mode; FramePair::copied left empty.
+FramePair frame_pair(const Keyframe& cur, const Keyframe& prev, bool aligned, double alpha,
+                     double epsilon) {
+  const double larger = std::max(safe_scale(cur.scale), safe_scale(prev.scale));
+  // Both frames degenerate to a point: any unit will do, every shape error is 0 anyway.
+  return FramePair{.cur = cur,
+                   .prev = prev,
+                   .scale = larger > 0 ? larger : 1.0,
+                   .aligned = aligned,
+                   .alpha = alpha,
+                   .epsilon = epsilon,
+                   .cur_offset = offsets_to_parent(cur),
+                   .prev_offset = offsets_to_parent(prev),
+                   .copied = {}};
+}
+
 // One matching of `cur` to `prev` with the given mode.
 std::vector<int32_t> match_with(const Keyframe& cur, const Keyframe& prev, bool aligned,
                                 double alpha, double epsilon) {
   const size_t n = cur.components.size();
   const size_t m = prev.components.size();
-  const double larger = std::max(safe_scale(cur.scale), safe_scale(prev.scale));
-  // Both frames degenerate to a point: any unit will do, every shape error is 0 anyway.
-  FramePair pair{.cur = cur,
-                 .prev = prev,
-                 .scale = larger > 0 ? larger : 1.0,
-                 .aligned = aligned,
-                 .alpha = alpha,
-                 .epsilon = epsilon,
-                 .cur_offset = offsets_to_parent(cur),
-                 .prev_offset = offsets_to_parent(prev),
-                 .copied = {}};
+  FramePair pair = frame_pair(cur, prev, aligned, alpha, epsilon);
   Assignment assignment{std::vector<int32_t>(n, -1), std::vector<int32_t>(m, -1),
                         std::vector<uint8_t>(n, 0)};
   match_identical(pair, assignment);
@@ -880,8 +886,10 @@ Link rejoin(const std::vector<Keyframe>& frames, uint32_t k, uint32_t p,
 // continuation — rejoins that flow; the predecessor it leaves ends there. A part moved back where
 // it was (a revert) is not touched: its old position continues into the moved one, so no flow
 // ends there.
-void rejoin_unchanged(const std::vector<Keyframe>& frames, Correspondence& result,
-                      std::vector<std::vector<uint8_t>>& continued) {
+// Returns the frames i whose frame i-1 has a part left behind so.
+std::vector<uint32_t> rejoin_unchanged(const std::vector<Keyframe>& frames, Correspondence& result,
+                                       std::vector<std::vector<uint8_t>>& continued) {
+  std::vector<uint32_t> left_behind;
   // Flow ends by exact key, each list in frame order.
   std::map<ExactKey, std::vector<std::pair<uint32_t, uint32_t>>> ends;
   for (uint32_t k = 0; k + 2 < frames.size(); ++k) {
@@ -890,7 +898,7 @@ void rejoin_unchanged(const std::vector<Keyframe>& frames, Correspondence& resul
         ends[exact_key(frames[k].components[q])].push_back({k, q});
     }
   }
-  if (ends.empty()) return;
+  if (ends.empty()) return left_behind;
   for (uint32_t i = 2; i < frames.size(); ++i) {
     for (uint32_t c = 0; c < frames[i].components.size(); ++c) {
       const Component& part = frames[i].components[c];
@@ -916,12 +924,50 @@ void rejoin_unchanged(const std::vector<Keyframe>& frames, Correspondence& resul
           auto& others = ends[exact_key(frames[pk].components[pq])];
           const std::pair<uint32_t, uint32_t> end{pk, pq};
           others.insert(std::upper_bound(others.begin(), others.end(), end), end);
+          if (pk + 1 == i && (left_behind.empty() || left_behind.back() != i))
+            left_behind.push_back(i);
         }
         result.pred[i][c] = {static_cast<int32_t>(k), static_cast<int32_t>(q)};
         continued[k][q] = 1;
         break;
       }
     }
+  }
+  return left_behind;
+}
+
+// After rejoin_unchanged, frame i-1's parts left behind meet frame i's parts that have no
+// predecessor, by the matching's rescue of resized parts (rescue_scaled_parts): a twin that
+// comes back exactly where it was hidden had taken, one step earlier, the old part of a
+// neighbour that was resized in the same step, which then read as deleted beside an added one.
+// Only that pass: the greedy one, run again on what is left, also paired a deleted part with a
+// pasted copy of another (the generated 200-part history, frame 58). Aligned frames only (no
+// model transform between them), as that pass.
+void rematch_left_behind(const std::vector<Keyframe>& frames, uint32_t i,
+                         const AnalysisOptions& options, double alpha, double epsilon,
+                         Correspondence& result, std::vector<std::vector<uint8_t>>& continued) {
+  const Keyframe &cur = frames[i], &prev = frames[i - 1];
+  if (result.model[i] || !frames_aligned(cur, prev, options)) return;
+  // Parts with a predecessor, and old parts with a successor, take no part: marked as linked.
+  Assignment assignment{std::vector<int32_t>(cur.components.size(), -1),
+                        std::vector<int32_t>(prev.components.size(), -1),
+                        std::vector<uint8_t>(cur.components.size(), 1)};
+  std::vector<uint8_t> linked(cur.components.size(), 0);
+  for (uint32_t c = 0; c < cur.components.size(); ++c) {
+    linked[c] = result.pred[i][c].ok();
+    if (linked[c]) assignment.prev_of[c] = 0;
+  }
+  FramePair pair = frame_pair(cur, prev, true, alpha, epsilon);
+  pair.copied = copies_of_old(cur, prev, true, epsilon * pair.scale, linked);
+  for (uint32_t p = 0; p < prev.components.size(); ++p)
+    if (continued[i - 1][p]) assignment.cur_of[p] = 0;
+  const std::vector<int32_t> before = assignment.prev_of;
+  rescue_scaled_parts(pair, assignment);
+  for (uint32_t c = 0; c < cur.components.size(); ++c) {
+    if (before[c] >= 0 || assignment.prev_of[c] < 0) continue;
+    const auto p = static_cast<uint32_t>(assignment.prev_of[c]);
+    result.pred[i][c] = {static_cast<int32_t>(i - 1), static_cast<int32_t>(p)};
+    continued[i - 1][p] = 1;
   }
 }
 
@@ -986,7 +1032,8 @@ Correspondence correspond(const std::vector<Keyframe>& frames, const AnalysisOpt
     OpenParts now = open_parts(frames[i], static_cast<uint32_t>(i), result.pred[i]);
     if (now.remaining > 0) open.push_back(std::move(now));
   }
-  rejoin_unchanged(frames, result, continued);
+  for (uint32_t i : rejoin_unchanged(frames, result, continued))
+    rematch_left_behind(frames, i, options, alpha, epsilon, result, continued);
   return result;
 }
 

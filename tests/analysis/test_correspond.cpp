@@ -474,6 +474,29 @@ TEST_CASE("correspond: twins hidden one after the other each rejoin their own fl
   check_link(r, 5, 1, 4, 1);
 }
 
+TEST_CASE("correspond: a twin back where it was hidden leaves its neighbour's edit alone",
+          "[analysis]") {
+  // Identical columns A and B on a floor. A is hidden in frame 2 and back in frame 3, exactly
+  // where it was; in the same step B is shrunk about its centre. Matching 3 -> 2 alone gives old
+  // B to the returning A (a translated twin within reach, while the shrunk B is another shape),
+  // and frame skipping then takes A back to its own flow: old B must continue into the shrunk
+  // B, not read as deleted beside an added part.
+  auto columns = [](bool with_a, double b_scale) {
+    Mesh m = test::box({0, 0, 0}, {20, 10, 0.2});
+    if (with_a) test::append(m, test::box({-6, 0, 2}, {0.5, 0.4, 3.5}));
+    test::append(m, test::box({-3, 0, 2}, b_scale * Vec3(0.5, 0.4, 3.5)));
+    test::append(m, test::box({6, 2, 1}, {1, 2, 3}));
+    return m;
+  };
+  const std::vector<Keyframe> frames = {
+      make_keyframe(columns(true, 1)), make_keyframe(columns(true, 1)),
+      make_keyframe(columns(false, 1)), make_keyframe(columns(true, 0.6))};
+  REQUIRE(frames[3].components.size() == 4);
+  const Correspondence r = correspond(frames);
+  check_link(r, 3, 1, 1, 1);  // A, from frame 1 across the frame without it
+  check_link(r, 3, 2, 2, 1);  // the shrunk B, from B
+}
+
 TEST_CASE("correspond: a deleted leg and a pasted copy of another are not one leg moved",
           "[analysis]") {
   // A large leg at (-0.9, -0.4) and a small one of the same proportions at (0.9, 0.4). The large
