@@ -56,8 +56,8 @@ std::optional<std::string> safe_relative(std::string_view path) {
 
 // The files of one import, served to Assimp through its C file callbacks (aiFileIO): the model
 // itself from memory under `model_name`, and the files it refers to through `read_sibling`.
-// Nothing touches the file system. Assimp hands back the pointers it was given, so each struct
-// starts with the C struct it is known by.
+// Nothing touches the file system. Assimp hands back the C structs it was given, whose UserData
+// points at ours.
 struct ImportFiles {
   aiFileIO io{};
   std::string model_name;
