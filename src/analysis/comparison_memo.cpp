@@ -57,6 +57,9 @@ PartComparison ComparisonWire::get(NumberReader& r) {
   return c;
 }
 
+namespace {
+
+// Every field of a part compare_parts may read, in a fixed order.
 void put_component(std::string& out, const Component& c) {
   put<uint32_t>(out, c.polygons);
   put<double>(out, c.area);
@@ -69,6 +72,8 @@ void put_component(std::string& out, const Component& c) {
   put_doubles(out, c.bounds_max);
   put<uint64_t>(out, c.hash);
 }
+
+}  // namespace
 
 std::optional<MemoKey> memo_key(const PartSurface& before, const Component& old_part,
                                 const PartSurface& after, const Component& new_part,

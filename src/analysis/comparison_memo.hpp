@@ -14,9 +14,6 @@
 
 namespace meshlog {
 
-// Appends every field of a part compare_parts may read, in a fixed order (for a key).
-void put_component(std::string& out, const Component& c);
-
 // The key of one compare_parts call; nothing when a surface has no content hash (keyframes not
 // built through a SurfacePool: tests, descriptors alone).
 std::optional<MemoKey> memo_key(const PartSurface& before, const Component& old_part,

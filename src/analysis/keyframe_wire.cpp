@@ -16,24 +16,7 @@ constexpr uint32_t kByteOrder = 0x01020304;
 
 }  // namespace
 
-KeyframeRecord encode_keyframe_pieces(std::string_view key, const StoredKeyframe& stored) {
-  const Keyframe& k = stored.keyframe;
-  KeyframeRecord record;
-  std::string& out = record.own;
-  out = kMagic;
-  out.reserve(256 + key.size() + k.components.size() * 240 + k.surfaces.size() * 16);
-  size_t own_begin = 0;
-  // The surfaces' arrays stay where they are: the record refers to them.
-  auto put_run = [&](const auto& v) {
-    put<uint64_t>(out, v.size());
-    record.runs.push_back({nullptr, own_begin, out.size() - own_begin});
-    own_begin = out.size();
-    record.runs.push_back({reinterpret_cast<const char*>(v.data()), 0, v.size() * sizeof(v[0])});
-  };
-  put<uint32_t>(out, kByteOrder);
-  put_string(out, key);
-  put_string(out, stored.format);
-  put_string(out, stored.warning);
+void put_descriptors(std::string& out, const Keyframe& k) {
   put<uint64_t>(out, k.polygons);
   put<uint32_t>(out, k.groups);
   put_doubles(out, k.bbox_min);
@@ -59,6 +42,27 @@ KeyframeRecord encode_keyframe_pieces(std::string_view key, const StoredKeyframe
     put_doubles(out, c.bounds_max);
     put<uint64_t>(out, c.hash);
   }
+}
+
+KeyframeRecord encode_keyframe_pieces(std::string_view key, const StoredKeyframe& stored) {
+  const Keyframe& k = stored.keyframe;
+  KeyframeRecord record;
+  std::string& out = record.own;
+  out = kMagic;
+  out.reserve(256 + key.size() + k.components.size() * 240 + k.surfaces.size() * 16);
+  size_t own_begin = 0;
+  // The surfaces' arrays stay where they are: the record refers to them.
+  auto put_run = [&](const auto& v) {
+    put<uint64_t>(out, v.size());
+    record.runs.push_back({nullptr, own_begin, out.size() - own_begin});
+    own_begin = out.size();
+    record.runs.push_back({reinterpret_cast<const char*>(v.data()), 0, v.size() * sizeof(v[0])});
+  };
+  put<uint32_t>(out, kByteOrder);
+  put_string(out, key);
+  put_string(out, stored.format);
+  put_string(out, stored.warning);
+  put_descriptors(out, k);
   put<uint64_t>(out, k.surfaces.size());
   for (const auto& s : k.surfaces) {
     // Where decode looks for it in the pool (the same bytes whether or not a pool made it).

@@ -22,6 +22,10 @@ struct StoredKeyframe {
   std::string warning;  // what the reader tolerated, or empty
 };
 
+// The record's part that is the keyframe without its surfaces: every scalar of the frame, its
+// names and every field of every part, in the record's order (match_digest hashes it too).
+void put_descriptors(std::string& out, const Keyframe& k);
+
 // "MLK1", a byte-order mark, the record's key, then the record, then a hash of all before it.
 // Native byte order: a record written on a machine of the other order is refused, not misread.
 std::string encode_keyframe(std::string_view key, const StoredKeyframe& stored);

@@ -1,6 +1,6 @@
 #include "analysis/match_memo.hpp"
 
-#include "analysis/comparison_memo.hpp"
+#include "analysis/keyframe_wire.hpp"
 #include "util/byte_wire.hpp"
 #include "util/hash.hpp"
 
@@ -35,27 +35,12 @@ FrameMatch MatchWire::get(NumberReader& r) {
 uint64_t match_digest(const Keyframe& frame) {
   thread_local std::string in;  // one buffer a thread, not an allocation a call
   in.clear();
-  put<uint64_t>(in, frame.components.size());
-  for (const Component& c : frame.components) {
-    put_component(in, c);
-    put<int32_t>(in, c.parent);
-    put<uint32_t>(in, c.group);
-    put<int32_t>(in, c.name);
-  }
-  put<uint64_t>(in, frame.names.size());
-  for (const std::string& name : frame.names) put_string(in, name);
-  put<uint64_t>(in, frame.polygons);
-  put<uint32_t>(in, frame.groups);
-  put_doubles(in, frame.bbox_min);
-  put_doubles(in, frame.bbox_max);
-  put<double>(in, frame.scale);
-  put<int32_t>(in, frame.unit_exponent);
+  put_descriptors(in, frame);
   put<uint64_t>(in, frame.surfaces.size());
   for (const auto& surface : frame.surfaces) {
     if (surface->content == 0) return 0;
     put<uint64_t>(in, surface->content);
   }
-  put<uint64_t>(in, frame.geometry_hash);
   const uint64_t digest = hash_bytes(in.data(), in.size());
   return digest != 0 ? digest : 1;
 }
