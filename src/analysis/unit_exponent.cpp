@@ -47,7 +47,8 @@ void express_in_unit(Keyframe& frame, int exponent) {
   for (std::shared_ptr<const SurfaceData>& surface : frame.surfaces) {
     auto rescaled = std::make_shared<SurfaceData>(*surface);  // shared ones stay as they are
     for (Vec3& p : rescaled->positions) p = scaled(p, shift);
-    rescaled->content = 0;  // other bytes now    surface = std::move(rescaled);
+    rescaled->content = 0;  // other bytes now
+    surface = std::move(rescaled);
   }
   for (Component& c : frame.components) {
     c.area = std::ldexp(c.area, 2 * shift);

@@ -125,6 +125,11 @@ TEST_CASE("express_in_common_unit: versions in different units compare in one", 
   for (size_t c = 0; c < frames[0].components.size(); ++c) {
     CHECK(4 * frames[0].components[c].extents == frames[1].components[c].extents);
     CHECK(16 * frames[0].components[c].area == frames[1].components[c].area);
+    // The surfaces too: the pair comparison measures them against the descriptors.
+    const PartSurface a = frames[0].surface(uint32_t(c)), b = frames[1].surface(uint32_t(c));
+    REQUIRE(!a.empty());
+    REQUIRE(a.positions.size() == b.positions.size());
+    for (size_t i = 0; i < a.positions.size(); ++i) CHECK(4 * a.positions[i] == b.positions[i]);
   }
 }
 
