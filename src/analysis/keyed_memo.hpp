@@ -5,11 +5,13 @@
 // keyframe. ComparisonMemo (compare_parts) and MatchMemo (correspond's frame matching) are two.
 #pragma once
 
+#include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <cstring>
 #include <mutex>
 #include <optional>
+#include <shared_mutex>
 #include <string>
 #include <string_view>
 #include <unordered_map>
@@ -40,7 +42,7 @@ class KeyedMemo {
  public:
   // All safe from several threads at once.
   std::optional<Value> find(const MemoKey& key) const {
-    std::lock_guard lock(mutex_);
+    std::shared_lock lock(mutex_);  // a warm run's lookups all hit: they need not wait on each other
     auto it = entries_.find(key);
     if (it == entries_.end()) return std::nullopt;
     return it->second.value;
@@ -50,12 +52,12 @@ class KeyedMemo {
     entries_.emplace(key, Entry{owner, value, true});
   }
   size_t size() const {
-    std::lock_guard lock(mutex_);
+    std::shared_lock lock(mutex_);
     return entries_.size();
   }
   // Whether an entry was computed in this run (inserted, not decoded): something to store.
   bool any_fresh() const {
-    std::lock_guard lock(mutex_);
+    std::shared_lock lock(mutex_);
     for (const auto& [key, entry] : entries_)
       if (entry.fresh) return true;
     return false;
@@ -65,10 +67,13 @@ class KeyedMemo {
   // whether to give nothing when none of them was computed in this run (nothing new to store).
   std::optional<std::string> encode(const std::unordered_set<uint64_t>& owners,
                                     bool fresh_only) const {
-    std::lock_guard lock(mutex_);
+    std::shared_lock lock(mutex_);
+    if (fresh_only && std::none_of(entries_.begin(), entries_.end(), [&](const auto& e) {
+          return e.second.fresh && owners.count(e.second.owner);
+        }))
+      return std::nullopt;  // found before anything is written: a warm run writes nothing
     std::string out(Wire::kMagic);
     uint64_t count = 0;
-    bool fresh = false;
     std::string body;
     for (const auto& [key, entry] : entries_) {
       if (!owners.count(entry.owner)) continue;
@@ -76,10 +81,8 @@ class KeyedMemo {
       put<uint64_t>(body, key.b);
       put<uint64_t>(body, entry.owner);
       Wire::put(body, entry.value);
-      fresh = fresh || entry.fresh;
       ++count;
     }
-    if (fresh_only && !fresh) return std::nullopt;
     put<uint64_t>(out, count);
     out += body;
     put<uint64_t>(out, hash_bytes(out.data(), out.size()));
@@ -122,7 +125,7 @@ class KeyedMemo {
       return size_t(k.a ^ (k.b * 0x9e3779b97f4a7c15ull));
     }
   };
-  mutable std::mutex mutex_;
+  mutable std::shared_mutex mutex_;
   std::unordered_map<MemoKey, Entry, KeyHash> entries_;
 };
 

@@ -222,17 +222,19 @@ void analyze_report(Report& report, const AnalysisOptions& options, KeyframeCach
   // unchanged part's surface is in many): a full run reads each once, and the newest version,
   // in every window of the log (-n), has it. A file is rewritten only when it gains something.
   const size_t n = std::min(report.keyframes.size(), report.cache_keys.size());
-  std::unordered_map<uint64_t, size_t> owner;
-  for (size_t k = 0; k < n; ++k)
-    if (!report.cache_keys[k].empty())
-      for (const auto& surface : report.keyframes[k].surfaces)
-        if (surface->content) owner[surface->content] = k;
-  std::vector<std::unordered_set<uint64_t>> owned(n);
-  for (const auto& [content, k] : owner) owned[k].insert(content);
-  for (size_t k = 0; k < n; ++k) {
-    if (owned[k].empty()) continue;
-    if (std::optional<std::string> bytes = memo.encode(owned[k], true))
-      cache->write(KeyframeCache::comparisons_key(report.cache_keys[k]), *bytes);
+  if (memo.any_fresh()) {  // else there is nothing to store
+    std::unordered_map<uint64_t, size_t> owner;
+    for (size_t k = 0; k < n; ++k)
+      if (!report.cache_keys[k].empty())
+        for (const auto& surface : report.keyframes[k].surfaces)
+          if (surface->content) owner[surface->content] = k;
+    std::vector<std::unordered_set<uint64_t>> owned(n);
+    for (const auto& [content, k] : owner) owned[k].insert(content);
+    for (size_t k = 0; k < n; ++k) {
+      if (owned[k].empty()) continue;
+      if (std::optional<std::string> bytes = memo.encode(owned[k], true))
+        cache->write(KeyframeCache::comparisons_key(report.cache_keys[k]), *bytes);
+    }
   }
   // Each frame pair's match is kept with its newer keyframe, the newest of those with the same
   // digest (a version restored later has the same).
