@@ -41,14 +41,39 @@ struct PartSurface {
 
 // The welded points and triangles of one part, owned apart from any keyframe: versions where a
 // part is the same bytes share one (SurfacePool), so a history's memory grows with what changed,
-// not with its length times the model.
-struct SurfaceData {
-  std::vector<Vec3> positions;
-  std::vector<std::array<uint32_t, 3>> triangles;
-  uint64_t content = 0;  // hash of the bytes of both, set by SurfacePool; 0: not hashed
-  size_t bytes() const {
-    return positions.size() * sizeof(Vec3) + triangles.size() * sizeof(triangles[0]);
+// not with its length times the model. The arrays are the surface's own, or lie in memory an
+// owner keeps alive: a keyframe record read back from the cache, used where it lies
+// (keyframe_wire), not copied.
+class SurfaceData {
+ public:
+  using Triangle = std::array<uint32_t, 3>;
+
+  SurfaceData() = default;
+  SurfaceData(std::vector<Vec3> positions, std::vector<Triangle> triangles) {
+    auto own = std::make_shared<const Arrays>(Arrays{std::move(positions), std::move(triangles)});
+    positions_ = own->positions;
+    triangles_ = own->triangles;
+    owner_ = std::move(own);
   }
+  // Arrays in memory that `owner` keeps alive and nothing changes.
+  SurfaceData(std::shared_ptr<const void> owner, std::span<const Vec3> positions,
+              std::span<const Triangle> triangles)
+      : owner_(std::move(owner)), positions_(positions), triangles_(triangles) {}
+
+  std::span<const Vec3> positions() const { return positions_; }
+  std::span<const Triangle> triangles() const { return triangles_; }
+  size_t bytes() const { return positions_.size_bytes() + triangles_.size_bytes(); }
+
+  uint64_t content = 0;  // hash of the bytes of both, set by SurfacePool; 0: not hashed
+
+ private:
+  struct Arrays {
+    std::vector<Vec3> positions;
+    std::vector<Triangle> triangles;
+  };
+  std::shared_ptr<const void> owner_;  // of the arrays: an Arrays, or what holds a record
+  std::span<const Vec3> positions_;
+  std::span<const Triangle> triangles_;
 };
 
 // Triangle t of a surface as its 9 coordinates from its lexicographically smallest corner on,
@@ -75,7 +100,7 @@ struct Keyframe {
 
   PartSurface surface(uint32_t c) const {
     if (c >= surfaces.size()) return {};
-    return {surfaces[c]->positions, surfaces[c]->triangles, surfaces[c]->content};
+    return {surfaces[c]->positions(), surfaces[c]->triangles(), surfaces[c]->content};
   }
 
   // Part c's name from the file, or null when it has none.

@@ -5,6 +5,9 @@
 // coordinates, materials, unwelded corners).
 #pragma once
 
+#include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -12,6 +15,7 @@
 
 #include "analysis/keyframe.hpp"
 #include "analysis/surface_pool.hpp"
+#include "util/bytes.hpp"
 
 namespace meshlog {
 
@@ -26,8 +30,12 @@ struct StoredKeyframe {
 // names and every field of every part, in the record's order (match_digest hashes it too).
 void put_descriptors(std::string& out, const Keyframe& k);
 
-// "MLK1", a byte-order mark, the record's key, then the record, then a hash of all before it.
-// Native byte order: a record written on a machine of the other order is refused, not misread.
+// "MLK3", a byte-order mark and the head's size; the head: the record's key, the keyframe without
+// its surfaces, a table of the surfaces (content hash and counts), a hash of the head; then each
+// surface's positions and triangles, each array 8-aligned from the record's start. Native byte
+// order: a record written on a machine of the other order is refused, not misread. The head's
+// hash covers the head, each surface's content hash its arrays, so a reader needs no more of a
+// record than the head and the surfaces it does not have (decode_keyframe).
 std::string encode_keyframe(std::string_view key, const StoredKeyframe& stored);
 
 // The same bytes as encode_keyframe, without building them: runs of bytes of its own between
@@ -45,11 +53,27 @@ struct KeyframeRecord {
 };
 KeyframeRecord encode_keyframe_pieces(std::string_view key, const StoredKeyframe& stored);
 
-// The inverse, when `bytes` are exactly one well-formed record for `key`; nothing otherwise. The
-// bytes may come from another machine (a note): every count is checked against the bytes left
-// before anything is allocated, every index against its array, every number for finiteness.
-// Surfaces go through `pool` when given, to be shared with equal ones.
-std::optional<StoredKeyframe> decode_keyframe(std::string_view bytes, std::string_view key,
+// Where a record's bytes come from: `read` copies a range out (false past its end or when
+// reading fails), `whole` gives all of them in memory kept alive by their owner, 8-aligned, or
+// is empty (or gives nothing) when that is not cheap.
+struct RecordReader {
+  uint64_t size = 0;
+  std::function<bool(uint64_t offset, void* to, size_t n)> read;
+  std::function<std::optional<Bytes>()> whole;
+};
+
+// The inverse, when the record is exactly one well-formed record for `key`; nothing otherwise.
+// The bytes may come from another machine (a note): every count is checked against the record's
+// size before anything is allocated, every index against its array, every number for finiteness,
+// every surface read against its content hash. Surfaces go through `pool` when given: one the
+// pool has (by content hash and counts) is taken from it and not read. New surfaces that are
+// most of the record are used where they lie when `whole` gives the record (the keyframe then
+// keeps it alive), else read into arrays of their own.
+std::optional<StoredKeyframe> decode_keyframe(const RecordReader& source, std::string_view key,
                                               SurfacePool* pool = nullptr);
+// The same for a record in memory; `owner`, when given, keeps `bytes` alive (and aligned).
+std::optional<StoredKeyframe> decode_keyframe(std::string_view bytes, std::string_view key,
+                                              SurfacePool* pool = nullptr,
+                                              std::shared_ptr<const void> owner = nullptr);
 
 }  // namespace meshlog

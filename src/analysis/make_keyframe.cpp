@@ -176,7 +176,7 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, Surface
         part.bounds_max = part.bounds_max.cwiseMax(p);
       }
       part.hash = surface_hash(points, part_triangles);
-      SurfaceData surface{std::move(points), std::move(part_triangles)};
+      SurfaceData surface(std::move(points), std::move(part_triangles));
       frame.surfaces[c] = pool ? pool->intern(std::move(surface))
                                : std::make_shared<const SurfaceData>(std::move(surface));
       if (named) {

@@ -5,7 +5,6 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
-#include <string_view>
 #include <unordered_map>
 
 #include "analysis/keyframe.hpp"
@@ -19,16 +18,16 @@ uint64_t surface_content(const SurfaceData& surface);
 class SurfacePool {
  public:
   // The pool's surface equal to `surface` byte for byte, or else `surface` itself, from now on in
-  // the pool, with its content hash set. Surfaces with equal hashes are compared in full, so a
-  // collision costs a comparison, never a wrong surface. Safe from several threads.
+  // the pool, with its content hash set (a hash already set is taken to be surface_content's, as
+  // a surface read back from the cache has it). Surfaces with equal hashes are compared in full,
+  // so a collision costs a comparison, never a wrong surface. Safe from several threads.
   std::shared_ptr<const SurfaceData> intern(SurfaceData&& surface);
 
-  // The pool's surface with content hash `content` whose positions and triangles are exactly
-  // these bytes (as SurfaceData holds them), or null: a surface read back from the cache is
-  // found without copying, checking or hashing it again. The hash only says where to look; the
-  // bytes decide. Safe from several threads.
-  std::shared_ptr<const SurfaceData> find(uint64_t content, std::string_view positions,
-                                          std::string_view triangles);
+  // The pool's surface with content hash `content` and these counts of positions and triangles,
+  // or null: a surface read back from the cache is found without reading it again. The hash
+  // decides here (64 bits and two counts), as it does for the memos keyed by it.
+  std::shared_ptr<const SurfaceData> find(uint64_t content, uint64_t positions,
+                                          uint64_t triangles);
 
  private:
   std::mutex mutex_;

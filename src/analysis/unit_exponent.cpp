@@ -45,9 +45,12 @@ void express_in_unit(Keyframe& frame, int exponent) {
   frame.unit_exponent = exponent;
   if (shift == 0) return;
   for (std::shared_ptr<const SurfaceData>& surface : frame.surfaces) {
-    auto rescaled = std::make_shared<SurfaceData>(*surface);  // shared ones stay as they are
-    for (Vec3& p : rescaled->positions) p = scaled(p, shift);
-    rescaled->content = 0;  // other bytes now
+    // A new surface (other bytes, not hashed yet): shared ones stay as they are.
+    std::vector<Vec3> positions(surface->positions().begin(), surface->positions().end());
+    for (Vec3& p : positions) p = scaled(p, shift);
+    auto rescaled = std::make_shared<const SurfaceData>(
+        std::move(positions), std::vector<SurfaceData::Triangle>(surface->triangles().begin(),
+                                                                 surface->triangles().end()));
     surface = std::move(rescaled);
   }
   for (Component& c : frame.components) {

@@ -1,6 +1,7 @@
 #include "cache/keyframe_cache.hpp"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/uio.h>
 #include <unistd.h>
@@ -118,10 +119,43 @@ std::string KeyframeCache::path_of(const std::string& key) const {
 }
 
 std::optional<StoredKeyframe> KeyframeCache::find(const std::string& key, SurfacePool* pool) {
-  std::optional<Bytes> bytes = read(key);
-  if (!bytes) return std::nullopt;
-  std::optional<StoredKeyframe> stored = decode_keyframe(*bytes, key, pool);
-  if (!stored) erase(key);  // corrupt or from a colliding key: it would never be read
+  // Only what the keyframe needs is read: the record's head and the surfaces the pool does not
+  // have (an unchanged part is in many versions' records). When new surfaces are most of it, the
+  // record is mapped and they are used where they lie in the page cache, with no copy and no
+  // fresh memory to fault in. That is safe because the cache never changes a file in place: it
+  // writes a new one and renames it over (write) or unlinks it, and a mapping keeps its file.
+  const std::string path = path_of(key);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return std::nullopt;
+  struct stat st;
+  std::optional<StoredKeyframe> stored;
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+    RecordReader source;
+    source.size = uint64_t(st.st_size);
+    source.read = [fd](uint64_t offset, void* to, size_t n) {
+      for (size_t done = 0; done < n;) {
+        const ssize_t got = ::pread(fd, static_cast<char*>(to) + done, n - done, off_t(offset + done));
+        if (got < 0 && errno == EINTR) continue;
+        if (got <= 0) return false;
+        done += size_t(got);
+      }
+      return true;
+    };
+    source.whole = [fd, size = size_t(st.st_size)]() -> std::optional<Bytes> {
+      void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+      if (mapped == MAP_FAILED) return std::nullopt;
+      std::shared_ptr<const void> owner(
+          mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
+      return Bytes(std::move(owner), {static_cast<const char*>(mapped), size});
+    };
+    stored = decode_keyframe(source, key, pool);
+  }
+  ::close(fd);
+  if (!stored) {
+    erase(key);  // corrupt or from a colliding key: it would never be read
+  } else if (writable_) {
+    ::utimensat(AT_FDCWD, path.c_str(), nullptr, 0);  // recently used
+  }
   return stored;
 }
 

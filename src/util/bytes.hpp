@@ -19,6 +19,8 @@ class Bytes {
       : owner_(std::move(owner)), view_(view) {}
 
   std::string_view view() const { return owner_ ? view_ : std::string_view(own_); }
+  // What keeps the bytes alive when they are not this object's own string (null when they are).
+  const std::shared_ptr<const void>& owner() const { return owner_; }
   operator std::string_view() const { return view(); }
   size_t size() const { return view().size(); }
   bool empty() const { return view().empty(); }

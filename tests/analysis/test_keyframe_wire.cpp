@@ -2,8 +2,11 @@
 // come back exactly, and anything else — cut short, a byte changed, numbers that lie — must be
 // refused without a crash or an allocation sized by the bytes.
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <memory>
 
 #include "analysis/comparison_memo.hpp"
 #include "analysis/keyframe_wire.hpp"
@@ -62,11 +65,46 @@ TEST_CASE("keyframe_wire: a keyframe comes back exactly, its surfaces shared",
   CHECK(!decode_keyframe(bytes, "another key", &pool));
 }
 
-TEST_CASE("keyframe_wire: the pool is searched by the stored hash, but the bytes decide",
+TEST_CASE("keyframe_wire: a reader reads the head and only the surfaces the pool lacks",
           "[analysis][cache]") {
-  // A record whose surface hashes are all wrong (they say only where to look) reads the same
-  // surfaces, shared through the pool all the same, and a pool with other surfaces under the
-  // stored hashes gives none of them.
+  SurfacePool pool;
+  const StoredKeyframe stored = table_keyframe(pool);
+  const std::string bytes = encode_keyframe("key", stored);
+  size_t array_bytes = 0;
+  for (const auto& s : stored.keyframe.surfaces) array_bytes += s->bytes();
+  // A reader that counts what it is asked for.
+  size_t asked = 0;
+  RecordReader source;
+  source.size = bytes.size();
+  source.read = [&](uint64_t offset, void* to, size_t n) {
+    if (offset > bytes.size() || n > bytes.size() - offset) return false;
+    asked += n;
+    std::memcpy(to, bytes.data() + offset, n);
+    return true;
+  };
+  SurfacePool fresh;
+  std::optional<StoredKeyframe> first = decode_keyframe(source, "key", &fresh);
+  REQUIRE(first);
+  check_same(stored.keyframe, first->keyframe);
+  // Everything was new: the head and every array were read, nothing twice.
+  REQUIRE(asked > array_bytes);
+  CHECK(asked <= bytes.size());
+  const size_t head = asked - array_bytes;
+  asked = 0;
+  std::optional<StoredKeyframe> second = decode_keyframe(source, "key", &fresh);
+  REQUIRE(second);
+  CHECK(asked == head);  // the pool had every surface: none was read
+  for (size_t c = 0; c < stored.keyframe.surfaces.size(); ++c) {
+    CHECK(first->keyframe.surfaces[c]->content == stored.keyframe.surfaces[c]->content);
+    CHECK(second->keyframe.surfaces[c] == first->keyframe.surfaces[c]);
+  }
+}
+
+TEST_CASE("keyframe_wire: a surface read is checked against its content hash",
+          "[analysis][cache]") {
+  // The head's hash does not cover the arrays. A record whose stored surface hashes are not
+  // those of its bytes is refused wherever the bytes are read, and one whose array bytes
+  // changed is refused by the same check.
   SurfacePool pool;
   const StoredKeyframe stored = table_keyframe(pool);
   Keyframe misfiled = stored.keyframe;
@@ -77,28 +115,11 @@ TEST_CASE("keyframe_wire: the pool is searched by the stored hash, but the bytes
   }
   const std::string bytes = encode_keyframe("key", {misfiled, "obj", ""});
   SurfacePool fresh;
-  std::optional<StoredKeyframe> first = decode_keyframe(bytes, "key", &fresh);
-  std::optional<StoredKeyframe> second = decode_keyframe(bytes, "key", &fresh);
-  REQUIRE(first);
-  REQUIRE(second);
-  check_same(stored.keyframe, first->keyframe);
-  for (size_t c = 0; c < stored.keyframe.surfaces.size(); ++c) {
-    CHECK(first->keyframe.surfaces[c]->content == stored.keyframe.surfaces[c]->content);
-    CHECK(second->keyframe.surfaces[c] == first->keyframe.surfaces[c]);
-  }
-  // A surface filed under the hash of another one the pool has (the top's, here) is read as
-  // itself, not as that one.
-  Keyframe swapped = stored.keyframe;
-  REQUIRE(swapped.surfaces.size() >= 2);
-  SurfaceData leg = *swapped.surfaces[1];
-  REQUIRE(leg.positions != swapped.surfaces[0]->positions);
-  leg.content = swapped.surfaces[0]->content;
-  swapped.surfaces[1] = std::make_shared<const SurfaceData>(std::move(leg));
-  std::optional<StoredKeyframe> back =
-      decode_keyframe(encode_keyframe("key", {swapped, "obj", ""}), "key", &pool);
-  REQUIRE(back);
-  check_same(stored.keyframe, back->keyframe);
-  CHECK(back->keyframe.surfaces[1] == stored.keyframe.surfaces[1]);
+  CHECK(!decode_keyframe(bytes, "key", &fresh));
+  CHECK(!decode_keyframe(bytes, "key"));
+  std::string changed = encode_keyframe("key", stored);
+  changed[changed.size() - 1] ^= 1;  // the last triangle's last index
+  CHECK(!decode_keyframe(changed, "key"));
 }
 
 TEST_CASE("keyframe_wire: the record in pieces is the record, its surfaces not copied",
@@ -111,27 +132,90 @@ TEST_CASE("keyframe_wire: the record in pieces is the record, its surfaces not c
   for (std::string_view piece : record.pieces()) joined += piece;
   CHECK(joined == encode_keyframe("key", stored));
   REQUIRE(decode_keyframe(joined, "key"));
-  const auto& positions = stored.keyframe.surfaces[0]->positions;
+  const auto positions = stored.keyframe.surfaces[0]->positions();
   bool referred = false;
   for (std::string_view piece : record.pieces())
     referred |= piece.data() == reinterpret_cast<const char*>(positions.data());
   CHECK(referred);
 }
 
+TEST_CASE("keyframe_wire: a record's new surfaces are read where they lie when they are most of it",
+          "[analysis][cache]") {
+  SurfacePool pool;
+  const StoredKeyframe stored = table_keyframe(pool);
+  const std::string encoded = encode_keyframe("key", stored);
+  // An 8-aligned copy of the record that only the decoded keyframe keeps alive.
+  auto holder = std::make_shared<std::vector<uint64_t>>((encoded.size() + 7) / 8);
+  std::memcpy(holder->data(), encoded.data(), encoded.size());
+  const std::string_view bytes(reinterpret_cast<const char*>(holder->data()), encoded.size());
+  auto inside = [&](const SurfaceData& s) {
+    const char* p = reinterpret_cast<const char*>(s.positions().data());
+    return p >= bytes.data() && p < bytes.data() + bytes.size();
+  };
+  std::optional<StoredKeyframe> all_new;
+  {
+    SurfacePool fresh;
+    all_new = decode_keyframe(bytes, "key", &fresh, holder);
+  }
+  REQUIRE(all_new);
+  const std::weak_ptr<std::vector<uint64_t>> watch = holder;
+  holder.reset();
+  REQUIRE(!watch.expired());  // the keyframe keeps the record
+  check_same(stored.keyframe, all_new->keyframe);
+  for (const auto& s : all_new->keyframe.surfaces) CHECK(inside(*s));
+
+  // With every part but one already in the pool, that one is copied and the record let go.
+  holder = watch.lock();
+  all_new.reset();
+  SurfacePool most;
+  Keyframe lifted = stored.keyframe;
+  std::vector<Vec3> top(lifted.surfaces[0]->positions().begin(), lifted.surfaces[0]->positions().end());
+  for (Vec3& p : top) p.z() += 1;
+  lifted.surfaces[0] = std::make_shared<const SurfaceData>(
+      std::move(top), std::vector<SurfaceData::Triangle>(lifted.surfaces[0]->triangles().begin(),
+                                                         lifted.surfaces[0]->triangles().end()));
+  for (size_t c = 1; c < lifted.surfaces.size(); ++c) {
+    auto copy = lifted.surfaces[c];
+    std::vector<Vec3> p(copy->positions().begin(), copy->positions().end());
+    std::vector<SurfaceData::Triangle> t(copy->triangles().begin(), copy->triangles().end());
+    most.intern(SurfaceData(std::move(p), std::move(t)));
+  }
+  const std::string other = encode_keyframe("key", {lifted, "obj", ""});
+  auto other_holder = std::make_shared<std::vector<uint64_t>>((other.size() + 7) / 8);
+  std::memcpy(other_holder->data(), other.data(), other.size());
+  const std::string_view other_bytes(reinterpret_cast<const char*>(other_holder->data()),
+                                     other.size());
+  std::optional<StoredKeyframe> one_new = decode_keyframe(other_bytes, "key", &most, other_holder);
+  REQUIRE(one_new);
+  const std::weak_ptr<std::vector<uint64_t>> other_watch = other_holder;
+  other_holder.reset();
+  CHECK(other_watch.expired());
+  REQUIRE(one_new->keyframe.surfaces.size() == lifted.surfaces.size());
+  CHECK(std::ranges::equal(one_new->keyframe.surfaces[0]->positions(), lifted.surfaces[0]->positions()));
+}
+
 TEST_CASE("keyframe_wire: cut short or changed anywhere, a record is refused",
           "[analysis][cache]") {
   SurfacePool pool;
-  const std::string bytes = encode_keyframe("key", table_keyframe(pool));
+  const StoredKeyframe stored = table_keyframe(pool);
+  const std::string bytes = encode_keyframe("key", stored);
   for (size_t n = 0; n < bytes.size(); ++n) {
     INFO(n);
     REQUIRE(!decode_keyframe(std::string_view(bytes).substr(0, n), "key"));
   }
-  for (size_t at = 0; at < bytes.size(); at += 7) {
+  // Only the zero bytes that align an array are never read: a change there is harmless, and
+  // there are at most 7 before each array.
+  size_t harmless = 0;
+  for (size_t at = 0; at < bytes.size(); ++at) {
     std::string changed = bytes;
     changed[at] = char(changed[at] ^ 0x10);
     INFO(at);
-    REQUIRE(!decode_keyframe(changed, "key"));
+    if (std::optional<StoredKeyframe> back = decode_keyframe(changed, "key")) {
+      check_same(stored.keyframe, back->keyframe);
+      ++harmless;
+    }
   }
+  CHECK(harmless <= 7 * 2 * stored.keyframe.surfaces.size());
   CHECK(!decode_keyframe(bytes + "x", "key"));
 }
 
@@ -144,16 +228,26 @@ TEST_CASE("keyframe_wire: a well-formed record whose numbers lie is refused", "[
     spoil(bad.keyframe);
     return !decode_keyframe(encode_keyframe("k", bad), "k");  // the checksum is right
   };
-  auto surface_of = [](Keyframe& k, size_t c) {
-    auto copy = std::make_shared<SurfaceData>(*k.surfaces[c]);
-    k.surfaces[c] = copy;
-    return copy;
+  // Part c's surface replaced by an edited copy.
+  auto edit_surface = [](Keyframe& k, size_t c, auto&& edit) {
+    std::vector<Vec3> positions(k.surfaces[c]->positions().begin(),
+                                k.surfaces[c]->positions().end());
+    std::vector<SurfaceData::Triangle> triangles(k.surfaces[c]->triangles().begin(),
+                                                 k.surfaces[c]->triangles().end());
+    edit(positions, triangles);
+    k.surfaces[c] = std::make_shared<const SurfaceData>(std::move(positions), std::move(triangles));
   };
-  CHECK(refused([&](Keyframe& k) { surface_of(k, 0)->triangles[0][1] = 1u << 30; }));
   CHECK(refused([&](Keyframe& k) {
-    surface_of(k, 1)->positions[0].x() = std::numeric_limits<double>::quiet_NaN();
+    edit_surface(k, 0, [](auto&, auto& triangles) { triangles[0][1] = 1u << 30; });
   }));
-  CHECK(refused([&](Keyframe& k) { surface_of(k, 0)->triangles.pop_back(); }));
+  CHECK(refused([&](Keyframe& k) {
+    edit_surface(k, 1, [](auto& positions, auto&) {
+      positions[0].x() = std::numeric_limits<double>::quiet_NaN();
+    });
+  }));
+  CHECK(refused([&](Keyframe& k) {
+    edit_surface(k, 0, [](auto&, auto& triangles) { triangles.pop_back(); });
+  }));
   CHECK(refused([](Keyframe& k) { k.components[0].parent = int32_t(k.components.size()); }));
   CHECK(refused([](Keyframe& k) { k.components[0].group = k.groups; }));
   CHECK(refused([](Keyframe& k) { k.components[0].name = int32_t(k.names.size()); }));
