@@ -15,7 +15,10 @@
 #include <string>
 #include <vector>
 
+#include "analysis/keyframe_wire.hpp"
+#include "analysis/make_keyframe.hpp"
 #include "assimp_seeds.hpp"
+#include "io/load_mesh.hpp"
 #include "io/model_bytes.hpp"
 
 namespace fs = std::filesystem;
@@ -67,6 +70,24 @@ std::vector<Seed> seeds() {
   s.push_back({"lfs_pointer", "extensions_crlf",
                "version https://git-lfs.github.com/spec/v1\r\next-0-foo sha256:" + oid +
                    "\r\noid sha256:" + oid + "\r\nsize 0\r\n"});
+  // fuzz-keyframe_record: records as the cache writes them, under the target's key.
+  {
+    constexpr std::string_view kKey = "fuzz key";
+    auto record = [&](const std::string& obj, const char* warning) {
+      const LoadResult loaded = load_mesh(obj, "model.obj");
+      return encode_keyframe(kKey, {make_keyframe(loaded.mesh), "obj", warning});
+    };
+    // Two parts: the cube and a copy 3 along x (OBJ indices count over the whole file).
+    std::string two = "o a\n" + test::cube_obj(cube) + "o b\n";
+    for (const Vec3& v : cube.corners) two += fmt::format("v {} {} {}\n", v.x() + 3, v.y(), v.z());
+    const uint32_t base = uint32_t(cube.corners.size()) + 1;
+    for (const auto& q : cube.quads)
+      two += fmt::format("f {} {} {} {}\n", q[0] + base, q[1] + base, q[2] + base, q[3] + base);
+    s.push_back({"keyframe_record", "cube.mlk", record(test::cube_obj(cube), "")});
+    s.push_back({"keyframe_record", "two_cubes.mlk", record(two, "a warning")});
+    s.push_back({"keyframe_record", "empty.mlk",
+                 encode_keyframe(kKey, {make_keyframe(Mesh{}), "none", ""})});
+  }
   int n = 0;
   for (const char* date : {"1704067200", "@1704067200", "2024-01-02", "2024-01-02 10:20",
                            "2024-01-02T10:20:30.5Z", "2024-01-02 10:20:30 +02:00",

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/keyframe_wire.hpp"
 #include "git/lfs.hpp"
 #include "git/parse_date.hpp"
 #include "io/load_mesh.hpp"
@@ -78,4 +79,18 @@ TEST_CASE("fuzz seeds: the pointer and date seeds parse", "[fuzz]") {
     INFO(text);
     CHECK(meshlog::parse_date(text, 1704067200));
   }
+}
+
+TEST_CASE("fuzz seeds: every keyframe record seed decodes under the target's key", "[fuzz]") {
+  std::vector<fs::path> files = seeds_of("keyframe_record");
+  CHECK(files.size() >= 2);
+  size_t surfaces = 0;
+  for (const fs::path& file : files) {
+    INFO(file.filename().string());
+    std::optional<meshlog::StoredKeyframe> back =
+        meshlog::decode_keyframe(read_bytes(file), "fuzz key");
+    REQUIRE(back);
+    surfaces += back->keyframe.surfaces.size();
+  }
+  CHECK(surfaces >= 3);  // the cube's, and the two of two_cubes
 }
