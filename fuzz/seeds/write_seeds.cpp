@@ -18,6 +18,8 @@
 #include "analysis/keyframe_wire.hpp"
 #include "analysis/make_keyframe.hpp"
 #include "assimp_seeds.hpp"
+#include "cache/keyframe_cache.hpp"
+#include "cache/note_encoding.hpp"
 #include "io/load_mesh.hpp"
 #include "io/model_bytes.hpp"
 
@@ -87,6 +89,15 @@ std::vector<Seed> seeds() {
     s.push_back({"keyframe_record", "two_cubes.mlk", record(two, "a warning")});
     s.push_back({"keyframe_record", "empty.mlk",
                  encode_keyframe(kKey, {make_keyframe(Mesh{}), "none", ""})});
+    // fuzz-note: the note --export writes for a version (its keyframe under its cache key), and
+    // one with an entry that valid_entry refuses.
+    // A key of the cache's form with a fixed engine, so that the seeds do not change with it.
+    const std::string key = "blob " + std::string(40, 'a') + "\nreader obj\nengine fuzz\n";
+    const LoadResult loaded = load_mesh(test::cube_obj(cube), "model.obj");
+    const std::string entry = encode_keyframe(key, {make_keyframe(loaded.mesh), "obj", ""});
+    s.push_back({"note", "keyframe.note", encode_note({{key, entry}})});
+    s.push_back({"note", "refused_entry.note",
+                 encode_note({{key, entry}, {KeyframeCache::comparisons_key(key), "MLC1"}})});
   }
   int n = 0;
   for (const char* date : {"1704067200", "@1704067200", "2024-01-02", "2024-01-02 10:20",

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "analysis/keyframe_wire.hpp"
+#include "cache/note_encoding.hpp"
 #include "git/lfs.hpp"
 #include "git/parse_date.hpp"
 #include "io/load_mesh.hpp"
@@ -93,4 +94,17 @@ TEST_CASE("fuzz seeds: every keyframe record seed decodes under the target's key
     surfaces += back->keyframe.surfaces.size();
   }
   CHECK(surfaces >= 3);  // the cube's, and the two of two_cubes
+}
+
+TEST_CASE("fuzz seeds: every note seed decodes, its keyframe entry valid", "[fuzz]") {
+  std::vector<fs::path> files = seeds_of("note");
+  CHECK(files.size() >= 2);
+  for (const fs::path& file : files) {
+    INFO(file.filename().string());
+    std::optional<meshlog::NoteEntries> entries = meshlog::decode_note(read_bytes(file));
+    REQUIRE(entries);
+    size_t valid = 0;
+    for (const auto& [key, bytes] : *entries) valid += meshlog::valid_entry(key, bytes);
+    CHECK(valid == 1);
+  }
 }
