@@ -224,7 +224,8 @@ std::optional<StoredKeyframe> decode_keyframe(const RecordReader& source, std::s
   std::optional<Bytes> whole;
   if (!fresh.empty() && 2 * fresh_bytes >= size && source.whole) {
     whole = source.whole();
-    if (whole && (whole->size() != size ||
+    // Surfaces may point into it only while something owns it, past this call.
+    if (whole && (!whole->owner() || whole->size() != size ||
                   reinterpret_cast<uintptr_t>(whole->view().data()) % kArrayAlign != 0))
       whole.reset();
   }

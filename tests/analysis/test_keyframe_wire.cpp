@@ -194,6 +194,25 @@ TEST_CASE("keyframe_wire: a record's new surfaces are read where they lie when t
   CHECK(std::ranges::equal(one_new->keyframe.surfaces[0]->positions(), lifted.surfaces[0]->positions()));
 }
 
+TEST_CASE("keyframe_wire: a whole record that nothing owns is copied from, not pointed into",
+          "[analysis][cache]") {
+  SurfacePool pool;
+  const StoredKeyframe stored = table_keyframe(pool);
+  const std::string bytes = encode_keyframe("key", stored);
+  RecordReader source;
+  source.size = bytes.size();
+  source.read = [&](uint64_t offset, void* to, size_t n) {
+    if (offset > bytes.size() || n > bytes.size() - offset) return false;
+    std::memcpy(to, bytes.data() + offset, n);
+    return true;
+  };
+  // Its own string: gone when decode returns (the sanitizer build would see a read of it).
+  source.whole = [&]() -> std::optional<Bytes> { return Bytes(std::string(bytes)); };
+  std::optional<StoredKeyframe> back = decode_keyframe(source, "key");
+  REQUIRE(back);
+  check_same(stored.keyframe, back->keyframe);
+}
+
 TEST_CASE("keyframe_wire: cut short or changed anywhere, a record is refused",
           "[analysis][cache]") {
   SurfacePool pool;
