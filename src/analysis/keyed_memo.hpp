@@ -42,7 +42,8 @@ class KeyedMemo {
  public:
   // All safe from several threads at once.
   std::optional<Value> find(const MemoKey& key) const {
-    std::shared_lock lock(mutex_);  // a warm run's lookups all hit: they need not wait on each other
+    // A warm run's lookups all hit: they need not wait on each other.
+    std::shared_lock lock(mutex_);
     auto it = entries_.find(key);
     if (it == entries_.end()) return std::nullopt;
     return it->second.value;

@@ -29,16 +29,27 @@ namespace {
 constexpr std::string_view kTemporaryPrefix = ".tmp-";
 constexpr int64_t kStaleTemporarySeconds = 3600;
 
+// The file opened for reading, when it is a regular file, and its size; -1 otherwise.
+int open_regular(const std::string& path, uint64_t& size) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return -1;
+  struct stat st;
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd);
+    return -1;
+  }
+  size = uint64_t(st.st_size);
+  return fd;
+}
+
 // The whole file, or nothing when it cannot be read.
 std::optional<Bytes> read_file(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  uint64_t size;
+  const int fd = open_regular(path, size);
   if (fd < 0) return std::nullopt;
   std::optional<Bytes> out;
-  struct stat st;
-  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
-    ReadUpTo got = read_up_to(fd, size_t(st.st_size));
-    if (!got.error && got.bytes.size() == size_t(st.st_size)) out = std::move(got.bytes);
-  }
+  ReadUpTo got = read_up_to(fd, size_t(size));
+  if (!got.error && got.bytes.size() == size) out = std::move(got.bytes);
   ::close(fd);
   return out;
 }
@@ -125,37 +136,25 @@ std::optional<StoredKeyframe> KeyframeCache::find(const std::string& key, Surfac
   // fresh memory to fault in. That is safe because the cache never changes a file in place: it
   // writes a new one and renames it over (write) or unlinks it, and a mapping keeps its file.
   const std::string path = path_of(key);
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  uint64_t size;
+  const int fd = open_regular(path, size);
   if (fd < 0) return std::nullopt;
-  struct stat st;
-  std::optional<StoredKeyframe> stored;
-  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
-    RecordReader source;
-    source.size = uint64_t(st.st_size);
-    source.read = [fd](uint64_t offset, void* to, size_t n) {
-      for (size_t done = 0; done < n;) {
-        const ssize_t got = ::pread(fd, static_cast<char*>(to) + done, n - done, off_t(offset + done));
-        if (got < 0 && errno == EINTR) continue;
-        if (got <= 0) return false;
-        done += size_t(got);
-      }
-      return true;
-    };
-    source.whole = [fd, size = size_t(st.st_size)]() -> std::optional<Bytes> {
-      void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
-      if (mapped == MAP_FAILED) return std::nullopt;
-      std::shared_ptr<const void> owner(
-          mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
-      return Bytes(std::move(owner), {static_cast<const char*>(mapped), size});
-    };
-    stored = decode_keyframe(source, key, pool);
-  }
+  RecordReader source;
+  source.size = size;
+  source.read = [fd](uint64_t offset, void* to, size_t n) { return read_at(fd, offset, to, n); };
+  source.whole = [fd, size = size_t(size)]() -> std::optional<Bytes> {
+    void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+    if (mapped == MAP_FAILED) return std::nullopt;
+    std::shared_ptr<const void> owner(
+        mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
+    return Bytes(std::move(owner), {static_cast<const char*>(mapped), size});
+  };
+  std::optional<StoredKeyframe> stored = decode_keyframe(source, key, pool);
   ::close(fd);
-  if (!stored) {
+  if (stored)
+    mark_used(path);
+  else
     erase(key);  // corrupt or from a colliding key: it would never be read
-  } else if (writable_) {
-    ::utimensat(AT_FDCWD, path.c_str(), nullptr, 0);  // recently used
-  }
   return stored;
 }
 
@@ -169,8 +168,12 @@ void KeyframeCache::store(const std::string& key, const StoredKeyframe& stored) 
 std::optional<Bytes> KeyframeCache::read(const std::string& key) {
   const std::string path = path_of(key);
   std::optional<Bytes> bytes = read_file(path);
-  if (bytes && writable_) ::utimensat(AT_FDCWD, path.c_str(), nullptr, 0);  // recently used
+  if (bytes) mark_used(path);
   return bytes;
+}
+
+void KeyframeCache::mark_used(const std::string& path) {
+  if (writable_) ::utimensat(AT_FDCWD, path.c_str(), nullptr, 0);  // for the LRU trim
 }
 
 void KeyframeCache::erase(const std::string& key) {

@@ -64,6 +64,7 @@ class KeyframeCache {
 
  private:
   std::string path_of(const std::string& key) const;
+  void mark_used(const std::string& path);  // a read: recently used, when the cache is ours
 
   std::string dir_;
   uint64_t max_bytes_;

@@ -26,4 +26,14 @@ ReadUpTo read_up_to(int fd, size_t size) {
   return out;
 }
 
+bool read_at(int fd, uint64_t offset, void* to, size_t n) {
+  for (size_t done = 0; done < n;) {
+    const ssize_t got = ::pread(fd, static_cast<char*>(to) + done, n - done, off_t(offset + done));
+    if (got < 0 && errno == EINTR) continue;
+    if (got <= 0) return false;
+    done += size_t(got);
+  }
+  return true;
+}
+
 }  // namespace meshlog

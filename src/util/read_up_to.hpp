@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "util/bytes.hpp"
 
@@ -16,5 +17,9 @@ struct ReadUpTo {
 
 // Reads up to `size` bytes from `fd` where it stands, retrying when interrupted.
 ReadUpTo read_up_to(int fd, size_t size);
+
+// Reads exactly `n` bytes at `offset` of `fd` into `to` (pread, retrying when interrupted); false
+// when the file ends first or a read fails.
+bool read_at(int fd, uint64_t offset, void* to, size_t n);
 
 }  // namespace meshlog
