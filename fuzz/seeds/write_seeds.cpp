@@ -75,9 +75,9 @@ std::vector<Seed> seeds() {
   // fuzz-keyframe_record: records as the cache writes them, under the target's key.
   {
     constexpr std::string_view kKey = "fuzz key";
-    auto record = [&](const std::string& obj, const char* warning) {
+    auto record = [&](std::string_view key, const std::string& obj, const char* warning) {
       const LoadResult loaded = load_mesh(obj, "model.obj");
-      return encode_keyframe(kKey, {make_keyframe(loaded.mesh), "obj", warning});
+      return encode_keyframe(key, {make_keyframe(loaded.mesh), "obj", warning});
     };
     // Two parts: the cube and a copy 3 along x (OBJ indices count over the whole file).
     std::string two = "o a\n" + test::cube_obj(cube) + "o b\n";
@@ -85,16 +85,15 @@ std::vector<Seed> seeds() {
     const uint32_t base = uint32_t(cube.corners.size()) + 1;
     for (const auto& q : cube.quads)
       two += fmt::format("f {} {} {} {}\n", q[0] + base, q[1] + base, q[2] + base, q[3] + base);
-    s.push_back({"keyframe_record", "cube.mlk", record(test::cube_obj(cube), "")});
-    s.push_back({"keyframe_record", "two_cubes.mlk", record(two, "a warning")});
+    s.push_back({"keyframe_record", "cube.mlk", record(kKey, test::cube_obj(cube), "")});
+    s.push_back({"keyframe_record", "two_cubes.mlk", record(kKey, two, "a warning")});
     s.push_back({"keyframe_record", "empty.mlk",
                  encode_keyframe(kKey, {make_keyframe(Mesh{}), "none", ""})});
     // fuzz-note: the note --export writes for a version (its keyframe under its cache key), and
     // one with an entry that valid_entry refuses.
     // A key of the cache's form with a fixed engine, so that the seeds do not change with it.
     const std::string key = "blob " + std::string(40, 'a') + "\nreader obj\nengine fuzz\n";
-    const LoadResult loaded = load_mesh(test::cube_obj(cube), "model.obj");
-    const std::string entry = encode_keyframe(key, {make_keyframe(loaded.mesh), "obj", ""});
+    const std::string entry = record(key, test::cube_obj(cube), "");
     s.push_back({"note", "keyframe.note", encode_note({{key, entry}})});
     s.push_back({"note", "refused_entry.note",
                  encode_note({{key, entry}, {KeyframeCache::comparisons_key(key), "MLC1"}})});

@@ -21,6 +21,40 @@ StoredKeyframe table_keyframe(SurfacePool& pool) {
   return {make_keyframe(test::table_model({.lamp = true}), {}, &pool), "obj", "padded"};
 }
 
+// A reader of `bytes` in memory; it adds to `*asked` (when given) the bytes it is asked for.
+RecordReader memory_reader(const std::string& bytes, size_t* asked = nullptr) {
+  RecordReader source;
+  source.size = bytes.size();
+  source.read = [&bytes, asked](uint64_t offset, void* to, size_t n) {
+    if (offset > bytes.size() || n > bytes.size() - offset) return false;
+    if (asked) *asked += n;
+    std::memcpy(to, bytes.data() + offset, n);
+    return true;
+  };
+  return source;
+}
+
+// An 8-aligned copy of a record, which only those who hold it keep alive.
+struct AlignedRecord {
+  std::shared_ptr<std::vector<uint64_t>> words;
+  size_t size = 0;
+  explicit AlignedRecord(const std::string& bytes)
+      : words(std::make_shared<std::vector<uint64_t>>((bytes.size() + 7) / 8)), size(bytes.size()) {
+    std::memcpy(words->data(), bytes.data(), bytes.size());
+  }
+  std::string_view view() const { return {reinterpret_cast<const char*>(words->data()), size}; }
+};
+
+// `surface` with copies of its arrays, edited by edit(positions, triangles).
+template <class Edit>
+std::shared_ptr<const SurfaceData> edited(const SurfaceData& surface, Edit&& edit) {
+  std::vector<Vec3> positions(surface.positions().begin(), surface.positions().end());
+  std::vector<SurfaceData::Triangle> triangles(surface.triangles().begin(),
+                                               surface.triangles().end());
+  edit(positions, triangles);
+  return std::make_shared<const SurfaceData>(std::move(positions), std::move(triangles));
+}
+
 void check_same(const Keyframe& a, const Keyframe& b) {
   REQUIRE(a.components.size() == b.components.size());
   CHECK(a.names == b.names);
@@ -72,16 +106,8 @@ TEST_CASE("keyframe_wire: a reader reads the head and only the surfaces the pool
   const std::string bytes = encode_keyframe("key", stored);
   size_t array_bytes = 0;
   for (const auto& s : stored.keyframe.surfaces) array_bytes += s->bytes();
-  // A reader that counts what it is asked for.
   size_t asked = 0;
-  RecordReader source;
-  source.size = bytes.size();
-  source.read = [&](uint64_t offset, void* to, size_t n) {
-    if (offset > bytes.size() || n > bytes.size() - offset) return false;
-    asked += n;
-    std::memcpy(to, bytes.data() + offset, n);
-    return true;
-  };
+  const RecordReader source = memory_reader(bytes, &asked);
   SurfacePool fresh;
   std::optional<StoredKeyframe> first = decode_keyframe(source, "key", &fresh);
   REQUIRE(first);
@@ -144,10 +170,9 @@ TEST_CASE("keyframe_wire: a record's new surfaces are read where they lie when t
   SurfacePool pool;
   const StoredKeyframe stored = table_keyframe(pool);
   const std::string encoded = encode_keyframe("key", stored);
-  // An 8-aligned copy of the record that only the decoded keyframe keeps alive.
-  auto holder = std::make_shared<std::vector<uint64_t>>((encoded.size() + 7) / 8);
-  std::memcpy(holder->data(), encoded.data(), encoded.size());
-  const std::string_view bytes(reinterpret_cast<const char*>(holder->data()), encoded.size());
+  // A copy of the record that only the decoded keyframe keeps alive.
+  std::optional<AlignedRecord> record(encoded);
+  const std::string_view bytes = record->view();
   auto inside = [&](const SurfaceData& s) {
     const char* p = reinterpret_cast<const char*>(s.positions().data());
     return p >= bytes.data() && p < bytes.data() + bytes.size();
@@ -155,43 +180,33 @@ TEST_CASE("keyframe_wire: a record's new surfaces are read where they lie when t
   std::optional<StoredKeyframe> all_new;
   {
     SurfacePool fresh;
-    all_new = decode_keyframe(bytes, "key", &fresh, holder);
+    all_new = decode_keyframe(bytes, "key", &fresh, record->words);
   }
   REQUIRE(all_new);
-  const std::weak_ptr<std::vector<uint64_t>> watch = holder;
-  holder.reset();
+  const std::weak_ptr<std::vector<uint64_t>> watch = record->words;
+  record.reset();
   REQUIRE(!watch.expired());  // the keyframe keeps the record
   check_same(stored.keyframe, all_new->keyframe);
   for (const auto& s : all_new->keyframe.surfaces) CHECK(inside(*s));
 
   // With every part but one already in the pool, that one is copied and the record let go.
-  holder = watch.lock();
   all_new.reset();
   SurfacePool most;
   Keyframe lifted = stored.keyframe;
-  std::vector<Vec3> top(lifted.surfaces[0]->positions().begin(), lifted.surfaces[0]->positions().end());
-  for (Vec3& p : top) p.z() += 1;
-  lifted.surfaces[0] = std::make_shared<const SurfaceData>(
-      std::move(top), std::vector<SurfaceData::Triangle>(lifted.surfaces[0]->triangles().begin(),
-                                                         lifted.surfaces[0]->triangles().end()));
-  for (size_t c = 1; c < lifted.surfaces.size(); ++c) {
-    auto copy = lifted.surfaces[c];
-    std::vector<Vec3> p(copy->positions().begin(), copy->positions().end());
-    std::vector<SurfaceData::Triangle> t(copy->triangles().begin(), copy->triangles().end());
-    most.intern(SurfaceData(std::move(p), std::move(t)));
-  }
-  const std::string other = encode_keyframe("key", {lifted, "obj", ""});
-  auto other_holder = std::make_shared<std::vector<uint64_t>>((other.size() + 7) / 8);
-  std::memcpy(other_holder->data(), other.data(), other.size());
-  const std::string_view other_bytes(reinterpret_cast<const char*>(other_holder->data()),
-                                     other.size());
-  std::optional<StoredKeyframe> one_new = decode_keyframe(other_bytes, "key", &most, other_holder);
+  lifted.surfaces[0] = edited(*lifted.surfaces[0], [](auto& positions, auto&) {
+    for (Vec3& p : positions) p.z() += 1;
+  });
+  for (size_t c = 1; c < lifted.surfaces.size(); ++c) most.intern(SurfaceData(*lifted.surfaces[c]));
+  std::optional<AlignedRecord> other(encode_keyframe("key", {lifted, "obj", ""}));
+  std::optional<StoredKeyframe> one_new =
+      decode_keyframe(other->view(), "key", &most, other->words);
   REQUIRE(one_new);
-  const std::weak_ptr<std::vector<uint64_t>> other_watch = other_holder;
-  other_holder.reset();
+  const std::weak_ptr<std::vector<uint64_t>> other_watch = other->words;
+  other.reset();
   CHECK(other_watch.expired());
   REQUIRE(one_new->keyframe.surfaces.size() == lifted.surfaces.size());
-  CHECK(std::ranges::equal(one_new->keyframe.surfaces[0]->positions(), lifted.surfaces[0]->positions()));
+  CHECK(std::ranges::equal(one_new->keyframe.surfaces[0]->positions(),
+                           lifted.surfaces[0]->positions()));
 }
 
 TEST_CASE("keyframe_wire: a whole record that nothing owns is copied from, not pointed into",
@@ -199,13 +214,7 @@ TEST_CASE("keyframe_wire: a whole record that nothing owns is copied from, not p
   SurfacePool pool;
   const StoredKeyframe stored = table_keyframe(pool);
   const std::string bytes = encode_keyframe("key", stored);
-  RecordReader source;
-  source.size = bytes.size();
-  source.read = [&](uint64_t offset, void* to, size_t n) {
-    if (offset > bytes.size() || n > bytes.size() - offset) return false;
-    std::memcpy(to, bytes.data() + offset, n);
-    return true;
-  };
+  RecordReader source = memory_reader(bytes);
   // Its own string: gone when decode returns (the sanitizer build would see a read of it).
   source.whole = [&]() -> std::optional<Bytes> { return Bytes(std::string(bytes)); };
   std::optional<StoredKeyframe> back = decode_keyframe(source, "key");
@@ -247,14 +256,8 @@ TEST_CASE("keyframe_wire: a well-formed record whose numbers lie is refused", "[
     spoil(bad.keyframe);
     return !decode_keyframe(encode_keyframe("k", bad), "k");  // the checksum is right
   };
-  // Part c's surface replaced by an edited copy.
   auto edit_surface = [](Keyframe& k, size_t c, auto&& edit) {
-    std::vector<Vec3> positions(k.surfaces[c]->positions().begin(),
-                                k.surfaces[c]->positions().end());
-    std::vector<SurfaceData::Triangle> triangles(k.surfaces[c]->triangles().begin(),
-                                                 k.surfaces[c]->triangles().end());
-    edit(positions, triangles);
-    k.surfaces[c] = std::make_shared<const SurfaceData>(std::move(positions), std::move(triangles));
+    k.surfaces[c] = edited(*k.surfaces[c], edit);
   };
   CHECK(refused([&](Keyframe& k) {
     edit_surface(k, 0, [](auto&, auto& triangles) { triangles[0][1] = 1u << 30; });
