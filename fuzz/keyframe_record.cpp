@@ -28,9 +28,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::optional<StoredKeyframe> pooled = decode_keyframe(bytes, kKey, &pool);
   auto aligned = std::make_shared<std::vector<uint64_t>>((size + 7) / 8);
   if (size) std::memcpy(aligned->data(), data, size);
-  const std::optional<StoredKeyframe> in_place = decode_keyframe(
-      std::string_view(reinterpret_cast<const char*>(aligned->data()), size), kKey, nullptr,
-      aligned);
+  const std::optional<StoredKeyframe> in_place =
+      decode_keyframe(std::string_view(reinterpret_cast<const char*>(aligned->data()), size), kKey,
+                      nullptr, aligned);
   if (plain.has_value() != pooled.has_value() || plain.has_value() != in_place.has_value())
     std::abort();
   if (!plain) return 0;

@@ -21,7 +21,9 @@ static_assert(kArrayAlign % alignof(SurfaceData::Triangle) == 0);
 constexpr char kZeros[kArrayAlign] = {};
 constexpr size_t kTableEntry = 3 * sizeof(uint64_t);  // content, positions, triangles
 
-uint64_t padding(uint64_t offset) { return (kArrayAlign - offset % kArrayAlign) % kArrayAlign; }
+uint64_t padding(uint64_t offset) {
+  return (kArrayAlign - offset % kArrayAlign) % kArrayAlign;
+}
 
 }  // namespace
 
@@ -211,7 +213,8 @@ std::optional<StoredKeyframe> decode_keyframe(const RecordReader& source, std::s
   for (uint64_t c = 0; c < surfaces; ++c) {
     const Entry& e = table[c];
     if (pool)
-      if (std::shared_ptr<const SurfaceData> known = pool->find(e.content, e.positions, e.triangles)) {
+      if (std::shared_ptr<const SurfaceData> known =
+              pool->find(e.content, e.positions, e.triangles)) {
         k.surfaces[c] = std::move(known);
         continue;
       }
@@ -255,8 +258,8 @@ std::optional<StoredKeyframe> decode_keyframe(const RecordReader& source, std::s
       for (uint32_t v : t)
         if (v >= s.positions().size()) return std::nullopt;
     s.content = e.content;
-    k.surfaces[c] = pool ? pool->intern(std::move(s))
-                         : std::make_shared<const SurfaceData>(std::move(s));
+    k.surfaces[c] =
+        pool ? pool->intern(std::move(s)) : std::make_shared<const SurfaceData>(std::move(s));
   }
   return out;
 }

@@ -42,8 +42,7 @@ std::shared_ptr<const SurfaceData> SurfacePool::find(uint64_t content, uint64_t 
   std::lock_guard lock(mutex_);
   auto [first, last] = by_hash_.equal_range(content);
   for (auto it = first; it != last; ++it)
-    if (it->second->positions().size() == positions &&
-        it->second->triangles().size() == triangles)
+    if (it->second->positions().size() == positions && it->second->triangles().size() == triangles)
       return it->second;
   return nullptr;
 }

@@ -26,8 +26,7 @@ class SurfacePool {
   // The pool's surface with content hash `content` and these counts of positions and triangles,
   // or null: a surface read back from the cache is found without reading it again. The hash
   // decides here (64 bits and two counts), as it does for the memos keyed by it.
-  std::shared_ptr<const SurfaceData> find(uint64_t content, uint64_t positions,
-                                          uint64_t triangles);
+  std::shared_ptr<const SurfaceData> find(uint64_t content, uint64_t positions, uint64_t triangles);
 
  private:
   std::mutex mutex_;

@@ -1,8 +1,8 @@
 // keyframe_wire and ComparisonMemo's bytes: what the cache and the notes that share it hold must
 // come back exactly, and anything else — cut short, a byte changed, numbers that lie — must be
 // refused without a crash or an allocation sized by the bytes.
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
 #include <limits>
