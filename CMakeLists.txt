@@ -46,6 +46,50 @@ find_package(OpenMesh REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Catch2 REQUIRED)
 find_package(PNG REQUIRED)
+# libgit2 and libpng are linked from the static archives of Debian's -dev packages, when the
+# program links so: libgit2 without the objects of its TLS streams, SSH transport and Negotiate
+# authentication, which git/libgit2_stand_ins stands in for by --wrap (git-meshlog never has
+# libgit2 make a connection), and so without mbedTLS's TLS, libssh2, OpenSSL and GSSAPI. Loading
+# those as 18 shared libraries, relocating OpenSSL's tables and setting up TLS and SSH cost
+# every git-meshlog process about 5 ms, of the 13 ms a warm log of a small history took
+# (bench/startup.sh). Otherwise the shared libraries, and the stand-in for mbedTLS's CA bundle
+# reader binds by interposition.
+set(MESHLOG_ARCHIVES git2 mbedcrypto http_parser pcre2-8 png16 z)
+set(MESHLOG_WRAPPED git_mbedtls_stream_global_init git_mbedtls_stream_new git_mbedtls_stream_wrap
+    git_mbedtls__set_cert_location git_transport_ssh_global_init git_smart_subtransport_ssh
+    git_http_auth_negotiate)
+set(MESHLOG_ARCHIVE_PATHS)
+foreach(name ${MESHLOG_ARCHIVES})
+  find_library(MESHLOG_ARCHIVE_${name} NAMES lib${name}.a)
+  list(APPEND MESHLOG_ARCHIVE_PATHS ${MESHLOG_ARCHIVE_${name}})
+endforeach()
+set(MESHLOG_WRAP_OPTIONS)
+foreach(symbol ${MESHLOG_WRAPPED})
+  list(APPEND MESHLOG_WRAP_OPTIONS -Wl,--wrap=${symbol})
+endforeach()
+if(NOT DEFINED MESHLOG_STATIC_LINKS)
+  try_compile(MESHLOG_STATIC_LINKS ${CMAKE_CURRENT_BINARY_DIR}/libgit2_static_check
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/cmake/libgit2_static_check.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/src/git/libgit2_stand_ins.cpp
+    CMAKE_FLAGS "-DINCLUDE_DIRECTORIES=${LIBGIT2_INCLUDE_DIRS};${CMAKE_CURRENT_SOURCE_DIR}/src"
+    COMPILE_DEFINITIONS -DMESHLOG_LIBGIT2_STATIC=1
+    LINK_OPTIONS ${MESHLOG_WRAP_OPTIONS}
+    LINK_LIBRARIES ${MESHLOG_ARCHIVE_PATHS} rt
+    CXX_STANDARD 20)
+endif()
+add_library(meshlog_linked INTERFACE)
+if(MESHLOG_STATIC_LINKS)
+  target_link_libraries(meshlog_linked INTERFACE ${MESHLOG_ARCHIVE_PATHS} rt)
+  target_include_directories(meshlog_linked INTERFACE ${LIBGIT2_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS})
+  # The stand-ins are only referenced from libgit2.a, which comes after libmeshlog.a.
+  target_link_options(meshlog_linked INTERFACE ${MESHLOG_WRAP_OPTIONS}
+                      -Wl,--undefined=__wrap_git_mbedtls_stream_global_init)
+  target_compile_definitions(meshlog_linked INTERFACE MESHLOG_LIBGIT2_STATIC=1)
+else()
+  message(STATUS "libgit2 does not link from its archives with the stand-ins: linking it shared")
+  target_link_libraries(meshlog_linked INTERFACE PkgConfig::LIBGIT2 PNG::PNG)
+  target_link_options(meshlog_linked INTERFACE -Wl,--undefined=mbedtls_x509_crt_parse_file)
+endif()
 
 # Everything under src/ but the entry point is one library, so tests and benchmarks link the
 # same code the tool runs.
@@ -80,7 +124,7 @@ add_library(meshlog STATIC ${MESHLOG_SOURCES} ${MESHLOG_ENGINE_ID}
 target_include_directories(meshlog PUBLIC src)
 target_compile_options(meshlog PRIVATE -Wall -Wextra)
 target_compile_definitions(meshlog PUBLIC MESHLOG_VERSION="${PROJECT_VERSION}")
-target_link_libraries(meshlog PUBLIC PkgConfig::LIBGIT2 Eigen3::Eigen OpenMeshCore fmt::fmt PNG::PNG
+target_link_libraries(meshlog PUBLIC meshlog_linked Eigen3::Eigen OpenMeshCore fmt::fmt
                       ${CMAKE_DL_LIBS})
 # Assimp is not linked: io/assimp_library loads it (dlopen) in the processes that read a format
 # the native readers do not take, by the SONAME of the library found here.

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# bench/startup.sh: what a git-meshlog process costs before it reads anything — the dynamic
-# libraries it links and git_libgit2_init — measured on stand-alone programs that link the same
-# Debian libraries and do nothing else, against `git-meshlog --version` itself (which links
-# libgit2 but not Assimp, and skips the CA bundle: io/assimp_library, git/start_libgit2).
+# bench/startup.sh: what a git-meshlog process costs before it reads anything — the libraries it
+# links and git_libgit2_init — measured on stand-alone programs that link the same Debian
+# libraries and do nothing else, against `git-meshlog --version` itself (which links libgit2
+# from its static archives without its TLS, SSH and Negotiate code, and not Assimp:
+# CMakeLists.txt, git/libgit2_stand_ins, io/assimp_library).
 #
 #   bench/startup.sh [runs]
 #
@@ -39,6 +40,16 @@ g++ -O2 "$tmp/empty.cpp" -o "$tmp/empty"
 g++ -O2 "$tmp/git.cpp" -o "$tmp/git" -lgit2
 g++ -O2 "$tmp/git_no_ca.cpp" -o "$tmp/git_no_ca" -lgit2
 g++ -O2 "$tmp/assimp.cpp" -o "$tmp/assimp" -Wl,--no-as-needed -lgit2 -lassimp
+# libgit2 from its static archives with git/libgit2_stand_ins, as git-meshlog links it
+# (CMakeLists.txt): no TLS, SSH or Negotiate code, nor the libraries they need.
+wraps=()
+for s in git_mbedtls_stream_global_init git_mbedtls_stream_new git_mbedtls_stream_wrap \
+  git_mbedtls__set_cert_location git_transport_ssh_global_init git_smart_subtransport_ssh \
+  git_http_auth_negotiate; do wraps+=("-Wl,--wrap=$s"); done
+g++ -O2 -std=c++20 -DMESHLOG_LIBGIT2_STATIC=1 -Isrc "$tmp/git.cpp" src/git/libgit2_stand_ins.cpp \
+  -o "$tmp/git_static" "${wraps[@]}" -Wl,-Bstatic -lgit2 -lmbedcrypto -lhttp_parser -lpcre2-8 -lz \
+  -Wl,-Bdynamic -lrt
+g++ -O2 "$tmp/empty.cpp" -o "$tmp/openmesh" -Wl,--no-as-needed -lOpenMeshCore
 mean_ms() {  # command...: mean wall ms over $runs runs
   local start end
   start=$(date +%s%N)
@@ -47,14 +58,16 @@ mean_ms() {  # command...: mean wall ms over $runs runs
   echo $(((end - start) / runs / 1000)) | awk '{ printf "%.1f", $1 / 1000 }'
 }
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
-printf '%-44s %8s\n' "program" "ms/run"
-printf '%-44s %8s\n' "empty" "$(mean_ms "$tmp/empty")"
-printf '%-44s %8s\n' "linking libgit2" "$(mean_ms "$tmp/git")"
-printf '%-44s %8s\n' "linking libgit2, git_libgit2_init" "$(mean_ms "$tmp/git" x)"
-printf '%-44s %8s\n' "linking libgit2, git_libgit2_init, no CA file" "$(mean_ms "$tmp/git_no_ca" x)"
-printf '%-44s %8s\n' "linking libgit2 and Assimp" "$(mean_ms "$tmp/assimp")"
-printf '%-44s %8s\n' "linking libgit2 and Assimp, git_libgit2_init" "$(mean_ms "$tmp/assimp" x)"
+printf '%-48s %8s\n' "program" "ms/run"
+printf '%-48s %8s\n' "empty" "$(mean_ms "$tmp/empty")"
+printf '%-48s %8s\n' "linking libgit2" "$(mean_ms "$tmp/git")"
+printf '%-48s %8s\n' "linking libgit2, git_libgit2_init" "$(mean_ms "$tmp/git" x)"
+printf '%-48s %8s\n' "linking libgit2, git_libgit2_init, no CA file" "$(mean_ms "$tmp/git_no_ca" x)"
+printf '%-48s %8s\n' "libgit2 archives and stand-ins, git_libgit2_init" "$(mean_ms "$tmp/git_static" x)"
+printf '%-48s %8s\n' "linking OpenMesh" "$(mean_ms "$tmp/openmesh")"
+printf '%-48s %8s\n' "linking libgit2 and Assimp" "$(mean_ms "$tmp/assimp")"
+printf '%-48s %8s\n' "linking libgit2 and Assimp, git_libgit2_init" "$(mean_ms "$tmp/assimp" x)"
 if [ -x build/git-meshlog ]; then
-  printf '%-44s %8s\n' "git-meshlog --version" "$(mean_ms build/git-meshlog --version)"
+  printf '%-48s %8s\n' "git-meshlog --version" "$(mean_ms build/git-meshlog --version)"
 fi
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"

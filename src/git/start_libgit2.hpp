@@ -9,8 +9,4 @@ namespace meshlog {
 // start.
 void start_libgit2();
 
-// True when libgit2's TLS back end in this process loads no CA certificates (see the .cpp):
-// the definition below is the one the process binds.
-bool libgit2_loads_no_certificates();
-
 }  // namespace meshlog
