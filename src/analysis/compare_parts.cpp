@@ -585,29 +585,6 @@ std::vector<Region> merge_regions(std::vector<Region> regions, double gap) {
   return regions;
 }
 
-void describe_motion(PartComparison& out, const RigidMotion& motion) {
-  out.motion = motion;
-  out.translation = motion.apply(out.centre) - out.centre;
-  const Eigen::AngleAxisd turn(motion.rotation);
-  out.degrees = turn.angle() * 180 / M_PI;
-  out.axis = turn.axis();
-  if (out.degrees > 180) {
-    out.degrees = 360 - out.degrees;
-    out.axis = -out.axis;
-  }
-  if (out.degrees == 0) out.axis = Vec3::UnitZ();
-  // At exactly 180° both axis signs are the same turn: the one whose first non-zero component is
-  // positive, so equal turns print alike.
-  if (std::abs(out.degrees - 180) < 1e-9) {
-    for (int k = 0; k < 3; ++k) {
-      if (std::abs(out.axis[k]) > 1e-9) {
-        if (out.axis[k] < 0) out.axis = -out.axis;
-        break;
-      }
-    }
-  }
-}
-
 // Below tolerance, no turn and no move: a turn that moves no point of the part (radius) by more
 // than the tolerance, a shift of the centre within it.
 RigidMotion below_tolerance_is_none(RigidMotion motion, const Vec3& centre, double radius,
@@ -688,6 +665,29 @@ bool same_triangles(const PartSurface& a, const PartSurface& b) {
 }
 
 }  // namespace
+
+void describe_motion(PartComparison& out, const RigidMotion& motion) {
+  out.motion = motion;
+  out.translation = motion.apply(out.centre) - out.centre;
+  const Eigen::AngleAxisd turn(motion.rotation);
+  out.degrees = turn.angle() * 180 / M_PI;
+  out.axis = turn.axis();
+  if (out.degrees > 180) {
+    out.degrees = 360 - out.degrees;
+    out.axis = -out.axis;
+  }
+  if (out.degrees == 0) out.axis = Vec3::UnitZ();
+  // At exactly 180° both axis signs are the same turn: the one whose first non-zero component is
+  // positive, so equal turns print alike.
+  if (std::abs(out.degrees - 180) < 1e-9) {
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(out.axis[k]) > 1e-9) {
+        if (out.axis[k] < 0) out.axis = -out.axis;
+        break;
+      }
+    }
+  }
+}
 
 double shape_tolerance(double scale, double relative) {
   const double size = std::isfinite(scale) && scale > 0 ? scale : 0;

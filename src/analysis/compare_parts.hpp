@@ -58,6 +58,11 @@ PartComparison compare_parts(const PartSurface& before, const Component& old_par
                              const PartSurface& after, const Component& new_part,
                              const CompareOptions& options, const Similarity& model = {});
 
+// Sets out.motion, and from it and out.centre the move, the turn's axis and degrees as
+// PartComparison gives them (a turn above 180° as its complement about the opposite axis; at
+// exactly 180°, the axis whose first non-zero component is positive).
+void describe_motion(PartComparison& out, const RigidMotion& motion);
+
 // The tolerance of the shape verdict for a model of size `scale` (bbox diagonal): `relative` of
 // the size, but never below the noise floor where float storage and exporters' rounding live
 // (1e-3 in file units, i.e. coordinates rounded to three decimals, capped at 1% of the size so a

@@ -35,10 +35,12 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <tuple>
 #include <utility>
 
 #include "analysis/compare_parts.hpp"
 #include "analysis/fit_model_transform.hpp"
+#include "analysis/part_copy.hpp"
 #include "analysis/repeated_copies.hpp"
 #include "util/parallel.hpp"
 
@@ -136,9 +138,27 @@ Event make_event(uint32_t frame, Op op, uint32_t flow, const Vec3& centroid) {
   return event;
 }
 
-// Changes of one flow at its presence i (>= 1) from the previous one, from the comparison of the
-// two surfaces (compare_parts) in the frame of the model's own transform when there was one.
-void detect_changes(const Context& context, size_t flow, size_t i, std::vector<Event>& events) {
+// The model's transform that a flow's step from frame p to frame j is compared after.
+Similarity model_between(const Context& context, uint32_t p, uint32_t j) {
+  return p + 1 == j && context.model[j] ? *context.model[j] : Similarity{};
+}
+
+// The comparison of one flow at its presence i (>= 1) with the previous one (compare_parts), in
+// the frame of the model's own transform when there was one.
+PartComparison compare_step(const Context& context, size_t flow, size_t i) {
+  const Presence& at = context.presence[flow];
+  const auto [p, cp] = at[i - 1];
+  const auto [j, cj] = at[i];
+  CompareOptions options;
+  options.tolerance = context.tolerance(p, j);
+  return compare_parts(context.frames[p].surface(cp), context.component(p, cp),
+                       context.frames[j].surface(cj), context.component(j, cj), options,
+                       model_between(context, p, j));
+}
+
+// Changes of one flow at its presence i (>= 1) from the previous one, from their comparison.
+void detect_changes(const Context& context, size_t flow, size_t i, const PartComparison& cmp,
+                    std::vector<Event>& events) {
   const Presence& at = context.presence[flow];
   const auto [p, cp] = at[i - 1];
   const auto [j, cj] = at[i];
@@ -147,9 +167,6 @@ void detect_changes(const Context& context, size_t flow, size_t i, std::vector<E
   const uint32_t id = context.ids[flow];
   CompareOptions options;
   options.tolerance = context.tolerance(p, j);
-  const Similarity model = p + 1 == j && context.model[j] ? *context.model[j] : Similarity{};
-  const PartComparison cmp = compare_parts(context.frames[p].surface(cp), before,
-                                           context.frames[j].surface(cj), after, options, model);
   if (cmp.identical) return;
 
   if (after.polygons != before.polygons) {
@@ -217,6 +234,113 @@ void detect_model_transforms(Context& context, std::vector<Event>& events,
     event.transform = *context.model[j];
     events.push_back(event);
   }
+}
+
+// One flow's step (its presence index >= 1), or its deletion (0).
+struct Task {
+  uint32_t flow;
+  uint32_t step;
+};
+
+// Of a step: the step (an index into the steps given) whose comparison it takes, mapped by
+// x -> rotation * x + shift, when its two parts are that step's two parts mapped so.
+struct StepCopy {
+  std::optional<size_t> of;
+  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+  Vec3 shift = Vec3::Zero();
+};
+
+// Steps of twins edited alike. A step is a copy of another of the same frames when its old part
+// is the other's old part turned by a quarter turn (one of the 24 that keep the model's axes)
+// about its centroid and moved onto this one's, and its new part the other's new part mapped
+// the same way (CopyTest, within 1% of the tolerance: exports write the coordinates of twins
+// with their own rounding, 2.4e-6 apart on the wine rack's bottles). Then its comparison is the
+// other's mapped along, to within that 1%, and one registration serves them all. Quarter turns
+// only, because they map the boxes a user sees onto such boxes: another turn would change them.
+// Only steps whose part changed (an unchanged part costs a sort, not a registration) and that
+// the model's own transform does not map. Candidates: the steps of the same pair of frames whose
+// parts are in the same groups with the same counts, each tried against the first (at most
+// kCopySources) of them that are copies of no other, and only by the turns that map their boxes
+// onto each other; deterministic, since the steps are taken in order.
+constexpr size_t kCopySources = 32;
+
+std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<Task>& tasks,
+                                      const std::vector<size_t>& steps) {
+  std::vector<StepCopy> out(steps.size());
+  struct Key {
+    uint32_t p, j, group_before, group_after, polygons_before, polygons_after;
+    size_t vertices_before, vertices_after;
+    auto tie() const {
+      return std::tie(p, j, group_before, group_after, polygons_before, polygons_after,
+                      vertices_before, vertices_after);
+    }
+    bool operator<(const Key& o) const { return tie() < o.tie(); }
+  };
+  std::vector<std::pair<Key, size_t>> keyed;  // (key, index into steps)
+  for (size_t k = 0; k < steps.size(); ++k) {
+    const Task& task = tasks[steps[k]];
+    const Presence& at = context.presence[task.flow];
+    const auto [p, cp] = at[task.step - 1];
+    const auto [j, cj] = at[task.step];
+    const Similarity model = model_between(context, p, j);
+    if (!model.rotation.isIdentity(0) || model.scale != 1 || !model.translation.isZero(0)) continue;
+    const Component& before = context.component(p, cp);
+    const Component& after = context.component(j, cj);
+    if (before.hash == after.hash) continue;
+    const PartSurface a = context.frames[p].surface(cp), b = context.frames[j].surface(cj);
+    if (a.empty() || b.empty()) continue;
+    keyed.push_back({{p, j, before.group, after.group, before.polygons, after.polygons,
+                      a.positions.size(), b.positions.size()},
+                     k});
+  }
+  std::stable_sort(keyed.begin(), keyed.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::pair<size_t, size_t>> runs;  // [begin, end) of keyed with one key
+  for (size_t begin = 0, end; begin < keyed.size(); begin = end) {
+    for (end = begin + 1; end < keyed.size() && !(keyed[begin].first < keyed[end].first); ++end) {
+    }
+    if (end - begin >= 2) runs.push_back({begin, end});
+  }
+  parallel_for(runs.size(), [&](size_t r) {
+    struct Source {
+      size_t step;  // index into steps
+      Vec3 centroid, size_before, size_after;
+      CopyTest before, after;
+    };
+    std::vector<Source> sources;
+    for (size_t e = runs[r].first; e < runs[r].second; ++e) {
+      const size_t k = keyed[e].second;
+      const Task& task = tasks[steps[k]];
+      const Presence& at = context.presence[task.flow];
+      const auto [p, cp] = at[task.step - 1];
+      const auto [j, cj] = at[task.step];
+      const PartSurface a = context.frames[p].surface(cp), b = context.frames[j].surface(cj);
+      const Component &before = context.component(p, cp), &after = context.component(j, cj);
+      const Vec3 size_before = before.bounds_max - before.bounds_min;
+      const Vec3 size_after = after.bounds_max - after.bounds_min;
+      const double eps = 0.01 * context.tolerance(p, j);
+      auto same_size = [eps](const Eigen::Matrix3d& turn, const Vec3& original, const Vec3& copy) {
+        return ((turn.cwiseAbs() * original - copy).cwiseAbs().array() <= 2 * eps).all();
+      };
+      for (size_t s = 0; s < sources.size() && !out[k].of; ++s) {
+        const Source& source = sources[s];
+        for (const Eigen::Matrix3d& turn : quarter_turns()) {
+          if (!same_size(turn, source.size_before, size_before) ||
+              !same_size(turn, source.size_after, size_after))
+            continue;
+          const Vec3 shift = before.centroid - turn * source.centroid;
+          if (source.before.is_copy(a, turn, shift, eps) &&
+              source.after.is_copy(b, turn, shift, eps)) {
+            out[k] = {source.step, turn, shift};
+            break;
+          }
+        }
+      }
+      if (!out[k].of && sources.size() < kCopySources)
+        sources.push_back({k, before.centroid, size_before, size_after, CopyTest(a), CopyTest(b)});
+    }
+  });
+  return out;
 }
 
 // Instancing is also tried against this many other twins of a duplicate's template.
@@ -530,10 +654,6 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
   // distances), on every core, and their events appended in flow order.
   // Every step of every flow on its own (a single-body part's steps too), flow by flow, its
   // deletion after its steps, so the events come out in the order one thread would give.
-  struct Task {
-    uint32_t flow;
-    uint32_t step;  // presence index >= 1; 0: the flow's deletion
-  };
   std::vector<Task> tasks;
   for (size_t k = 0; k < context.presence.size(); ++k) {
     if (context.presence[k].empty()) continue;
@@ -541,10 +661,27 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
       tasks.push_back({uint32_t(k), uint32_t(i)});
     tasks.push_back({uint32_t(k), 0});
   }
+  // Twins edited alike are compared once (see copies_of_steps): the others take that comparison
+  // mapped along.
+  std::vector<size_t> steps;  // the tasks that compare
+  for (size_t t = 0; t < tasks.size(); ++t)
+    if (tasks[t].step > 0) steps.push_back(t);
+  const std::vector<StepCopy> copies = copies_of_steps(context, tasks, steps);
+  std::vector<PartComparison> comparisons(tasks.size());
+  parallel_for(steps.size(), [&](size_t k) {
+    const size_t t = steps[k];
+    if (!copies[k].of) comparisons[t] = compare_step(context, tasks[t].flow, tasks[t].step);
+  });
+  for (size_t k = 0; k < steps.size(); ++k)
+    if (copies[k].of)
+      comparisons[steps[k]] =
+          moved_comparison(comparisons[steps[*copies[k].of]], copies[k].rotation, copies[k].shift);
   std::vector<std::vector<Event>> changes(tasks.size());
   parallel_for(tasks.size(), [&](size_t t) {
-    if (tasks[t].step > 0) detect_changes(context, tasks[t].flow, tasks[t].step, changes[t]);
-    else detect_deletion(context, tasks[t].flow, changes[t]);
+    if (tasks[t].step > 0)
+      detect_changes(context, tasks[t].flow, tasks[t].step, comparisons[t], changes[t]);
+    else
+      detect_deletion(context, tasks[t].flow, changes[t]);
   });
   for (const std::vector<Event>& task_events : changes)
     events.insert(events.end(), task_events.begin(), task_events.end());

@@ -1,0 +1,130 @@
+#include "analysis/part_copy.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+
+namespace meshlog {
+
+namespace {
+
+// The same triangle from any corner, the same way round: its smallest index first.
+std::array<uint32_t, 3> canonical(const std::array<uint32_t, 3>& t) {
+  const size_t first = size_t(std::min_element(t.begin(), t.end()) - t.begin());
+  return {t[first], t[(first + 1) % 3], t[(first + 2) % 3]};
+}
+
+std::vector<double> coordinates_of(std::span<const Vec3> points) {
+  std::vector<double> out;
+  out.reserve(3 * points.size());
+  for (const Vec3& p : points) out.insert(out.end(), {p.x(), p.y(), p.z()});
+  return out;
+}
+
+std::array<Eigen::Matrix3d, 24> make_quarter_turns() {
+  std::array<Eigen::Matrix3d, 24> out;
+  size_t n = 0;
+  out[n++] = Eigen::Matrix3d::Identity();
+  int perm[3] = {0, 1, 2};
+  do {
+    for (int signs = 0; signs < 8; ++signs) {
+      Eigen::Matrix3d r = Eigen::Matrix3d::Zero();
+      for (int k = 0; k < 3; ++k) r(perm[k], k) = (signs >> k & 1) ? -1 : 1;
+      if (r.determinant() < 0 || r.isIdentity()) continue;
+      out[n++] = r;
+    }
+  } while (std::next_permutation(perm, perm + 3));
+  return out;
+}
+
+}  // namespace
+
+const std::array<Eigen::Matrix3d, 24>& quarter_turns() {
+  static const std::array<Eigen::Matrix3d, 24> turns = make_quarter_turns();
+  return turns;
+}
+
+CopyTest::CopyTest(const PartSurface& original)
+    : original_(original), vertices_(coordinates_of(original.positions), 3) {
+  triangles_.reserve(original.triangles.size());
+  for (const auto& t : original.triangles) triangles_.push_back(canonical(t));
+  std::sort(triangles_.begin(), triangles_.end());
+}
+
+bool CopyTest::is_copy(const PartSurface& copy, const Eigen::Matrix3d& rotation, const Vec3& shift,
+                       double eps) const {
+  const size_t n = copy.positions.size();
+  if (n == 0 || n != original_.positions.size() ||
+      copy.triangles.size() != original_.triangles.size())
+    return false;
+  const Eigen::Matrix3d back = rotation.transpose();
+  std::vector<uint32_t> to_original(n);
+  std::vector<uint8_t> taken(n, 0);
+  for (size_t v = 0; v < n; ++v) {
+    const Vec3 p = back * (copy.positions[v] - shift);
+    const double query[3] = {p.x(), p.y(), p.z()};
+    const std::vector<Neighbor> near = vertices_.within(query, eps, 2);
+    if (near.size() != 1 || taken[near[0].index]) return false;
+    taken[near[0].index] = 1;
+    to_original[v] = near[0].index;
+  }
+  std::vector<std::array<uint32_t, 3>> mapped;
+  mapped.reserve(copy.triangles.size());
+  for (const auto& t : copy.triangles) {
+    if (t[0] >= n || t[1] >= n || t[2] >= n) return false;
+    mapped.push_back(canonical({to_original[t[0]], to_original[t[1]], to_original[t[2]]}));
+  }
+  std::sort(mapped.begin(), mapped.end());
+  if (mapped == triangles_) return true;
+  // Another triangulation of the same surface? The triangles only one side has, each sampled on
+  // the other side's surface. The copy's side is brought into the original's frame.
+  std::vector<Vec3> copy_back(n);
+  for (size_t v = 0; v < n; ++v) copy_back[to_original[v]] = back * (copy.positions[v] - shift);
+  if (!surface_) surface_.emplace(original_.positions, original_.triangles);
+  std::vector<std::array<uint32_t, 3>> only_copy, only_original;
+  std::set_difference(mapped.begin(), mapped.end(), triangles_.begin(), triangles_.end(),
+                      std::back_inserter(only_copy));
+  std::set_difference(triangles_.begin(), triangles_.end(), mapped.begin(), mapped.end(),
+                      std::back_inserter(only_original));
+  auto lies_on = [eps](std::span<const Vec3> positions,
+                       const std::vector<std::array<uint32_t, 3>>& triangles,
+                       const TriangleTree& other) {
+    TriangleTree::Cursor cursor;
+    for (const auto& t : triangles) {
+      const Vec3 &a = positions[t[0]], &b = positions[t[1]], &c = positions[t[2]];
+      for (const Vec3& q :
+           {Vec3((a + b + c) / 3), Vec3((a + b) / 2), Vec3((b + c) / 2), Vec3((c + a) / 2)})
+        if (!other.within(q, eps, cursor)) return false;
+    }
+    return true;
+  };
+  // Both in the original's indices: the copy's vertices renumbered by the matching.
+  if (!lies_on(copy_back, only_copy, *surface_)) return false;
+  const TriangleTree copy_surface(copy_back, std::span<const std::array<uint32_t, 3>>(mapped));
+  return lies_on(original_.positions, only_original, copy_surface);
+}
+
+PartComparison moved_comparison(PartComparison c, const Eigen::Matrix3d& rotation,
+                                const Vec3& shift) {
+  const Eigen::Matrix3d& r = rotation;
+  // x -> R x + s conjugates old -> Q x + t into x -> R Q R^T x + R t + s - R Q R^T s.
+  RigidMotion motion;
+  motion.rotation = r * c.motion.rotation * r.transpose();
+  motion.translation = r * c.motion.translation + shift - motion.rotation * shift;
+  c.centre = r * c.centre + shift;
+  describe_motion(c, motion);
+  // Box sides are lengths along the model's axes: a quarter turn permutes them.
+  const Eigen::Matrix3d lengths = r.cwiseAbs();
+  c.size_before = lengths * c.size_before;
+  c.size_after = lengths * c.size_after;
+  for (Region& region : c.regions) {
+    const Vec3 a = r * region.box_min + shift, b = r * region.box_max + shift;
+    region.box_min = a.cwiseMin(b);
+    region.box_max = a.cwiseMax(b);
+    region.centroid = r * region.centroid + shift;
+  }
+  return c;
+}
+
+}  // namespace meshlog
