@@ -6,7 +6,6 @@
 #include "git/libgit2.hpp"
 #include "git/libgit2_stand_ins.hpp"
 #include "git/start_libgit2.hpp"
-#include "support/git_repo.hpp"
 
 namespace meshlog {
 namespace {
@@ -36,22 +35,21 @@ TEST_CASE("start_libgit2: an mbedTLS libgit2 starts through the stand-in", "[git
 }
 
 #ifdef MESHLOG_LIBGIT2_STATIC
-TEST_CASE("libgit2_stand_ins: an SSH remote fails with the stand-in's error, before connecting",
-          "[git]") {
-  // The SSH transport is created when the remote connects, before any network: so this test
-  // makes no connection whatever the machine has.
-  test::GitRepo dir;
+extern "C" int __wrap_git_smart_subtransport_ssh(void** out, void* owner, void* param);
+
+TEST_CASE("libgit2_stand_ins: the SSH transport fails with the stand-in's error", "[git]") {
+  // Called as libgit2's smart transport calls it for an ssh:// remote. Not through
+  // git_remote_connect: libgit2 1.5 then leaks the smart transport's two vectors when its
+  // subtransport fails (git_transport_smart frees the transport but not them), as it does when
+  // built without SSH. That libgit2 does call the stand-in, the link proves: its SSH transport
+  // would need libssh2, which is not linked.
   Libgit2Session session;
-  git_repository* repo = nullptr;
-  REQUIRE(git_repository_open(&repo, dir.dir().c_str()) == 0);
-  git_remote* remote = nullptr;
-  REQUIRE(git_remote_create_anonymous(&remote, repo, "ssh://git-meshlog.invalid/x.git") == 0);
-  CHECK(git_remote_connect(remote, GIT_DIRECTION_FETCH, nullptr, nullptr, nullptr) < 0);
+  void* subtransport = &session;
+  CHECK(__wrap_git_smart_subtransport_ssh(&subtransport, nullptr, nullptr) < 0);
+  CHECK(subtransport == nullptr);
   const git_error* error = git_error_last();
   REQUIRE(error != nullptr);
   CHECK(std::string(error->message) == "git-meshlog does not build libgit2's SSH transport");
-  git_remote_free(remote);
-  git_repository_free(repo);
 }
 #endif
 
