@@ -39,6 +39,7 @@
 #include <utility>
 
 #include "analysis/compare_parts.hpp"
+#include "analysis/comparison_memo.hpp"
 #include "analysis/fit_model_transform.hpp"
 #include "analysis/part_copy.hpp"
 #include "analysis/repeated_copies.hpp"
@@ -138,6 +139,12 @@ Event make_event(uint32_t frame, Op op, uint32_t flow, const Vec3& centroid) {
   return event;
 }
 
+// One flow's step (its presence index >= 1), or its deletion (0).
+struct Task {
+  uint32_t flow;
+  uint32_t step;
+};
+
 // The model's transform that a flow's step from frame p to frame j is compared after.
 Similarity model_between(const Context& context, uint32_t p, uint32_t j) {
   return p + 1 == j && context.model[j] ? *context.model[j] : Similarity{};
@@ -154,6 +161,29 @@ PartComparison compare_step(const Context& context, size_t flow, size_t i) {
   return compare_parts(context.frames[p].surface(cp), context.component(p, cp),
                        context.frames[j].surface(cj), context.component(j, cj), options,
                        model_between(context, p, j));
+}
+
+// compare_step's memo key (memo_key), and the content hash of its new surface (the entry's
+// owner in the memo).
+std::optional<MemoKey> step_memo_key(const Context& context, const Task& task) {
+  const Presence& at = context.presence[task.flow];
+  const auto [p, cp] = at[task.step - 1];
+  const auto [j, cj] = at[task.step];
+  CompareOptions options;
+  options.tolerance = context.tolerance(p, j);
+  return memo_key(context.frames[p].surface(cp), context.component(p, cp),
+                  context.frames[j].surface(cj), context.component(j, cj), options,
+                  model_between(context, p, j));
+}
+
+uint64_t new_content(const Context& context, const Task& task) {
+  const auto [j, cj] = context.presence[task.flow][task.step];
+  return context.frames[j].surface(cj).content;
+}
+
+// The key a copy's comparison is remembered under: its compare_parts key, tagged.
+MemoKey copy_memo_key(const MemoKey& key) {
+  return {key.a ^ 0x636f70792d6f662dull, key.b ^ 0x7477696e2d737465ull};
 }
 
 // Changes of one flow at its presence i (>= 1) from the previous one, from their comparison.
@@ -236,12 +266,6 @@ void detect_model_transforms(Context& context, std::vector<Event>& events,
   }
 }
 
-// One flow's step (its presence index >= 1), or its deletion (0).
-struct Task {
-  uint32_t flow;
-  uint32_t step;
-};
-
 // Of a step: the step (an index into the steps given) whose comparison it takes, mapped by
 // x -> rotation * x + shift, when its two parts are that step's two parts mapped so.
 struct StepCopy {
@@ -261,11 +285,15 @@ struct StepCopy {
 // the model's own transform does not map. Candidates: the steps of the same pair of frames whose
 // parts are in the same groups with the same counts, each tried against the first (at most
 // kCopySources) of them that are copies of no other, and only by the turns that map their boxes
-// onto each other; deterministic, since the steps are taken in order.
+// onto each other. They are taken in the order of their old parts' centroids, not of their
+// flows, so which twin's comparison serves the others depends on the two versions alone, not on
+// the rest of the history read (a window of it numbers the flows otherwise). Steps `known`
+// already (remembered from an earlier run) are left out.
 constexpr size_t kCopySources = 32;
 
 std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<Task>& tasks,
-                                      const std::vector<size_t>& steps) {
+                                      const std::vector<size_t>& steps,
+                                      const std::vector<uint8_t>& known) {
   std::vector<StepCopy> out(steps.size());
   struct Key {
     uint32_t p, j, group_before, group_after, polygons_before, polygons_after;
@@ -276,8 +304,14 @@ std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<
     }
     bool operator<(const Key& o) const { return tie() < o.tie(); }
   };
-  std::vector<std::pair<Key, size_t>> keyed;  // (key, index into steps)
+  struct Keyed {
+    Key key;
+    Vec3 centroid;  // of the old part
+    size_t k;       // index into steps
+  };
+  std::vector<Keyed> keyed;
   for (size_t k = 0; k < steps.size(); ++k) {
+    if (known[k]) continue;
     const Task& task = tasks[steps[k]];
     const Presence& at = context.presence[task.flow];
     const auto [p, cp] = at[task.step - 1];
@@ -291,13 +325,18 @@ std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<
     if (a.empty() || b.empty()) continue;
     keyed.push_back({{p, j, before.group, after.group, before.polygons, after.polygons,
                       a.positions.size(), b.positions.size()},
+                     before.centroid,
                      k});
   }
-  std::stable_sort(keyed.begin(), keyed.end(),
-                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& x, const Keyed& y) {
+    if (x.key < y.key || y.key < x.key) return x.key < y.key;
+    const auto cx = std::tie(x.centroid.x(), x.centroid.y(), x.centroid.z());
+    const auto cy = std::tie(y.centroid.x(), y.centroid.y(), y.centroid.z());
+    return cx != cy ? cx < cy : x.k < y.k;
+  });
   std::vector<std::pair<size_t, size_t>> runs;  // [begin, end) of keyed with one key
   for (size_t begin = 0, end; begin < keyed.size(); begin = end) {
-    for (end = begin + 1; end < keyed.size() && !(keyed[begin].first < keyed[end].first); ++end) {
+    for (end = begin + 1; end < keyed.size() && !(keyed[begin].key < keyed[end].key); ++end) {
     }
     if (end - begin >= 2) runs.push_back({begin, end});
   }
@@ -309,7 +348,7 @@ std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<
     };
     std::vector<Source> sources;
     for (size_t e = runs[r].first; e < runs[r].second; ++e) {
-      const size_t k = keyed[e].second;
+      const size_t k = keyed[e].k;
       const Task& task = tasks[steps[k]];
       const Presence& at = context.presence[task.flow];
       const auto [p, cp] = at[task.step - 1];
@@ -663,19 +702,40 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
   }
   // Twins edited alike are compared once (see copies_of_steps): the others take that comparison
   // mapped along.
+  // A copy's comparison is remembered in compare_parts' memo under a key of its own
+  // (copy_memo_key), so that compare_parts only ever returns what it computed itself, and a
+  // run over a history already read neither registers a pair nor looks for copies again.
   std::vector<size_t> steps;  // the tasks that compare
   for (size_t t = 0; t < tasks.size(); ++t)
     if (tasks[t].step > 0) steps.push_back(t);
-  const std::vector<StepCopy> copies = copies_of_steps(context, tasks, steps);
   std::vector<PartComparison> comparisons(tasks.size());
+  std::vector<uint8_t> known(steps.size(), 0);
+  std::vector<std::optional<MemoKey>> copy_keys(steps.size());
+  if (ComparisonMemo* memo = active_comparison_memo()) {
+    parallel_for(steps.size(), [&](size_t k) {
+      const std::optional<MemoKey> key = step_memo_key(context, tasks[steps[k]]);
+      if (!key) return;
+      std::optional<PartComparison> remembered = memo->find(*key);
+      copy_keys[k] = copy_memo_key(*key);
+      if (!remembered) remembered = memo->find(*copy_keys[k]);
+      if (!remembered) return;
+      comparisons[steps[k]] = std::move(*remembered);
+      known[k] = 1;
+    });
+  }
+  const std::vector<StepCopy> copies = copies_of_steps(context, tasks, steps, known);
   parallel_for(steps.size(), [&](size_t k) {
     const size_t t = steps[k];
-    if (!copies[k].of) comparisons[t] = compare_step(context, tasks[t].flow, tasks[t].step);
+    if (!known[k] && !copies[k].of)
+      comparisons[t] = compare_step(context, tasks[t].flow, tasks[t].step);
   });
-  for (size_t k = 0; k < steps.size(); ++k)
-    if (copies[k].of)
-      comparisons[steps[k]] =
-          moved_comparison(comparisons[steps[*copies[k].of]], copies[k].rotation, copies[k].shift);
+  for (size_t k = 0; k < steps.size(); ++k) {
+    if (!copies[k].of) continue;
+    comparisons[steps[k]] =
+        moved_comparison(comparisons[steps[*copies[k].of]], copies[k].rotation, copies[k].shift);
+    if (ComparisonMemo* memo = active_comparison_memo(); memo && copy_keys[k])
+      memo->insert(*copy_keys[k], new_content(context, tasks[steps[k]]), comparisons[steps[k]]);
+  }
   std::vector<std::vector<Event>> changes(tasks.size());
   parallel_for(tasks.size(), [&](size_t t) {
     if (tasks[t].step > 0)

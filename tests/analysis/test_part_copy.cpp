@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 
+#include "analysis/comparison_memo.hpp"
 #include "analysis/detect_operations.hpp"
 #include "analysis/make_keyframe.hpp"
 #include "analysis/part_copy.hpp"
+#include "analysis/surface_pool.hpp"
 #include "support/mesh_builders.hpp"
 
 using namespace meshlog;
@@ -181,38 +183,54 @@ TEST_CASE("moved_comparison: a pair turned and moved compares as the pair's comp
   }
 }
 
-TEST_CASE("detect_operations: twins edited alike, one turned a quarter, get the same ops mapped",
-          "[analysis]") {
-  // Two twins of one single-body part, the second turned 90° about z; in the next version both
-  // get the same dent and move (the second's turned along). Their events must be the same ops,
-  // the second's vectors turned.
+namespace {
+
+// Two versions of two twins of one single-body part, the second turned 90° about z; in the
+// second version both got the same dent and move (the second's turned along). Flow 1 is the
+// twin at at_a, flow 2 the one at at_b.
+const Vec3 at_a(-10, 0, 0), at_b(10, 5, 0);
+
+struct Twins {
+  std::vector<Keyframe> frames;
+  Timeline timeline;
+};
+
+Twins edited_twins(SurfacePool* pool = nullptr) {
   const Mesh body = single_body();
   const Mesh edited = transform(dented(body), Eigen::Matrix3d::Identity(), Vec3(0.5, 0.25, 0));
-  const Vec3 at_a(-10, 0, 0), at_b(10, 5, 0);
   Mesh v0 = transform(body, Eigen::Matrix3d::Identity(), at_a);
   append(v0, transform(body, kQuarterZ, at_b));
   Mesh v1 = transform(edited, Eigen::Matrix3d::Identity(), at_a);
   append(v1, transform(edited, kQuarterZ, at_b));
-  const std::vector<Keyframe> frames = {make_keyframe(v0), make_keyframe(v1)};
-  REQUIRE(frames[0].components.size() == 2);
-  REQUIRE(frames[1].components.size() == 2);
+  Twins out;
+  out.frames = {make_keyframe(v0, {}, pool), make_keyframe(v1, {}, pool)};
+  REQUIRE(out.frames[0].components.size() == 2);
+  REQUIRE(out.frames[1].components.size() == 2);
   // Which component is which twin: the one nearer to at_a is the first.
   auto index_near = [](const Keyframe& k, const Vec3& p) {
     return (k.components[0].centroid - p).norm() < (k.components[1].centroid - p).norm() ? 0u : 1u;
   };
-  Timeline t;
+  Timeline& t = out.timeline;
   t.flow_of = {{0, 0}, {0, 0}};
   for (uint32_t id : {1u, 2u}) {
     const Vec3& place = id == 1 ? at_a : at_b;
     Flow f;
     f.id = f.group = id;
-    f.components = {{0, index_near(frames[0], place)}, {1, index_near(frames[1], place)}};
+    f.components = {{0, index_near(out.frames[0], place)}, {1, index_near(out.frames[1], place)}};
     for (auto [j, c] : f.components) t.flow_of[j][c] = id;
     t.flows.push_back(f);
   }
-  detect_operations(frames, t);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("detect_operations: twins edited alike, one turned a quarter, get the same ops mapped",
+          "[analysis]") {
+  Twins twins = edited_twins();
+  detect_operations(twins.frames, twins.timeline);
   std::vector<const Event*> a, b;
-  for (const Event& e : t.events) (e.flow == 1 ? a : b).push_back(&e);
+  for (const Event& e : twins.timeline.events) (e.flow == 1 ? a : b).push_back(&e);
   REQUIRE(a.size() == b.size());
   REQUIRE(!a.empty());
   for (size_t i = 0; i < a.size(); ++i) {
@@ -227,4 +245,45 @@ TEST_CASE("detect_operations: twins edited alike, one turned a quarter, get the 
       CHECK(close(kQuarterZ * (a[i]->regions[r].centroid - at_a) + at_b, b[i]->regions[r].centroid,
                   1e-9));
   }
+}
+
+TEST_CASE("detect_operations: a copy's comparison is remembered apart from compare_parts' own",
+          "[analysis]") {
+  // With a memo, the twin that was registered is remembered under its compare_parts key and
+  // the copy under a key of its own: a second run finds both (the same events, no new entry),
+  // and compare_parts on the copy's pair does not get the copy's mapped comparison.
+  SurfacePool pool;
+  Twins first = edited_twins(&pool);
+  ComparisonMemo memo;
+  {
+    UseComparisonMemo use(&memo);
+    detect_operations(first.frames, first.timeline);
+  }
+  CHECK(memo.size() == 2);
+  Twins second = edited_twins(&pool);
+  {
+    UseComparisonMemo use(&memo);
+    detect_operations(second.frames, second.timeline);
+  }
+  CHECK(memo.size() == 2);
+  REQUIRE(first.timeline.events.size() == second.timeline.events.size());
+  for (size_t i = 0; i < first.timeline.events.size(); ++i) {
+    const Event &x = first.timeline.events[i], &y = second.timeline.events[i];
+    CHECK(x.op == y.op);
+    CHECK(x.flow == y.flow);
+    CHECK(x.translation == y.translation);
+    CHECK(x.size[1] == y.size[1]);
+  }
+  // Each twin's pair through compare_parts with the memo: one is the remembered registration,
+  // the other is computed (a third entry), not the copy's entry.
+  CompareOptions options;
+  options.tolerance = shape_tolerance(std::max(first.frames[0].scale, first.frames[1].scale), 1e-4);
+  UseComparisonMemo use(&memo);
+  for (const Flow& f : first.timeline.flows) {
+    const auto [p, cp] = f.components[0];
+    const auto [j, cj] = f.components[1];
+    compare_parts(first.frames[p].surface(cp), first.frames[p].components[cp],
+                  first.frames[j].surface(cj), first.frames[j].components[cj], options);
+  }
+  CHECK(memo.size() == 3);
 }
