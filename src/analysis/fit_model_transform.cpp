@@ -52,6 +52,35 @@ class Inliers {
   size_t sampled() const { return sampled_; }
 
   // (count, area of the new parts hit); the (old, new) pairs through `out` when given.
+  // At most how many old parts count(t) can give for a similarity t of scale `s` that lays old
+  // part p within reach of new part c (as a try's own transform does: see fit_model_transform):
+  // t keeps distances times s, so an old part q it lays within reach of a new part q' has
+  // |b_q' - b_c| within 2 * reach of s * |a_q - a_p|, and q' the extents of q scaled. Counted
+  // only until it passes `enough`.
+  size_t most(uint32_t p, uint32_t c, double s, size_t enough) const {
+    const Vec3& a_p = before_.components[p].centroid;
+    const Vec3& b_c = after_.components[c].centroid;
+    std::vector<std::pair<double, uint32_t>> around;  // (distance from b_c, new part), sorted
+    around.reserve(after_.components.size());
+    for (uint32_t k = 0; k < after_.components.size(); ++k)
+      around.push_back({(after_.components[k].centroid - b_c).norm(), k});
+    std::sort(around.begin(), around.end());
+    size_t count = 0;
+    for (size_t q = 0; q < before_.components.size() && count <= enough; q += stride_) {
+      const Component& a = before_.components[q];
+      const double d = s * (a.centroid - a_p).norm();
+      auto it = std::lower_bound(around.begin(), around.end(),
+                                 std::pair<double, uint32_t>{d - 2 * reach_, 0});
+      for (; it != around.end() && it->first <= d + 2 * reach_; ++it) {
+        if ((s * a.extents - after_.components[it->second].extents).norm() <= reach_) {
+          ++count;
+          break;
+        }
+      }
+    }
+    return count;
+  }
+
   std::pair<size_t, double> count(const Similarity& t,
                                   std::vector<std::pair<uint32_t, uint32_t>>* out = nullptr) const {
     double area = 0;
@@ -145,6 +174,10 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
     double s = a.area > 0 && b.area > 0 ? std::sqrt(b.area / a.area) : 1.0;
     if (!std::isfinite(s) || std::abs(s - 1) <= 1e-6) s = 1;
     if ((s * a.extents - b.extents).norm() > reach) return std::nullopt;
+    // No registration where no transform that lays this pair onto each other could be taken
+    // (more than half the parts needed, below): the bound is of such transforms, and a try's
+    // own is kept only when it is one (after the registration).
+    if (2 * counter.most(p, c, s, needed / 2) <= needed) return std::nullopt;
     // The old part scaled about its centroid, then registered rigidly.
     Similarity pre;
     pre.scale = s;
@@ -159,6 +192,8 @@ std::optional<Similarity> fit_model_transform(const Keyframe& before, const Keyf
     t.rotation = fit.motion.rotation;
     t.scale = s;
     t.translation = fit.motion.rotation * pre.translation + fit.motion.translation;
+    // A transform found from a pair lays that pair onto each other, or it is no evidence.
+    if ((apply(t, a.centroid) - b.centroid).norm() > reach) return std::nullopt;
     return t;
   };
   // The tries are registered a batch at a time, one on each core, and taken in order: the choice

@@ -25,6 +25,11 @@ namespace meshlog {
 // half of the sampled parts of the larger frame, and moves some corner of the old
 // model's box by more than the tolerance; nothing otherwise (also when at least half of the pairs
 // did not change at all, or model_in_place: the normal case, decided before any registration).
+// A candidate's transform counts only when it lays its own pair onto each other (centroids within
+// that reach), and a candidate is not registered at all when no such transform could have more
+// than half the inliers: a similarity keeps distances times its scale, so the old parts' distances
+// from the pair's old part bound which new parts they can land on (parts all reshaped in place,
+// as the wine rack's halved bottles, cost no registration).
 // Whether at least half of the old parts (sampled as above) lie on a new part of their shape
 // without any transform: the model did not move as a whole. O(n log n).
 bool model_in_place(const Keyframe& before, const Keyframe& after, double tolerance);
