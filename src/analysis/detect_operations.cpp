@@ -368,8 +368,11 @@ std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<
               !same_size(turn, source.size_after, size_after))
             continue;
           const Vec3 shift = before.centroid - turn * source.centroid;
-          if (source.before.is_copy(a, turn, shift, eps) &&
-              source.after.is_copy(b, turn, shift, eps)) {
+          // The new parts first: the wine rack's old bottles are one surface cut into triangles
+          // in several ways (each pair needs the costlier test of the surface), while its new
+          // ones already differ at their first vertex between classes (9.2 -> 3.7 ms).
+          if (source.after.is_copy(b, turn, shift, eps) &&
+              source.before.is_copy(a, turn, shift, eps)) {
             out[k] = {source.step, turn, shift};
             break;
           }
