@@ -34,8 +34,10 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <tuple>
+#include <unordered_map>
 #include <utility>
 
 #include "analysis/compare_parts.hpp"
@@ -266,10 +268,11 @@ void detect_model_transforms(Context& context, std::vector<Event>& events,
   }
 }
 
-// Of a step: the step (an index into the steps given) whose comparison it takes, mapped by
-// x -> rotation * x + shift, when its two parts are that step's two parts mapped so.
+// A step (an index into the steps given) that takes the comparison of step `of`, mapped by
+// x -> rotation * x + shift, since its two parts are that step's two parts mapped so.
 struct StepCopy {
-  std::optional<size_t> of;
+  size_t step = 0;
+  size_t of = 0;
   Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   Vec3 shift = Vec3::Zero();
 };
@@ -291,10 +294,10 @@ struct StepCopy {
 // already (remembered from an earlier run) are left out.
 constexpr size_t kCopySources = 32;
 
+// The copies, by step.
 std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<Task>& tasks,
                                       const std::vector<size_t>& steps,
                                       const std::vector<uint8_t>& known) {
-  std::vector<StepCopy> out(steps.size());
   struct Key {
     uint32_t p, j, group_before, group_after, polygons_before, polygons_after;
     size_t vertices_before, vertices_after;
@@ -340,6 +343,7 @@ std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<
     }
     if (end - begin >= 2) runs.push_back({begin, end});
   }
+  std::vector<std::vector<StepCopy>> found(runs.size());
   parallel_for(runs.size(), [&](size_t r) {
     struct Source {
       size_t step;  // index into steps
@@ -361,7 +365,8 @@ std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<
       auto same_size = [eps](const Eigen::Matrix3d& turn, const Vec3& original, const Vec3& copy) {
         return ((turn.cwiseAbs() * original - copy).cwiseAbs().array() <= 2 * eps).all();
       };
-      for (size_t s = 0; s < sources.size() && !out[k].of; ++s) {
+      bool matched = false;
+      for (size_t s = 0; s < sources.size() && !matched; ++s) {
         const Source& source = sources[s];
         for (const Eigen::Matrix3d& turn : quarter_turns()) {
           if (!same_size(turn, source.size_before, size_before) ||
@@ -373,15 +378,20 @@ std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<
           // ones already differ at their first vertex between classes (9.2 -> 3.7 ms).
           if (source.after.is_copy(b, turn, shift, eps) &&
               source.before.is_copy(a, turn, shift, eps)) {
-            out[k] = {source.step, turn, shift};
+            found[r].push_back({k, source.step, turn, shift});
+            matched = true;
             break;
           }
         }
       }
-      if (!out[k].of && sources.size() < kCopySources)
+      if (!matched && sources.size() < kCopySources)
         sources.push_back({k, before.centroid, size_before, size_after, CopyTest(a), CopyTest(b)});
     }
   });
+  std::vector<StepCopy> out;
+  for (const std::vector<StepCopy>& run : found) out.insert(out.end(), run.begin(), run.end());
+  std::sort(out.begin(), out.end(),
+            [](const StepCopy& x, const StepCopy& y) { return x.step < y.step; });
   return out;
 }
 
@@ -708,43 +718,59 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
   // A copy's comparison is remembered in compare_parts' memo under a key of its own
   // (copy_memo_key), so that compare_parts only ever returns what it computed itself, and a
   // run over a history already read neither registers a pair nor looks for copies again.
+  // Comparisons are turned into events as soon as they are made, and kept only where a copy
+  // needs them: one per step of a big history (24,000 on the generated one) would be megabytes
+  // of fresh pages.
   std::vector<size_t> steps;  // the tasks that compare
   for (size_t t = 0; t < tasks.size(); ++t)
     if (tasks[t].step > 0) steps.push_back(t);
-  std::vector<PartComparison> comparisons(tasks.size());
+  std::vector<std::vector<Event>> changes(tasks.size());
+  auto detect = [&](size_t k, const PartComparison& cmp) {
+    const Task& task = tasks[steps[k]];
+    detect_changes(context, task.flow, task.step, cmp, changes[steps[k]]);
+  };
   std::vector<uint8_t> known(steps.size(), 0);
-  std::vector<std::optional<MemoKey>> copy_keys(steps.size());
-  if (ComparisonMemo* memo = active_comparison_memo()) {
+  ComparisonMemo* memo = active_comparison_memo();
+  if (memo) {
     parallel_for(steps.size(), [&](size_t k) {
       const std::optional<MemoKey> key = step_memo_key(context, tasks[steps[k]]);
       if (!key) return;
       std::optional<PartComparison> remembered = memo->find(*key);
-      copy_keys[k] = copy_memo_key(*key);
-      if (!remembered) remembered = memo->find(*copy_keys[k]);
+      if (!remembered) remembered = memo->find(copy_memo_key(*key));
       if (!remembered) return;
-      comparisons[steps[k]] = std::move(*remembered);
+      detect(k, *remembered);
       known[k] = 1;
     });
   }
   const std::vector<StepCopy> copies = copies_of_steps(context, tasks, steps, known);
-  parallel_for(steps.size(), [&](size_t k) {
-    const size_t t = steps[k];
-    if (!known[k] && !copies[k].of)
-      comparisons[t] = compare_step(context, tasks[t].flow, tasks[t].step);
-  });
-  for (size_t k = 0; k < steps.size(); ++k) {
-    if (!copies[k].of) continue;
-    comparisons[steps[k]] =
-        moved_comparison(comparisons[steps[*copies[k].of]], copies[k].rotation, copies[k].shift);
-    if (ComparisonMemo* memo = active_comparison_memo(); memo && copy_keys[k])
-      memo->insert(*copy_keys[k], new_content(context, tasks[steps[k]]), comparisons[steps[k]]);
+  enum Role : uint8_t { kAlone, kSource, kCopy };
+  std::vector<uint8_t> role(steps.size(), kAlone);
+  for (const StepCopy& copy : copies) {
+    role[copy.step] = kCopy;
+    role[copy.of] = kSource;
   }
-  std::vector<std::vector<Event>> changes(tasks.size());
+  std::unordered_map<size_t, PartComparison> sources;  // by index into steps
+  std::mutex sources_mutex;
+  parallel_for(steps.size(), [&](size_t k) {
+    if (known[k] || role[k] == kCopy) return;
+    const Task& task = tasks[steps[k]];
+    PartComparison cmp = compare_step(context, task.flow, task.step);
+    detect(k, cmp);
+    if (role[k] == kSource) {
+      std::lock_guard lock(sources_mutex);
+      sources.emplace(k, std::move(cmp));
+    }
+  });
+  parallel_for(copies.size(), [&](size_t i) {
+    const StepCopy& copy = copies[i];
+    const PartComparison cmp = moved_comparison(sources.at(copy.of), copy.rotation, copy.shift);
+    detect(copy.step, cmp);
+    if (!memo) return;
+    if (const std::optional<MemoKey> key = step_memo_key(context, tasks[steps[copy.step]]))
+      memo->insert(copy_memo_key(*key), new_content(context, tasks[steps[copy.step]]), cmp);
+  });
   parallel_for(tasks.size(), [&](size_t t) {
-    if (tasks[t].step > 0)
-      detect_changes(context, tasks[t].flow, tasks[t].step, comparisons[t], changes[t]);
-    else
-      detect_deletion(context, tasks[t].flow, changes[t]);
+    if (tasks[t].step == 0) detect_deletion(context, tasks[t].flow, changes[t]);
   });
   for (const std::vector<Event>& task_events : changes)
     events.insert(events.end(), task_events.begin(), task_events.end());
