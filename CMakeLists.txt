@@ -50,7 +50,7 @@ find_package(PNG REQUIRED)
 # program links so: libgit2 without the objects of its TLS streams, SSH transport and Negotiate
 # authentication, which git/libgit2_stand_ins stands in for by --wrap (git-meshlog never has
 # libgit2 make a connection), and so without mbedTLS's TLS, libssh2, OpenSSL and GSSAPI. Loading
-# those as 18 shared libraries, relocating OpenSSL's tables and setting up TLS and SSH cost
+# all as 17 shared libraries, relocating OpenSSL's tables and setting up TLS and SSH cost
 # every git-meshlog process about 5 ms, of the 13 ms a warm log of a small history took
 # (bench/startup.sh). Otherwise the shared libraries, and the stand-in for mbedTLS's CA bundle
 # reader binds by interposition.
