@@ -699,8 +699,7 @@ static PartComparison compare_uncached(const PartSurface& before, const Componen
                                        const PartSurface& after, const Component& new_part,
                                        const CompareOptions& options, const Similarity& model) {
   const double tolerance = options.tolerance;
-  const bool model_moved = !model.rotation.isIdentity(0) || model.scale != 1 ||
-                           !model.translation.isZero(0);
+  const bool model_moved = !is_identity(model);
   auto map = [&](const Vec3& p) { return Vec3(model.scale * (model.rotation * p) + model.translation); };
   if (before.empty() || after.empty()) {
     Component mapped = old_part;

@@ -152,35 +152,55 @@ Similarity model_between(const Context& context, uint32_t p, uint32_t j) {
   return p + 1 == j && context.model[j] ? *context.model[j] : Similarity{};
 }
 
-// The comparison of one flow at its presence i (>= 1) with the previous one (compare_parts), in
-// the frame of the model's own transform when there was one.
-PartComparison compare_step(const Context& context, size_t flow, size_t i) {
-  const Presence& at = context.presence[flow];
-  const auto [p, cp] = at[i - 1];
-  const auto [j, cj] = at[i];
-  CompareOptions options;
-  options.tolerance = context.tolerance(p, j);
-  return compare_parts(context.frames[p].surface(cp), context.component(p, cp),
-                       context.frames[j].surface(cj), context.component(j, cj), options,
-                       model_between(context, p, j));
-}
+// The two ends of a flow's step: (frame, component) before and after.
+struct StepEnds {
+  uint32_t p, cp, j, cj;
+};
 
-// compare_step's memo key (memo_key), and the content hash of its new surface (the entry's
-// owner in the memo).
-std::optional<MemoKey> step_memo_key(const Context& context, const Task& task) {
-  const Presence& at = context.presence[task.flow];
-  const auto [p, cp] = at[task.step - 1];
-  const auto [j, cj] = at[task.step];
-  CompareOptions options;
-  options.tolerance = context.tolerance(p, j);
-  return memo_key(context.frames[p].surface(cp), context.component(p, cp),
-                  context.frames[j].surface(cj), context.component(j, cj), options,
-                  model_between(context, p, j));
-}
-
-uint64_t new_content(const Context& context, const Task& task) {
+StepEnds ends_of(const Context& context, const Task& task) {
+  const auto [p, cp] = context.presence[task.flow][task.step - 1];
   const auto [j, cj] = context.presence[task.flow][task.step];
-  return context.frames[j].surface(cj).content;
+  return {p, cp, j, cj};
+}
+
+// What compare_parts is given for a step, in the frame of the model's own transform when there
+// was one: compare_step and step_memo_key take the same, so a remembered step is found.
+struct StepInputs {
+  PartSurface before;
+  const Component& old_part;
+  PartSurface after;
+  const Component& new_part;
+  CompareOptions options;
+  Similarity model;
+};
+
+StepInputs inputs_of(const Context& context, const Task& task) {
+  const auto [p, cp, j, cj] = ends_of(context, task);
+  CompareOptions options;
+  options.tolerance = context.tolerance(p, j);
+  return {context.frames[p].surface(cp),
+          context.component(p, cp),
+          context.frames[j].surface(cj),
+          context.component(j, cj),
+          options,
+          model_between(context, p, j)};
+}
+
+PartComparison compare_step(const Context& context, const Task& task) {
+  const StepInputs in = inputs_of(context, task);
+  return compare_parts(in.before, in.old_part, in.after, in.new_part, in.options, in.model);
+}
+
+// compare_step's memo key (memo_key).
+std::optional<MemoKey> step_memo_key(const Context& context, const Task& task) {
+  const StepInputs in = inputs_of(context, task);
+  return memo_key(in.before, in.old_part, in.after, in.new_part, in.options, in.model);
+}
+
+// The content hash of a step's new surface: the owner of its entries in the memo.
+uint64_t new_content(const Context& context, const Task& task) {
+  const StepEnds e = ends_of(context, task);
+  return context.frames[e.j].surface(e.cj).content;
 }
 
 // The key a copy's comparison is remembered under: its compare_parts key, tagged.
@@ -188,15 +208,13 @@ MemoKey copy_memo_key(const MemoKey& key) {
   return {key.a ^ 0x636f70792d6f662dull, key.b ^ 0x7477696e2d737465ull};
 }
 
-// Changes of one flow at its presence i (>= 1) from the previous one, from their comparison.
-void detect_changes(const Context& context, size_t flow, size_t i, const PartComparison& cmp,
+// Changes of one flow's step from their comparison.
+void detect_changes(const Context& context, const Task& task, const PartComparison& cmp,
                     std::vector<Event>& events) {
-  const Presence& at = context.presence[flow];
-  const auto [p, cp] = at[i - 1];
-  const auto [j, cj] = at[i];
+  const auto [p, cp, j, cj] = ends_of(context, task);
   const Component& before = context.component(p, cp);
   const Component& after = context.component(j, cj);
-  const uint32_t id = context.ids[flow];
+  const uint32_t id = context.ids[task.flow];
   CompareOptions options;
   options.tolerance = context.tolerance(p, j);
   if (cmp.identical) return;
@@ -315,12 +333,8 @@ std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<
   std::vector<Keyed> keyed;
   for (size_t k = 0; k < steps.size(); ++k) {
     if (known[k]) continue;
-    const Task& task = tasks[steps[k]];
-    const Presence& at = context.presence[task.flow];
-    const auto [p, cp] = at[task.step - 1];
-    const auto [j, cj] = at[task.step];
-    const Similarity model = model_between(context, p, j);
-    if (!model.rotation.isIdentity(0) || model.scale != 1 || !model.translation.isZero(0)) continue;
+    const auto [p, cp, j, cj] = ends_of(context, tasks[steps[k]]);
+    if (!is_identity(model_between(context, p, j))) continue;
     const Component& before = context.component(p, cp);
     const Component& after = context.component(j, cj);
     if (before.hash == after.hash) continue;
@@ -353,10 +367,7 @@ std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<
     std::vector<Source> sources;
     for (size_t e = runs[r].first; e < runs[r].second; ++e) {
       const size_t k = keyed[e].k;
-      const Task& task = tasks[steps[k]];
-      const Presence& at = context.presence[task.flow];
-      const auto [p, cp] = at[task.step - 1];
-      const auto [j, cj] = at[task.step];
+      const auto [p, cp, j, cj] = ends_of(context, tasks[steps[k]]);
       const PartSurface a = context.frames[p].surface(cp), b = context.frames[j].surface(cj);
       const Component &before = context.component(p, cp), &after = context.component(j, cj);
       const Vec3 size_before = before.bounds_max - before.bounds_min;
@@ -702,10 +713,10 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
   std::vector<std::vector<size_t>> twins(context.presence.size());
   // Parts of the first frame are where the history starts, not additions.
   for (uint32_t j = 1; j < frames.size(); ++j) detect_births(context, j, templates, twins, events);
-  // Every flow's pairs are compared on their own (the costly part: registration and surface
-  // distances), on every core, and their events appended in flow order.
-  // Every step of every flow on its own (a single-body part's steps too), flow by flow, its
-  // deletion after its steps, so the events come out in the order one thread would give.
+  // Every step of every flow (a single-body part's steps too) is compared on its own (the costly
+  // part: registration and surface distances), on every core, and its events kept with its
+  // task, flow by flow, the flow's deletion after its steps: the events come out in the order
+  // one thread would give.
   std::vector<Task> tasks;
   for (size_t k = 0; k < context.presence.size(); ++k) {
     if (context.presence[k].empty()) continue;
@@ -714,9 +725,8 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
     tasks.push_back({uint32_t(k), 0});
   }
   // Twins edited alike are compared once (see copies_of_steps): the others take that comparison
-  // mapped along.
-  // A copy's comparison is remembered in compare_parts' memo under a key of its own
-  // (copy_memo_key), so that compare_parts only ever returns what it computed itself, and a
+  // mapped along. A copy's comparison is remembered in compare_parts' memo under a key of its
+  // own (copy_memo_key), so that compare_parts only ever returns what it computed itself, and a
   // run over a history already read neither registers a pair nor looks for copies again.
   // Comparisons are turned into events as soon as they are made, and kept only where a copy
   // needs them: one per step of a big history (24,000 on the generated one) would be megabytes
@@ -726,8 +736,7 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
     if (tasks[t].step > 0) steps.push_back(t);
   std::vector<std::vector<Event>> changes(tasks.size());
   auto detect = [&](size_t k, const PartComparison& cmp) {
-    const Task& task = tasks[steps[k]];
-    detect_changes(context, task.flow, task.step, cmp, changes[steps[k]]);
+    detect_changes(context, tasks[steps[k]], cmp, changes[steps[k]]);
   };
   std::vector<uint8_t> known(steps.size(), 0);
   ComparisonMemo* memo = active_comparison_memo();
@@ -753,8 +762,7 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
   std::mutex sources_mutex;
   parallel_for(steps.size(), [&](size_t k) {
     if (known[k] || role[k] == kCopy) return;
-    const Task& task = tasks[steps[k]];
-    PartComparison cmp = compare_step(context, task.flow, task.step);
+    PartComparison cmp = compare_step(context, tasks[steps[k]]);
     detect(k, cmp);
     if (role[k] == kSource) {
       std::lock_guard lock(sources_mutex);

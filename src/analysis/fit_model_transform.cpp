@@ -51,7 +51,6 @@ class Inliers {
   size_t needed() const { return needed_; }
   size_t sampled() const { return sampled_; }
 
-  // (count, area of the new parts hit); the (old, new) pairs through `out` when given.
   // At most how many old parts count(t) can give for a similarity t of scale `s` that lays old
   // part p within reach of new part c (as a try's own transform does: see fit_model_transform):
   // t keeps distances times s, so an old part q it lays within reach of a new part q' has
@@ -81,6 +80,7 @@ class Inliers {
     return count;
   }
 
+  // (count, area of the new parts hit); the (old, new) pairs through `out` when given.
   std::pair<size_t, double> count(const Similarity& t,
                                   std::vector<std::pair<uint32_t, uint32_t>>* out = nullptr) const {
     double area = 0;

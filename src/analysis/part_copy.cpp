@@ -58,7 +58,10 @@ bool CopyTest::is_copy(const PartSurface& copy, const Eigen::Matrix3d& rotation,
   if (n == 0 || n != original_.positions.size() ||
       copy.triangles.size() != original_.triangles.size())
     return false;
+  // The copy's vertices brought into the original's frame, numbered as the original's that
+  // they match (filled as they are matched).
   const Eigen::Matrix3d back = rotation.transpose();
+  std::vector<Vec3> copy_back(n);
   std::vector<uint32_t> to_original(n);
   std::vector<uint8_t> taken(n, 0);
   for (size_t v = 0; v < n; ++v) {
@@ -68,6 +71,7 @@ bool CopyTest::is_copy(const PartSurface& copy, const Eigen::Matrix3d& rotation,
     if (near.size() != 1 || taken[near[0].index]) return false;
     taken[near[0].index] = 1;
     to_original[v] = near[0].index;
+    copy_back[near[0].index] = p;
   }
   std::vector<std::array<uint32_t, 3>> mapped;
   mapped.reserve(copy.triangles.size());
@@ -78,9 +82,7 @@ bool CopyTest::is_copy(const PartSurface& copy, const Eigen::Matrix3d& rotation,
   std::sort(mapped.begin(), mapped.end());
   if (mapped == triangles_) return true;
   // Another triangulation of the same surface? The triangles only one side has, each sampled on
-  // the other side's surface. The copy's side is brought into the original's frame.
-  std::vector<Vec3> copy_back(n);
-  for (size_t v = 0; v < n; ++v) copy_back[to_original[v]] = back * (copy.positions[v] - shift);
+  // the other side's surface.
   if (!surface_) surface_.emplace(original_.positions, original_.triangles);
   std::vector<std::array<uint32_t, 3>> only_copy, only_original;
   std::set_difference(mapped.begin(), mapped.end(), triangles_.begin(), triangles_.end(),

@@ -51,6 +51,11 @@ struct Similarity {
   Vec3 translation = Vec3::Zero();
 };
 
+// Exactly the identity (the transform of a model that did not move as a whole).
+inline bool is_identity(const Similarity& s) {
+  return s.rotation.isIdentity(0) && s.scale == 1 && s.translation.isZero(0);
+}
+
 struct Event {
   uint32_t frame = 0;  // first frame where the change is visible (deleted: first frame without)
   Op op = Op::added;
