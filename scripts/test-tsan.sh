@@ -13,7 +13,7 @@ shift $(( $# > 0 ? 1 : 0 ))
 specs=("$@")
 if [ ${#specs[@]} -eq 0 ]; then
   # Catch2 v2: a comma is "or"; the thread tests' names hold commas, so they are given by prefix.
-  specs=("[real],analyze: the same timeline on one thread*,parallel_for: every index once*,changed_regions:*")
+  specs=("[real],analyze: the same timeline on one thread*,parallel_for:*,changed_regions:*")
 fi
 scripts/install-deps.sh --sanitizers
 # RelWithDebInfo at -O1, asserts on, as in scripts/build-sanitizers.sh.

@@ -1,17 +1,142 @@
 #include "util/parallel.hpp"
 
+#include <pthread.h>
+
+#include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
+#include <thread>
+#include <vector>
+
 namespace meshlog {
 
 namespace {
+
 std::atomic<size_t> g_max_threads{0};
+
+// One parallel_for call: its indices are claimed one at a time from `next`.
+struct Job {
+  size_t n = 0;
+  size_t helpers = 0;  // pool threads that may join (threads - 1)
+  void (*call)(void*, size_t) = nullptr;
+  void* context = nullptr;
+  std::atomic<size_t> next{0};
+  size_t users = 0;  // pool threads inside work(); guarded by Pool::mutex
+  std::mutex failure_mutex;
+  size_t failed_index = 0;
+  std::exception_ptr failure;  // of the lowest index that threw
+
+  bool open() const { return next.load(std::memory_order_relaxed) < n; }
+
+  void work() {
+    for (size_t i; (i = next.fetch_add(1)) < n;) {
+      try {
+        call(context, i);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure || i < failed_index) {
+          failure = std::current_exception();
+          failed_index = i;
+        }
+      }
+    }
+  }
+};
+
+// Threads that sleep until a job has room for them. Never destroyed: its threads are detached
+// and sleep through the process's exit, so no destructor races a helper still returning.
+class Pool {
+ public:
+  void run(Job& job) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      while (workers_ < job.helpers) {
+        std::thread([this] { loop(); }).detach();
+        ++workers_;
+      }
+      jobs_.push_back(&job);
+    }
+    wake_.notify_all();
+    job.work();
+    std::unique_lock<std::mutex> lock(mutex_);
+    jobs_.erase(std::find(jobs_.begin(), jobs_.end(), &job));
+    done_.wait(lock, [&] { return job.users == 0; });
+  }
+
+ private:
+  Job* pickable() {
+    for (Job* job : jobs_)
+      if (job->users < job->helpers && job->open()) return job;
+    return nullptr;
+  }
+
+  void loop() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    for (;;) {
+      Job* job = nullptr;
+      wake_.wait(lock, [&] { return (job = pickable()) != nullptr; });
+      ++job->users;
+      lock.unlock();
+      job->work();
+      lock.lock();
+      if (--job->users == 0) done_.notify_all();
+    }
+  }
+
+  std::mutex mutex_;
+  std::condition_variable wake_, done_;
+  std::vector<Job*> jobs_;
+  size_t workers_ = 0;
+};
+
+std::atomic<Pool*> g_pool{nullptr};
+
+// A forked child has none of the pool's threads (and maybe a lock some other thread held): it
+// starts a pool of its own should it need one. The old one is left as it is.
+void forget_pool_in_child() {
+  g_pool.store(nullptr);
 }
+
+Pool& pool() {
+  Pool* p = g_pool.load();
+  if (p) return *p;
+  static const bool registered = [] {
+    return pthread_atfork(nullptr, nullptr, forget_pool_in_child) == 0;
+  }();
+  (void)registered;
+  Pool* fresh = new Pool;
+  if (g_pool.compare_exchange_strong(p, fresh)) return *fresh;
+  delete fresh;
+  return *p;
+}
+
+size_t hardware_threads() {
+  static const size_t n = std::max<size_t>(1, std::thread::hardware_concurrency());
+  return n;
+}
+
+}  // namespace
 
 size_t max_threads() {
   const size_t set = g_max_threads.load();
-  if (set > 0) return set;
-  return std::max<size_t>(1, std::thread::hardware_concurrency());
+  return set > 0 ? set : hardware_threads();
 }
 
 void set_max_threads(size_t threads) { g_max_threads.store(threads); }
+
+namespace detail {
+
+void run_parallel(size_t n, size_t threads, void (*call)(void*, size_t), void* context) {
+  Job job;
+  job.n = n;
+  job.helpers = threads - 1;
+  job.call = call;
+  job.context = context;
+  pool().run(job);
+  if (job.failure) std::rethrow_exception(job.failure);
+}
+
+}  // namespace detail
 
 }  // namespace meshlog

@@ -62,19 +62,3 @@ TEST_CASE("analyze: the same timeline on one thread and on several", "[analysis]
   }
   CHECK(!one.events.empty());
 }
-
-TEST_CASE("parallel_for: every index once, the first failure rethrown", "[util]") {
-  for (size_t threads : {1, 2, 5}) {
-    set_max_threads(threads);
-    std::vector<int> seen(1000, 0);
-    parallel_for(seen.size(), [&](size_t i) { ++seen[i]; });
-    CHECK(std::count(seen.begin(), seen.end(), 1) == 1000);
-    CHECK_THROWS_WITH(parallel_for(100,
-                                   [](size_t i) {
-                                     if (i == 7 || i == 60) throw std::runtime_error(std::to_string(i));
-                                   }),
-                      "7");
-  }
-  set_max_threads(0);
-  CHECK(max_threads() >= 1);
-}

@@ -1,0 +1,117 @@
+// parallel_for runs on a pool that outlives each call: every index once, nested calls that
+// cannot deadlock, the lowest index's exception, and a forked child that starts a pool of its own.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <catch2/catch.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "util/parallel.hpp"
+
+namespace meshlog {
+namespace {
+
+TEST_CASE("parallel_for: every index exactly once, on 1 to 8 threads", "[util]") {
+  for (size_t threads : {1, 2, 3, 8}) {
+    set_max_threads(threads);
+    for (size_t n : {1, 2, 7, 1000}) {
+      std::vector<std::atomic<int>> seen(n);
+      parallel_for(n, [&](size_t i) { ++seen[i]; });
+      size_t once = 0;
+      for (const auto& s : seen) once += s == 1;
+      CHECK(once == n);
+    }
+  }
+  set_max_threads(0);
+  CHECK(max_threads() >= 1);
+}
+
+TEST_CASE("parallel_for: more than one thread works when asked", "[util]") {
+  // Each index waits (bounded) until two threads are inside at once: with two threads allowed,
+  // a helper from the pool joins the caller.
+  set_max_threads(2);
+  std::atomic<int> inside{0}, together{0};
+  parallel_for(2, [&](size_t) {
+    ++inside;
+    for (int spin = 0; spin < 2000 && inside < 2; ++spin) usleep(500);
+    if (inside == 2) ++together;
+  });
+  set_max_threads(0);
+  CHECK(together == 2);
+}
+
+TEST_CASE("parallel_for: nested calls finish and cover every pair", "[util]") {
+  set_max_threads(3);
+  std::vector<std::atomic<int>> seen(40 * 30);
+  parallel_for(40, [&](size_t i) {
+    parallel_for(30, [&](size_t j) {
+      parallel_for(2, [&](size_t) {});
+      ++seen[i * 30 + j];
+    });
+  });
+  set_max_threads(0);
+  size_t once = 0;
+  for (const auto& s : seen) once += s == 1;
+  CHECK(once == seen.size());
+}
+
+TEST_CASE("parallel_for: the lowest index's exception, after every other index ran", "[util]") {
+  set_max_threads(2);
+  std::atomic<int> ran{0};
+  std::string what;
+  try {
+    parallel_for(100, [&](size_t i) {
+      ++ran;
+      if (i == 17 || i == 60 || i == 99) throw std::runtime_error("index " + std::to_string(i));
+    });
+  } catch (const std::runtime_error& e) {
+    what = e.what();
+  }
+  CHECK(what == "index 17");
+  CHECK(ran == 100);
+  // The pool still works after a call that threw.
+  std::atomic<int> after{0};
+  parallel_for(10, [&](size_t) { ++after; });
+  CHECK(after == 10);
+  set_max_threads(0);
+}
+
+#if defined(__SANITIZE_THREAD__)
+#define MESHLOG_UNDER_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define MESHLOG_UNDER_TSAN 1
+#endif
+#endif
+
+TEST_CASE("parallel_for: a forked child starts its own pool", "[util]") {
+#ifdef MESHLOG_UNDER_TSAN
+  WARN("skipped: ThreadSanitizer does not start threads after a multi-threaded fork");
+  return;
+#endif
+  set_max_threads(2);
+  parallel_for(4, [](size_t) {});  // the parent's pool threads exist now
+  const pid_t pid = fork();
+  REQUIRE(pid >= 0);
+  if (pid == 0) {
+    // The parent's helpers are not in the child: two threads inside at once means a new one.
+    std::atomic<int> inside{0}, together{0};
+    parallel_for(2, [&](size_t) {
+      ++inside;
+      for (int spin = 0; spin < 2000 && inside < 2; ++spin) usleep(500);
+      if (inside == 2) ++together;
+    });
+    _exit(together == 2 ? 0 : 1);
+  }
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  set_max_threads(0);
+  CHECK(WIFEXITED(status));
+  CHECK(WEXITSTATUS(status) == 0);
+}
+
+}  // namespace
+}  // namespace meshlog
