@@ -257,7 +257,8 @@ after it. One glyph per operation, the same in the log and the timeline:
 
 Resized and reshaped parts also say where they changed: the changed surface grouped into
 connected regions, the largest three named with their centre, box, surface added and removed,
-and the largest deviation. Parts with the same name and the same operations in one step are
+and the largest deviation; a resize whose one region is the whole part (as large as its new
+box, or as its old and new boxes together) names no place. Parts with the same name and the same operations in one step are
 folded into one line ("16 × "link" (parts 3, 4, ...) turned 90° about z"); JSON stays per part.
 A version whose geometry equals an earlier one's says "restores the version of" that commit.
 A part missing from some versions and back later with its own shape (hidden, or joined to

@@ -2,11 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <algorithm>
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <map>
-#include <optional>
 
 #include "analysis/compress_timeline.hpp"
 #include "render/format_number.hpp"
@@ -70,15 +69,20 @@ std::string size_delta_text(const Vec3& before, const Vec3& after, const Scale& 
   return out;
 }
 
-// The largest regions, one line each. For a resize (part_size given), a single region as large
-// as the part itself (a uniform resize) says nothing the size line does not, and is left out.
+// The largest regions, one line each. For a resize (sizes given: before, after), a single
+// region as large as the part itself says nothing the size line does not, and is left out: as
+// large as its new box (a part that grew), or as the old and new boxes together (one that shrank,
+// or was redrawn all over: the wine rack's bottles at 211f742, slimmer and taller).
 std::vector<std::string> region_lines(const std::vector<Region>& regions,
-                                      std::optional<Vec3> part_size, const Scale& scale) {
+                                      const std::array<Vec3, 2>* sizes, const Scale& scale) {
   constexpr size_t kShown = 3;
   std::vector<std::string> out;
-  if (part_size && regions.size() == 1 &&
-      box_text(regions[0].box_max - regions[0].box_min, scale) == box_text(*part_size, scale))
-    return out;
+  if (sizes && regions.size() == 1) {
+    const std::string box = box_text(regions[0].box_max - regions[0].box_min, scale);
+    if (box == box_text((*sizes)[1], scale) ||
+        box == box_text((*sizes)[0].cwiseMax((*sizes)[1]), scale))
+      return out;
+  }
   for (size_t i = 0; i < regions.size() && i < kShown; ++i) {
     const Region& r = regions[i];
     std::string area;
@@ -145,12 +149,12 @@ Described describe(const Timeline& timeline, const Event& e, bool duplicate, con
       d.text = fmt::format("{} {} → {}{}", e.op == Op::size_increased ? "grew" : "shrank",
                            box_text(e.size[0], scale), box_text(e.size[1], scale),
                            delta.empty() ? "" : ", " + delta);
-      d.details = region_lines(e.regions, e.size[1], scale);
+      d.details = region_lines(e.regions, &e.size, scale);
       break;
     }
     case Op::reshaped:
       d.text = fmt::format("reshaped within its box {}", box_text(e.size[1], scale));
-      d.details = region_lines(e.regions, std::nullopt, scale);
+      d.details = region_lines(e.regions, nullptr, scale);
       break;
     case Op::model_transformed: {
       std::vector<std::string> what;
