@@ -15,11 +15,13 @@ std::array<uint32_t, 3> canonical(const std::array<uint32_t, 3>& t) {
   return {t[first], t[(first + 1) % 3], t[(first + 2) % 3]};
 }
 
-std::vector<double> coordinates_of(std::span<const Vec3> points) {
-  std::vector<double> out;
-  out.reserve(3 * points.size());
-  for (const Vec3& p : points) out.insert(out.end(), {p.x(), p.y(), p.z()});
-  return out;
+// The direction of the sorted projections: no axis and no diagonal, so the vertices of a part
+// drawn on a grid (rings of a bottle, rows of a plate) rarely share a projection.
+const Vec3 kAlong = Vec3(0.5773, 0.6184, 0.5331).normalized();
+
+double projection(const Vec3& p) {
+  const double d = kAlong.dot(p);
+  return std::isfinite(d) ? d : 0;  // a non-finite vertex is near nothing (the distance test)
 }
 
 std::array<Eigen::Matrix3d, 24> make_quarter_turns() {
@@ -45,11 +47,45 @@ const std::array<Eigen::Matrix3d, 24>& quarter_turns() {
   return turns;
 }
 
-CopyTest::CopyTest(const PartSurface& original)
-    : original_(original), vertices_(coordinates_of(original.positions), 3) {
+CopyTest::CopyTest(const PartSurface& original) : original_(original) {
+  along_.reserve(original.positions.size());
+  for (size_t v = 0; v < original.positions.size(); ++v)
+    along_.push_back({projection(original.positions[v]), uint32_t(v)});
+  std::sort(along_.begin(), along_.end());
   triangles_.reserve(original.triangles.size());
   for (const auto& t : original.triangles) triangles_.push_back(canonical(t));
   std::sort(triangles_.begin(), triangles_.end());
+}
+
+Vec3 CopyTest::direction() {
+  return kAlong;
+}
+
+size_t CopyTest::near(const Vec3& p, double eps, uint32_t& first) const {
+  constexpr size_t kLongRun = 32;
+  const double at = projection(p);
+  size_t count = 0, scanned = 0;
+  auto it =
+      std::lower_bound(along_.begin(), along_.end(), std::pair<double, uint32_t>(at - eps, 0));
+  for (; it != along_.end() && it->first <= at + eps && count < 2; ++it) {
+    if (++scanned > kLongRun) {
+      if (!tree_) {
+        std::vector<double> coordinates;
+        coordinates.reserve(3 * original_.positions.size());
+        for (const Vec3& v : original_.positions)
+          coordinates.insert(coordinates.end(), {v.x(), v.y(), v.z()});
+        tree_.emplace(std::move(coordinates), 3);
+      }
+      const double query[3] = {p.x(), p.y(), p.z()};
+      const std::vector<Neighbor> hits = tree_->within(query, eps, 2);
+      if (!hits.empty()) first = hits[0].index;
+      return hits.size();
+    }
+    if ((original_.positions[it->second] - p).squaredNorm() > eps * eps) continue;
+    if (count == 0) first = it->second;
+    ++count;
+  }
+  return count;
 }
 
 bool CopyTest::is_copy(const PartSurface& copy, const Eigen::Matrix3d& rotation, const Vec3& shift,
@@ -66,12 +102,11 @@ bool CopyTest::is_copy(const PartSurface& copy, const Eigen::Matrix3d& rotation,
   std::vector<uint8_t> taken(n, 0);
   for (size_t v = 0; v < n; ++v) {
     const Vec3 p = back * (copy.positions[v] - shift);
-    const double query[3] = {p.x(), p.y(), p.z()};
-    const std::vector<Neighbor> near = vertices_.within(query, eps, 2);
-    if (near.size() != 1 || taken[near[0].index]) return false;
-    taken[near[0].index] = 1;
-    to_original[v] = near[0].index;
-    copy_back[near[0].index] = p;
+    uint32_t match = 0;
+    if (near(p, eps, match) != 1 || taken[match]) return false;
+    taken[match] = 1;
+    to_original[v] = match;
+    copy_back[match] = p;
   }
   std::vector<std::array<uint32_t, 3>> mapped;
   mapped.reserve(copy.triangles.size());
@@ -82,8 +117,8 @@ bool CopyTest::is_copy(const PartSurface& copy, const Eigen::Matrix3d& rotation,
   std::sort(mapped.begin(), mapped.end());
   if (mapped == triangles_) return true;
   // Another triangulation of the same surface? The triangles only one side has, each sampled on
-  // the other side's surface.
-  if (!surface_) surface_.emplace(original_.positions, original_.triangles);
+  // the triangles only the other side has (where the same quads were split otherwise): both in
+  // the original's indices, the copy's vertices renumbered by the matching.
   std::vector<std::array<uint32_t, 3>> only_copy, only_original;
   std::set_difference(mapped.begin(), mapped.end(), triangles_.begin(), triangles_.end(),
                       std::back_inserter(only_copy));
@@ -91,7 +126,9 @@ bool CopyTest::is_copy(const PartSurface& copy, const Eigen::Matrix3d& rotation,
                       std::back_inserter(only_original));
   auto lies_on = [eps](std::span<const Vec3> positions,
                        const std::vector<std::array<uint32_t, 3>>& triangles,
-                       const TriangleTree& other) {
+                       std::span<const Vec3> other_positions,
+                       const std::vector<std::array<uint32_t, 3>>& other_triangles) {
+    const TriangleTree other(other_positions, other_triangles);
     TriangleTree::Cursor cursor;
     for (const auto& t : triangles) {
       const Vec3 &a = positions[t[0]], &b = positions[t[1]], &c = positions[t[2]];
@@ -101,10 +138,8 @@ bool CopyTest::is_copy(const PartSurface& copy, const Eigen::Matrix3d& rotation,
     }
     return true;
   };
-  // Both in the original's indices: the copy's vertices renumbered by the matching.
-  if (!lies_on(copy_back, only_copy, *surface_)) return false;
-  const TriangleTree copy_surface(copy_back, std::span<const std::array<uint32_t, 3>>(mapped));
-  return lies_on(original_.positions, only_original, copy_surface);
+  return lies_on(copy_back, only_copy, original_.positions, only_original) &&
+         lies_on(original_.positions, only_original, copy_back, only_copy);
 }
 
 PartComparison moved_comparison(PartComparison c, const Eigen::Matrix3d& rotation,

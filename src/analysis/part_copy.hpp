@@ -6,6 +6,7 @@
 
 #include <array>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "analysis/compare_parts.hpp"
@@ -20,7 +21,12 @@ namespace meshlog {
 // a comparison's boxes carry over exactly.
 const std::array<Eigen::Matrix3d, 24>& quarter_turns();
 
-// One surface's vertices in a tree, for asking whether other surfaces are its copies.
+// One surface's vertices sorted along one direction, for asking whether other surfaces are its
+// copies: a vertex within eps of a point projects within eps of the point's projection, so the
+// candidates of a lookup are a short run of the sorted list (a k-d tree's search cost the wine
+// rack's copy search 18M of its 41M instructions, 12,640 lookups). A lookup whose run is long
+// (vertices made to share a projection: a flat part across that direction) asks a k-d tree
+// instead, so no input makes the lookups quadratic.
 class CopyTest {
  public:
   explicit CopyTest(const PartSurface& original);
@@ -30,18 +36,26 @@ class CopyTest {
   // one mapped vertex of the original, no two on the same one (the vertices may come in any
   // order), and through that matching the same triangles (in any order, each from any corner,
   // the same way round), or the same surface cut into other triangles: every triangle one side
-  // has and the other has not lies on the other side's surface, within `eps` at its centre and
-  // at the middle of each edge (an exporter splits the same quads along other diagonals in
-  // twins it wrote apart). Then the copy lies within `eps` of the mapped original, and the other
-  // way round.
+  // has and the other has not lies on the triangles only the other side has, within `eps` at
+  // its centre and at the middle of each edge (an exporter splits the same quads along other
+  // diagonals in twins it wrote apart). Then the copy lies within `eps` of the mapped original,
+  // and the other way round.
   bool is_copy(const PartSurface& copy, const Eigen::Matrix3d& rotation, const Vec3& shift,
                double eps) const;
 
+  // The unit direction of the projections (for tests that make vertices share one).
+  static Vec3 direction();
+
  private:
+  // The original's vertices within `eps` of p (inclusive), at most two: the count, and the
+  // first one's index.
+  size_t near(const Vec3& p, double eps, uint32_t& first) const;
+
   PartSurface original_;
-  KdTree vertices_;
+  std::vector<std::pair<double, uint32_t>> along_;  // (projection, vertex), sorted
   std::vector<std::array<uint32_t, 3>> triangles_;  // canonical (below), sorted
-  mutable std::optional<TriangleTree> surface_;     // of the original, made when first needed
+  mutable std::optional<KdTree> tree_;  // of the vertices, made for the first long run (so a
+                                        // CopyTest is one thread's)
 };
 
 // The comparison of (old, new) turned into that of (rotation * old + shift, rotation * new +

@@ -78,6 +78,28 @@ TEST_CASE("CopyTest: a turned and moved copy written otherwise is a copy; others
                       Vec3::Zero(), 1e-3));
 }
 
+TEST_CASE("CopyTest: vertices that all share one projection are still matched one by one",
+          "[analysis]") {
+  // A 9 x 9 plate turned across the direction of the sorted projections: its 100 vertices all
+  // project alike, so every lookup is a long run and asks the k-d tree.
+  const Eigen::Matrix3d across =
+      Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), CopyTest::direction()).toRotationMatrix();
+  const Mesh plate = transform(grid(9, 9, 9, 9), across);
+  REQUIRE(plate.positions.size() == 100);
+  const CopyTest test(surface_of(plate));
+  const Vec3 shift(2, 3, 4);
+  CHECK(test.is_copy(surface_of(rewritten(transform(plate, kQuarterZ, shift))), kQuarterZ, shift,
+                     1e-9));
+  // One vertex moved within the plate's plane (its projection unchanged): no longer a copy.
+  Mesh moved = plate;
+  moved.positions[37] += across * Vec3(0.3, 0, 0);
+  CHECK(!test.is_copy(surface_of(moved), Eigen::Matrix3d::Identity(), Vec3::Zero(), 1e-6));
+  // Two vertices on one: no.
+  Mesh doubled = plate;
+  doubled.positions[38] = doubled.positions[37];
+  CHECK(!test.is_copy(surface_of(doubled), Eigen::Matrix3d::Identity(), Vec3::Zero(), 1e-6));
+}
+
 TEST_CASE("CopyTest: the same surface cut along other diagonals is a copy, a folded one is not",
           "[analysis]") {
   // A flat plate of 2 x 2 cells; the copy splits one cell along its other diagonal.
