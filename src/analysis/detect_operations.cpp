@@ -312,10 +312,11 @@ struct StepCopy {
 // already (remembered from an earlier run) are left out.
 constexpr size_t kCopySources = 32;
 
-// The copies, by step.
-std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<Task>& tasks,
-                                      const std::vector<size_t>& steps,
-                                      const std::vector<uint8_t>& known) {
+// The steps that may be copies of each other: runs of two or more keyed alike, each in the order
+// of its old parts' centroids (indices into steps).
+std::vector<std::vector<size_t>> copy_runs(const Context& context, const std::vector<Task>& tasks,
+                                           const std::vector<size_t>& steps,
+                                           const std::vector<uint8_t>& known) {
   struct Key {
     uint32_t p, j, group_before, group_after, polygons_before, polygons_after;
     size_t vertices_before, vertices_after;
@@ -351,59 +352,61 @@ std::vector<StepCopy> copies_of_steps(const Context& context, const std::vector<
     const auto cy = std::tie(y.centroid.x(), y.centroid.y(), y.centroid.z());
     return cx != cy ? cx < cy : x.k < y.k;
   });
-  std::vector<std::pair<size_t, size_t>> runs;  // [begin, end) of keyed with one key
+  std::vector<std::vector<size_t>> runs;
   for (size_t begin = 0, end; begin < keyed.size(); begin = end) {
     for (end = begin + 1; end < keyed.size() && !(keyed[begin].key < keyed[end].key); ++end) {
     }
-    if (end - begin >= 2) runs.push_back({begin, end});
+    if (end - begin < 2) continue;
+    runs.emplace_back();
+    for (size_t e = begin; e < end; ++e) runs.back().push_back(keyed[e].k);
   }
-  std::vector<std::vector<StepCopy>> found(runs.size());
-  parallel_for(runs.size(), [&](size_t r) {
-    struct Source {
-      size_t step;  // index into steps
-      Vec3 centroid, size_before, size_after;
-      CopyTest before, after;
+  return runs;
+}
+
+// The copies among one run's steps, by step.
+std::vector<StepCopy> copies_in_run(const Context& context, const std::vector<Task>& tasks,
+                                    const std::vector<size_t>& steps,
+                                    const std::vector<size_t>& run) {
+  std::vector<StepCopy> found;
+  struct Source {
+    size_t step;  // index into steps
+    Vec3 centroid, size_before, size_after;
+    CopyTest before, after;
+  };
+  std::vector<Source> sources;
+  for (const size_t k : run) {
+    const auto [p, cp, j, cj] = ends_of(context, tasks[steps[k]]);
+    const PartSurface a = context.frames[p].surface(cp), b = context.frames[j].surface(cj);
+    const Component &before = context.component(p, cp), &after = context.component(j, cj);
+    const Vec3 size_before = before.bounds_max - before.bounds_min;
+    const Vec3 size_after = after.bounds_max - after.bounds_min;
+    const double eps = 0.01 * context.tolerance(p, j);
+    auto same_size = [eps](const Eigen::Matrix3d& turn, const Vec3& original, const Vec3& copy) {
+      return ((turn.cwiseAbs() * original - copy).cwiseAbs().array() <= 2 * eps).all();
     };
-    std::vector<Source> sources;
-    for (size_t e = runs[r].first; e < runs[r].second; ++e) {
-      const size_t k = keyed[e].k;
-      const auto [p, cp, j, cj] = ends_of(context, tasks[steps[k]]);
-      const PartSurface a = context.frames[p].surface(cp), b = context.frames[j].surface(cj);
-      const Component &before = context.component(p, cp), &after = context.component(j, cj);
-      const Vec3 size_before = before.bounds_max - before.bounds_min;
-      const Vec3 size_after = after.bounds_max - after.bounds_min;
-      const double eps = 0.01 * context.tolerance(p, j);
-      auto same_size = [eps](const Eigen::Matrix3d& turn, const Vec3& original, const Vec3& copy) {
-        return ((turn.cwiseAbs() * original - copy).cwiseAbs().array() <= 2 * eps).all();
-      };
-      bool matched = false;
-      for (size_t s = 0; s < sources.size() && !matched; ++s) {
-        const Source& source = sources[s];
-        for (const Eigen::Matrix3d& turn : quarter_turns()) {
-          if (!same_size(turn, source.size_before, size_before) ||
-              !same_size(turn, source.size_after, size_after))
-            continue;
-          const Vec3 shift = before.centroid - turn * source.centroid;
-          // The new parts first: the wine rack's old bottles are one surface cut into triangles
-          // in several ways (each pair needs the costlier test of the surface), while its new
-          // ones already differ at their first vertex between classes (9.2 -> 3.7 ms).
-          if (source.after.is_copy(b, turn, shift, eps) &&
-              source.before.is_copy(a, turn, shift, eps)) {
-            found[r].push_back({k, source.step, turn, shift});
-            matched = true;
-            break;
-          }
+    bool matched = false;
+    for (size_t s = 0; s < sources.size() && !matched; ++s) {
+      const Source& source = sources[s];
+      for (const Eigen::Matrix3d& turn : quarter_turns()) {
+        if (!same_size(turn, source.size_before, size_before) ||
+            !same_size(turn, source.size_after, size_after))
+          continue;
+        const Vec3 shift = before.centroid - turn * source.centroid;
+        // The new parts first: the wine rack's old bottles are one surface cut into triangles
+        // in several ways (each pair needs the costlier test of the surface), while its new
+        // ones already differ at their first vertex between classes (9.2 -> 3.7 ms).
+        if (source.after.is_copy(b, turn, shift, eps) &&
+            source.before.is_copy(a, turn, shift, eps)) {
+          found.push_back({k, source.step, turn, shift});
+          matched = true;
+          break;
         }
       }
-      if (!matched && sources.size() < kCopySources)
-        sources.push_back({k, before.centroid, size_before, size_after, CopyTest(a), CopyTest(b)});
     }
-  });
-  std::vector<StepCopy> out;
-  for (const std::vector<StepCopy>& run : found) out.insert(out.end(), run.begin(), run.end());
-  std::sort(out.begin(), out.end(),
-            [](const StepCopy& x, const StepCopy& y) { return x.step < y.step; });
-  return out;
+    if (!matched && sources.size() < kCopySources)
+      sources.push_back({k, before.centroid, size_before, size_after, CopyTest(a), CopyTest(b)});
+  }
+  return found;
 }
 
 // Instancing is also tried against this many other twins of a duplicate's template.
@@ -724,7 +727,7 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
       tasks.push_back({uint32_t(k), uint32_t(i)});
     tasks.push_back({uint32_t(k), 0});
   }
-  // Twins edited alike are compared once (see copies_of_steps): the others take that comparison
+  // Twins edited alike are compared once (see copy_runs): the others take that comparison
   // mapped along. A copy's comparison is remembered in compare_parts' memo under a key of its
   // own (copy_memo_key), so that compare_parts only ever returns what it computed itself, and a
   // run over a history already read neither registers a pair nor looks for copies again.
@@ -751,31 +754,46 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
       known[k] = 1;
     });
   }
-  const std::vector<StepCopy> copies = copies_of_steps(context, tasks, steps, known);
-  enum Role : uint8_t { kAlone, kSource, kCopy };
-  std::vector<uint8_t> role(steps.size(), kAlone);
-  for (const StepCopy& copy : copies) {
-    role[copy.step] = kCopy;
-    role[copy.of] = kSource;
-  }
-  std::unordered_map<size_t, PartComparison> sources;  // by index into steps
-  std::mutex sources_mutex;
-  parallel_for(steps.size(), [&](size_t k) {
-    if (known[k] || role[k] == kCopy) return;
-    PartComparison cmp = compare_step(context, tasks[steps[k]]);
-    detect(k, cmp);
-    if (role[k] == kSource) {
-      std::lock_guard lock(sources_mutex);
-      sources.emplace(k, std::move(cmp));
+  // One job: each run of possible copies, then every other step. A run's task looks for its
+  // copies (one thread: the wine rack's 24 bottles are one run, beside the other steps'
+  // comparisons), then compares its steps that are not copies and maps those comparisons onto
+  // the copies, both spread again over the threads that are free by then.
+  const std::vector<std::vector<size_t>> runs = copy_runs(context, tasks, steps, known);
+  std::vector<uint8_t> in_run(steps.size(), 0);
+  for (const std::vector<size_t>& run : runs)
+    for (size_t k : run) in_run[k] = 1;
+  std::vector<size_t> alone;  // steps to compare in no run
+  for (size_t k = 0; k < steps.size(); ++k)
+    if (!known[k] && !in_run[k]) alone.push_back(k);
+  parallel_for(runs.size() + alone.size(), [&](size_t t) {
+    if (t >= runs.size()) {
+      const size_t k = alone[t - runs.size()];
+      detect(k, compare_step(context, tasks[steps[k]]));
+      return;
     }
-  });
-  parallel_for(copies.size(), [&](size_t i) {
-    const StepCopy& copy = copies[i];
-    const PartComparison cmp = moved_comparison(sources.at(copy.of), copy.rotation, copy.shift);
-    detect(copy.step, cmp);
-    if (!memo) return;
-    if (const std::optional<MemoKey> key = step_memo_key(context, tasks[steps[copy.step]]))
-      memo->insert(copy_memo_key(*key), new_content(context, tasks[steps[copy.step]]), cmp);
+    const std::vector<size_t>& run = runs[t];
+    const std::vector<StepCopy> copies = copies_in_run(context, tasks, steps, run);
+    std::unordered_map<size_t, size_t> copy_at;          // step -> index into copies
+    std::unordered_map<size_t, PartComparison> sources;  // by index into steps
+    for (size_t c = 0; c < copies.size(); ++c) {
+      copy_at.emplace(copies[c].step, c);
+      sources.emplace(copies[c].of, PartComparison{});
+    }
+    parallel_for(run.size(), [&](size_t e) {
+      const size_t k = run[e];
+      if (copy_at.count(k)) return;
+      PartComparison cmp = compare_step(context, tasks[steps[k]]);
+      detect(k, cmp);
+      if (auto it = sources.find(k); it != sources.end()) it->second = std::move(cmp);
+    });
+    parallel_for(copies.size(), [&](size_t i) {
+      const StepCopy& copy = copies[i];
+      const PartComparison cmp = moved_comparison(sources.at(copy.of), copy.rotation, copy.shift);
+      detect(copy.step, cmp);
+      if (!memo) return;
+      if (const std::optional<MemoKey> key = step_memo_key(context, tasks[steps[copy.step]]))
+        memo->insert(copy_memo_key(*key), new_content(context, tasks[steps[copy.step]]), cmp);
+    });
   });
   parallel_for(tasks.size(), [&](size_t t) {
     if (tasks[t].step == 0) detect_deletion(context, tasks[t].flow, changes[t]);
