@@ -765,7 +765,23 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
   std::vector<size_t> alone;  // steps to compare in no run
   for (size_t k = 0; k < steps.size(); ++k)
     if (!known[k] && !in_run[k]) alone.push_back(k);
-  parallel_for(runs.size() + alone.size(), [&](size_t t) {
+  // Longest first, by the polygons compared (a run: its steps' together): the wine rack's frame
+  // redrawn at 211f742, a quarter of the work in one pair, started last and ran 3 ms alone.
+  auto cost = [&](size_t k) {
+    const auto [p, cp, j, cj] = ends_of(context, tasks[steps[k]]);
+    return uint64_t(context.component(p, cp).polygons) + context.component(j, cj).polygons;
+  };
+  std::vector<std::pair<uint64_t, size_t>> order;  // (cost, job)
+  for (size_t r = 0; r < runs.size(); ++r) {
+    uint64_t sum = 0;
+    for (size_t k : runs[r]) sum += cost(k);
+    order.push_back({sum, r});
+  }
+  for (size_t a = 0; a < alone.size(); ++a) order.push_back({cost(alone[a]), runs.size() + a});
+  std::stable_sort(order.begin(), order.end(),
+                   [](const auto& x, const auto& y) { return x.first > y.first; });
+  parallel_for(order.size(), [&](size_t o) {
+    const size_t t = order[o].second;
     if (t >= runs.size()) {
       const size_t k = alone[t - runs.size()];
       detect(k, compare_step(context, tasks[steps[k]]));
