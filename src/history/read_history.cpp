@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
-#include <algorithm>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -14,6 +14,7 @@
 #include "history/analyze_report.hpp"
 #include "history/load_frames.hpp"
 #include "history/resolve_lfs.hpp"
+#include "util/parallel.hpp"
 
 namespace meshlog {
 
@@ -32,7 +33,7 @@ SiblingReader tree_siblings(const Repository& repo, std::mutex& git_lock, std::s
   size_t slash = path.rfind('/');
   std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
   return [&repo, &git_lock, commit = std::move(commit), dir](std::string_view rel) {
-    std::lock_guard lock(git_lock);
+    const auto lock = lock_waiting(git_lock);
     return read_tree_file(repo, commit, dir + std::string(rel));
   };
 }
@@ -101,7 +102,7 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
       // The blob holds the link's target; reading it as a model said "no triangles".
       std::string target;
       {
-        std::lock_guard lock(git_lock);
+        const auto lock = lock_waiting(git_lock);
         if (blob_size(repo, v.blob_id) <= 4096) target = std::string(read_blob(repo, v.blob_id));
       }
       src.status = {FrameStatus::Kind::symlink,
@@ -113,7 +114,7 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
       src.read = [&repo, &git_lock, &store, &limits, blob = v.blob_id]() -> FrameBytes {
         Bytes bytes;
         {
-          std::lock_guard lock(git_lock);
+          const auto lock = lock_waiting(git_lock);
           std::string why = size_limit_error(blob_size(repo, blob), limits);
           if (!why.empty()) return FrameStatus{FrameStatus::Kind::unreadable, why};
           bytes = read_blob(repo, blob);
@@ -121,11 +122,11 @@ Report read_history(const Repository& repo, const WalkOptions& walk, const Analy
         return resolve_lfs(std::move(bytes), store);
       };
       src.size = [&repo, &git_lock, blob = v.blob_id] {
-        std::lock_guard lock(git_lock);
+        const auto lock = lock_waiting(git_lock);
         return blob_size(repo, blob);
       };
       src.cacheable = [&repo, &git_lock, &store, blob = v.blob_id] {
-        std::lock_guard lock(git_lock);
+        const auto lock = lock_waiting(git_lock);
         std::optional<LfsPointer> pointer = blob_lfs_pointer(repo, blob);
         return !pointer || lfs_object_present(store, *pointer);
       };

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <mutex>
 
+#include "util/parallel.hpp"
+
 namespace meshlog {
 
 // take(n) waits until n more bytes fit under the limit, or until nothing is taken (so a piece
@@ -39,7 +41,11 @@ class ByteBudget {
 
   Hold take(uint64_t bytes) {
     std::unique_lock lock(mutex_);
-    freed_.wait(lock, [&] { return taken_ == 0 || taken_ + bytes <= limit_; });
+    auto fits = [&] { return taken_ == 0 || taken_ + bytes <= limit_; };
+    if (!fits()) {
+      const WaitingScope waiting;  // a core is free meanwhile (util/parallel)
+      freed_.wait(lock, fits);
+    }
     taken_ += bytes;
     return Hold(*this, bytes);
   }

@@ -15,6 +15,11 @@ namespace {
 
 std::atomic<size_t> g_max_threads{0};
 
+size_t hardware_threads() {
+  static const size_t n = std::max<size_t>(1, std::thread::hardware_concurrency());
+  return n;
+}
+
 // One parallel_for call: its indices are claimed one at a time from `next`.
 struct Job {
   size_t n = 0;
@@ -51,9 +56,15 @@ class Pool {
   void run(Job& job) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      while (workers_ < job.helpers) {
+      // As many helpers as the job may take should be free to. Beyond one thread a core, more
+      // are started only in the place of threads that wait (WaitingScope): a version's reader
+      // while the other threads wait for their turn to read (load_frames).
+      const size_t limit = std::min(4 * hardware_threads(),
+                                    std::max(job.helpers, hardware_threads() - 1) + waiting_);
+      for (size_t free = idle_ + starting_; free < job.helpers && workers_ < limit; ++free) {
         std::thread([this] { loop(); }).detach();
         ++workers_;
+        ++starting_;
       }
       jobs_.push_back(&job);
     }
@@ -65,17 +76,21 @@ class Pool {
   }
 
  private:
+  // The newest job with room: a nested call's indices before the next ones of the call around it.
   Job* pickable() {
-    for (Job* job : jobs_)
-      if (job->users < job->helpers && job->open()) return job;
+    for (auto it = jobs_.rbegin(); it != jobs_.rend(); ++it)
+      if ((*it)->users < (*it)->helpers && (*it)->open()) return *it;
     return nullptr;
   }
 
   void loop() {
     std::unique_lock<std::mutex> lock(mutex_);
+    --starting_;
     for (;;) {
       Job* job = nullptr;
+      ++idle_;
       wake_.wait(lock, [&] { return (job = pickable()) != nullptr; });
+      --idle_;
       ++job->users;
       lock.unlock();
       job->work();
@@ -88,6 +103,12 @@ class Pool {
   std::condition_variable wake_, done_;
   std::vector<Job*> jobs_;
   size_t workers_ = 0;
+  size_t idle_ = 0;      // waiting for a job
+  size_t starting_ = 0;  // started, not yet waiting
+
+ public:
+  size_t waiting_ = 0;  // threads inside a WaitingScope; guarded by mutex_
+  std::mutex& mutex() { return mutex_; }
 };
 
 std::atomic<Pool*> g_pool{nullptr};
@@ -111,12 +132,28 @@ Pool& pool() {
   return *p;
 }
 
-size_t hardware_threads() {
-  static const size_t n = std::max<size_t>(1, std::thread::hardware_concurrency());
-  return n;
+}  // namespace
+
+WaitingScope::WaitingScope() {
+  Pool& p = pool();
+  std::lock_guard<std::mutex> lock(p.mutex());
+  ++p.waiting_;
 }
 
-}  // namespace
+WaitingScope::~WaitingScope() {
+  Pool& p = pool();
+  std::lock_guard<std::mutex> lock(p.mutex());
+  --p.waiting_;
+}
+
+std::unique_lock<std::mutex> lock_waiting(std::mutex& m) {
+  std::unique_lock<std::mutex> lock(m, std::try_to_lock);
+  if (!lock.owns_lock()) {
+    const WaitingScope waiting;
+    lock.lock();
+  }
+  return lock;
+}
 
 size_t max_threads() {
   const size_t set = g_max_threads.load();

@@ -58,6 +58,31 @@ TEST_CASE("parallel_for: nested calls finish and cover every pair", "[util]") {
   CHECK(once == seen.size());
 }
 
+TEST_CASE("parallel_for: a thread that waits leaves its core to a nested call", "[util]") {
+  // On two threads: one index waits (as load_frames' threads wait for their turn to read) until
+  // the other's nested call has had two threads inside at once, which takes a thread started in
+  // the waiting one's place.
+  set_max_threads(2);
+  std::atomic<int> inner_together{0};
+  std::atomic<bool> done{false};
+  parallel_for(2, [&](size_t i) {
+    if (i == 0) {
+      const WaitingScope waiting;
+      for (int spin = 0; spin < 4000 && !done; ++spin) usleep(500);
+      return;
+    }
+    std::atomic<int> inside{0};
+    parallel_for(2, [&](size_t) {
+      ++inside;
+      for (int spin = 0; spin < 2000 && inside < 2; ++spin) usleep(500);
+      if (inside == 2) ++inner_together;
+    });
+    done = true;
+  });
+  set_max_threads(0);
+  CHECK(inner_together == 2);
+}
+
 TEST_CASE("parallel_for: the lowest index's exception, after every other index ran", "[util]") {
   set_max_threads(2);
   std::atomic<int> ran{0};
