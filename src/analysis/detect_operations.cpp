@@ -34,10 +34,10 @@
 #include <cstdint>
 #include <limits>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <tuple>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 
 #include "analysis/compare_parts.hpp"
@@ -754,10 +754,10 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
       known[k] = 1;
     });
   }
-  // One job: each run of possible copies, then every other step. A run's task looks for its
-  // copies (one thread: the wine rack's 24 bottles are one run, beside the other steps'
-  // comparisons), then compares its steps that are not copies and maps those comparisons onto
-  // the copies, both spread again over the threads that are free by then.
+  // One job: each run of possible copies and every other step. A run's task looks for its
+  // copies (on one thread: the wine rack's 24 bottles at 211f742 are one run, beside the other
+  // steps' comparisons), then compares its steps that are not copies and maps those comparisons
+  // onto the copies, both spread again over the threads that are free by then.
   const std::vector<std::vector<size_t>> runs = copy_runs(context, tasks, steps, known);
   std::vector<uint8_t> in_run(steps.size(), 0);
   for (const std::vector<size_t>& run : runs)
@@ -789,15 +789,15 @@ void detect_operations(const std::vector<Keyframe>& frames, Timeline& timeline,
     }
     const std::vector<size_t>& run = runs[t];
     const std::vector<StepCopy> copies = copies_in_run(context, tasks, steps, run);
-    std::unordered_map<size_t, size_t> copy_at;          // step -> index into copies
-    std::unordered_map<size_t, PartComparison> sources;  // by index into steps
-    for (size_t c = 0; c < copies.size(); ++c) {
-      copy_at.emplace(copies[c].step, c);
-      sources.emplace(copies[c].of, PartComparison{});
+    std::unordered_set<size_t> copied;                   // steps that take a mapped comparison
+    std::unordered_map<size_t, PartComparison> sources;  // by index into steps, filled below
+    for (const StepCopy& copy : copies) {
+      copied.insert(copy.step);
+      sources.emplace(copy.of, PartComparison{});
     }
     parallel_for(run.size(), [&](size_t e) {
       const size_t k = run[e];
-      if (copy_at.count(k)) return;
+      if (copied.count(k)) return;
       PartComparison cmp = compare_step(context, tasks[steps[k]]);
       detect(k, cmp);
       if (auto it = sources.find(k); it != sources.end()) it->second = std::move(cmp);

@@ -81,7 +81,7 @@ size_t CopyTest::near(const Vec3& p, double eps, uint32_t& first) const {
       if (!hits.empty()) first = hits[0].index;
       return hits.size();
     }
-    if ((original_.positions[it->second] - p).squaredNorm() > eps * eps) continue;
+    if (!((original_.positions[it->second] - p).squaredNorm() <= eps * eps)) continue;
     if (count == 0) first = it->second;
     ++count;
   }
