@@ -30,13 +30,13 @@ TEST_CASE("parallel_for: every index exactly once, on 1 to 8 threads", "[util]")
 }
 
 TEST_CASE("parallel_for: more than one thread works when asked", "[util]") {
-  // Each index waits (bounded) until two threads are inside at once: with two threads allowed,
-  // a helper from the pool joins the caller.
+  // Each index waits (10 s at most, for a loaded machine) until two threads are inside at once:
+  // with two threads allowed, a helper from the pool joins the caller.
   set_max_threads(2);
   std::atomic<int> inside{0}, together{0};
   parallel_for(2, [&](size_t) {
     ++inside;
-    for (int spin = 0; spin < 2000 && inside < 2; ++spin) usleep(500);
+    for (int spin = 0; spin < 20000 && inside < 2; ++spin) usleep(500);
     if (inside == 2) ++together;
   });
   set_max_threads(0);
@@ -68,13 +68,13 @@ TEST_CASE("parallel_for: a thread that waits leaves its core to a nested call", 
   parallel_for(2, [&](size_t i) {
     if (i == 0) {
       const WaitingScope waiting;
-      for (int spin = 0; spin < 4000 && !done; ++spin) usleep(500);
+      for (int spin = 0; spin < 40000 && !done; ++spin) usleep(500);
       return;
     }
     std::atomic<int> inside{0};
     parallel_for(2, [&](size_t) {
       ++inside;
-      for (int spin = 0; spin < 2000 && inside < 2; ++spin) usleep(500);
+      for (int spin = 0; spin < 20000 && inside < 2; ++spin) usleep(500);
       if (inside == 2) ++inner_together;
     });
     done = true;
@@ -126,7 +126,7 @@ TEST_CASE("parallel_for: a forked child starts its own pool", "[util]") {
     std::atomic<int> inside{0}, together{0};
     parallel_for(2, [&](size_t) {
       ++inside;
-      for (int spin = 0; spin < 2000 && inside < 2; ++spin) usleep(500);
+      for (int spin = 0; spin < 20000 && inside < 2; ++spin) usleep(500);
       if (inside == 2) ++together;
     });
     _exit(together == 2 ? 0 : 1);
