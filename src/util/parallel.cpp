@@ -113,19 +113,24 @@ class Pool {
 
 std::atomic<Pool*> g_pool{nullptr};
 
-// A forked child has none of the pool's threads (and maybe a lock some other thread held): it
-// starts a pool of its own should it need one. The old one is left as it is.
+// A forked child has none of the pool's threads, and may have inherited locks that threads of
+// its parent held (the allocator's, the pool's): starting a thread there can hang it (under
+// ASan it did). So a forked child runs every parallel_for on its own thread, and any pool it
+// asks for is a new one that never starts a thread. The parent's pool is left as it is.
+std::atomic<bool> g_forked_child{false};
+
 void forget_pool_in_child() {
+  g_forked_child.store(true);
   g_pool.store(nullptr);
 }
+
+// Registered before main, so that no fork is ever made without it.
+[[maybe_unused]] const bool g_atfork_registered =
+    pthread_atfork(nullptr, nullptr, forget_pool_in_child) == 0;
 
 Pool& pool() {
   Pool* p = g_pool.load();
   if (p) return *p;
-  static const bool registered = [] {
-    return pthread_atfork(nullptr, nullptr, forget_pool_in_child) == 0;
-  }();
-  (void)registered;
   Pool* fresh = new Pool;
   if (g_pool.compare_exchange_strong(p, fresh)) return *fresh;
   delete fresh;
@@ -156,6 +161,7 @@ std::unique_lock<std::mutex> lock_waiting(std::mutex& m) {
 }
 
 size_t max_threads() {
+  if (g_forked_child.load(std::memory_order_relaxed)) return 1;
   const size_t set = g_max_threads.load();
   return set > 0 ? set : hardware_threads();
 }

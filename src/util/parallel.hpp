@@ -21,7 +21,8 @@
 namespace meshlog {
 
 // How many threads parallel_for uses at most: std::thread::hardware_concurrency() (read once)
-// unless set (0 restores that). Tests set 1 to compare against the parallel result.
+// unless set (0 restores that); 1 in a forked child, which must not start threads. Tests set 1
+// to compare against the parallel result.
 size_t max_threads();
 void set_max_threads(size_t threads);
 

@@ -1,5 +1,5 @@
 // parallel_for runs on a pool that outlives each call: every index once, nested calls that
-// cannot deadlock, the lowest index's exception, and a forked child that starts a pool of its own.
+// cannot deadlock, the lowest index's exception, and a forked child that starts no thread.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "util/parallel.hpp"
@@ -104,35 +105,25 @@ TEST_CASE("parallel_for: the lowest index's exception, after every other index r
   set_max_threads(0);
 }
 
-#if defined(__SANITIZE_THREAD__)
-#define MESHLOG_UNDER_TSAN 1
-#elif defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define MESHLOG_UNDER_TSAN 1
-#endif
-#endif
-
-TEST_CASE("parallel_for: a forked child starts its own pool", "[util]") {
-#ifdef MESHLOG_UNDER_TSAN
-  WARN("skipped: ThreadSanitizer does not start threads after a multi-threaded fork");
-  return;
-#endif
+TEST_CASE("parallel_for: a forked child runs every index on its own thread", "[util]") {
+  // The parent's helpers are not in the child, and starting a thread there can hang it (locks
+  // its parent's threads held): the child runs all of them itself, and does not hang.
   set_max_threads(2);
   parallel_for(4, [](size_t) {});  // the parent's pool threads exist now
   const pid_t pid = fork();
   REQUIRE(pid >= 0);
   if (pid == 0) {
-    // The parent's helpers are not in the child: two threads inside at once means a new one.
-    std::atomic<int> inside{0}, together{0};
-    parallel_for(2, [&](size_t) {
-      ++inside;
-      for (int spin = 0; spin < 20000 && inside < 2; ++spin) usleep(500);
-      if (inside == 2) ++together;
+    const std::thread::id self = std::this_thread::get_id();
+    std::atomic<int> count{0}, elsewhere{0};
+    parallel_for(50, [&](size_t) {
+      ++count;
+      if (std::this_thread::get_id() != self) ++elsewhere;
     });
-    _exit(together == 2 ? 0 : 1);
+    _exit(count == 50 && elsewhere == 0 && max_threads() == 1 ? 0 : 1);
   }
   int status = 0;
   REQUIRE(waitpid(pid, &status, 0) == pid);
+  CHECK(max_threads() == 2);  // the parent's own setting
   set_max_threads(0);
   CHECK(WIFEXITED(status));
   CHECK(WEXITSTATUS(status) == 0);
