@@ -114,9 +114,10 @@ class Pool {
 std::atomic<Pool*> g_pool{nullptr};
 
 // A forked child has none of the pool's threads, and may have inherited locks that threads of
-// its parent held (the allocator's, the pool's): starting a thread there can hang it (under
-// ASan it did). So a forked child runs every parallel_for on its own thread, and any pool it
-// asks for is a new one that never starts a thread. The parent's pool is left as it is.
+// its parent held (the allocator's, the pool's): a thread started there may never run (under
+// ASan a child's new helper had not come in after 1 s). So a forked child runs every
+// parallel_for on its own thread, and any pool it asks for is a new one that never starts a
+// thread. The parent's pool is left as it is.
 std::atomic<bool> g_forked_child{false};
 
 void forget_pool_in_child() {
