@@ -15,6 +15,13 @@ std::array<uint32_t, 3> canonical(const std::array<uint32_t, 3>& t) {
   return {t[first], t[(first + 1) % 3], t[(first + 2) % 3]};
 }
 
+std::vector<double> coordinates_of(std::span<const Vec3> points) {
+  std::vector<double> out;
+  out.reserve(3 * points.size());
+  for (const Vec3& p : points) out.insert(out.end(), {p.x(), p.y(), p.z()});
+  return out;
+}
+
 // The direction of the sorted projections: no axis and no diagonal, so the vertices of a part
 // drawn on a grid (rings of a bottle, rows of a plate) rarely share a projection.
 const Vec3 kAlong = Vec3(0.5773, 0.6184, 0.5331).normalized();
@@ -69,13 +76,7 @@ size_t CopyTest::near(const Vec3& p, double eps, uint32_t& first) const {
       std::lower_bound(along_.begin(), along_.end(), std::pair<double, uint32_t>(at - eps, 0));
   for (; it != along_.end() && it->first <= at + eps && count < 2; ++it) {
     if (++scanned > kLongRun) {
-      if (!tree_) {
-        std::vector<double> coordinates;
-        coordinates.reserve(3 * original_.positions.size());
-        for (const Vec3& v : original_.positions)
-          coordinates.insert(coordinates.end(), {v.x(), v.y(), v.z()});
-        tree_.emplace(std::move(coordinates), 3);
-      }
+      if (!tree_) tree_.emplace(coordinates_of(original_.positions), 3);
       const double query[3] = {p.x(), p.y(), p.z()};
       const std::vector<Neighbor> hits = tree_->within(query, eps, 2);
       if (!hits.empty()) first = hits[0].index;
