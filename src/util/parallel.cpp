@@ -75,6 +75,12 @@ class Pool {
     done_.wait(lock, [&] { return job.users == 0; });
   }
 
+  // A thread enters or leaves a WaitingScope.
+  void count_waiting(bool entering) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    entering ? ++waiting_ : --waiting_;
+  }
+
  private:
   // The newest job with room: a nested call's indices before the next ones of the call around it.
   Job* pickable() {
@@ -105,10 +111,7 @@ class Pool {
   size_t workers_ = 0;
   size_t idle_ = 0;      // waiting for a job
   size_t starting_ = 0;  // started, not yet waiting
-
- public:
-  size_t waiting_ = 0;  // threads inside a WaitingScope; guarded by mutex_
-  std::mutex& mutex() { return mutex_; }
+  size_t waiting_ = 0;   // threads inside a WaitingScope
 };
 
 std::atomic<Pool*> g_pool{nullptr};
@@ -141,15 +144,11 @@ Pool& pool() {
 }  // namespace
 
 WaitingScope::WaitingScope() {
-  Pool& p = pool();
-  std::lock_guard<std::mutex> lock(p.mutex());
-  ++p.waiting_;
+  pool().count_waiting(true);
 }
 
 WaitingScope::~WaitingScope() {
-  Pool& p = pool();
-  std::lock_guard<std::mutex> lock(p.mutex());
-  --p.waiting_;
+  pool().count_waiting(false);
 }
 
 std::unique_lock<std::mutex> lock_waiting(std::mutex& m) {
