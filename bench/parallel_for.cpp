@@ -3,11 +3,18 @@
 // did before. The wine rack's cold log makes 64 calls; each trial makes 64 with two indices of
 // about 20 µs of arithmetic each, on as many threads as the machine has. Best of 9 trials.
 //
+// Then the first call of a process, when the pool's helper is started: in each of 21 fresh
+// processes, the caller works 5 ms on index 0 while the helper should take index 1; how long after
+// the call index 1 starts (the caller takes it itself at 5 ms when the helper is not there by
+// then). Beside it, a plain std::thread started the same way while its creator works 5 ms.
+//
 //   bench-parallel_for
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
+#include <string>
 #include <thread>
 #include <vector>
 
@@ -50,9 +57,58 @@ double best_ms(Call&& call) {
   return best;
 }
 
+void busy_ms(double ms) {
+  const auto until = Clock::now() + std::chrono::duration<double, std::milli>(ms);
+  while (Clock::now() < until) work(0);
+}
+
+double since_ms(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// In a fresh process: when the second thread starts its work, in ms after it was asked for.
+double first_start_ms(bool pool) {
+  std::atomic<double> started{-1};
+  const auto start = Clock::now();
+  if (pool) {
+    meshlog::parallel_for(2, [&](size_t i) {
+      if (i == 0)
+        busy_ms(5);
+      else
+        started = since_ms(start);
+    });
+  } else {
+    std::thread helper([&] { started = since_ms(start); });
+    busy_ms(5);
+    helper.join();
+  }
+  return started;
+}
+
+// Runs this program again `runs` times with --first-call <kind>; their answers, sorted.
+std::vector<double> fresh_processes(const char* self, const char* kind, int runs) {
+  std::vector<double> out;
+  const std::string command = std::string("'") + self + "' --first-call " + kind;
+  for (int r = 0; r < runs; ++r) {
+    FILE* child = popen(command.c_str(), "r");
+    double ms = -1;
+    if (child) {
+      if (std::fscanf(child, "%lf", &ms) != 1) ms = -1;
+      pclose(child);
+    }
+    out.push_back(ms);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (argc == 3 && std::strcmp(argv[1], "--first-call") == 0) {
+    std::printf("%.3f\n", first_start_ms(std::strcmp(argv[2], "pool") == 0));
+    return 0;
+  }
   const double inline_ms = best_ms([] {
     for (size_t i = 0; i < 2; ++i) work(i);
   });
@@ -65,4 +121,13 @@ int main() {
   std::printf("threads per call      %8.2f ms\n", spawn_ms);
   std::printf("pool saves %.2f ms per 64 calls (%.1f us a call)\n", spawn_ms - pool_ms,
               1000 * (spawn_ms - pool_ms) / 64);
+
+  std::printf("\nfirst call of a process, 21 processes: ms until the second thread works\n");
+  for (const char* kind : {"thread", "pool"}) {
+    const std::vector<double> ms = fresh_processes(argv[0], kind, 21);
+    std::printf(
+        "%-28s median %6.2f  max %6.2f\n",
+        std::strcmp(kind, "pool") == 0 ? "parallel_for's helper" : "std::thread, creator busy",
+        ms[ms.size() / 2], ms.back());
+  }
 }

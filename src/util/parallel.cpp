@@ -1,11 +1,13 @@
 #include "util/parallel.hpp"
 
 #include <pthread.h>
+#include <sched.h>
 
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -62,7 +64,7 @@ class Pool {
       const size_t limit = std::min(4 * hardware_threads(),
                                     std::max(job.helpers, hardware_threads() - 1) + waiting_);
       for (size_t free = idle_ + starting_; free < job.helpers && workers_ < limit; ++free) {
-        std::thread([this] { loop(); }).detach();
+        start_helper();
         ++workers_;
         ++starting_;
       }
@@ -87,6 +89,44 @@ class Pool {
     for (auto it = jobs_.rbegin(); it != jobs_.rend(); ++it)
       if ((*it)->users < (*it)->helpers && (*it)->open()) return *it;
     return nullptr;
+  }
+
+  // A new thread may start on its creator's core, and then runs only once the scheduler moves one
+  // of them, up to a tick later while the creator stays busy (`bench-parallel_for`: a helper
+  // started that way came in after up to 4 ms). Started on the other cores it runs at once, and
+  // from then on it may run anywhere the process may.
+  void start_helper() {
+    pthread_attr_t attr;
+    pthread_attr_init(&attr);
+    struct Start {
+      Pool* pool;
+      cpu_set_t allowed;
+      bool pinned;
+    };
+    auto* start = new Start{this, {}, false};
+    if (sched_getaffinity(0, sizeof start->allowed, &start->allowed) == 0) {
+      cpu_set_t elsewhere = start->allowed;
+      const int here = sched_getcpu();
+      if (here >= 0 && here < CPU_SETSIZE) CPU_CLR(here, &elsewhere);
+      start->pinned = CPU_COUNT(&elsewhere) > 0 &&
+                      pthread_attr_setaffinity_np(&attr, sizeof elsewhere, &elsewhere) == 0;
+    }
+    const auto body = [](void* p) -> void* {
+      Start* s = static_cast<Start*>(p);
+      if (s->pinned) sched_setaffinity(0, sizeof s->allowed, &s->allowed);
+      Pool* pool = s->pool;
+      delete s;
+      pool->loop();
+      return nullptr;
+    };
+    pthread_t thread;
+    const int failed = pthread_create(&thread, &attr, body, start);
+    pthread_attr_destroy(&attr);
+    if (failed) {
+      delete start;
+      throw std::system_error(failed, std::generic_category(), "starting a thread");
+    }
+    pthread_detach(thread);
   }
 
   void loop() {
