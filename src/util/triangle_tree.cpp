@@ -7,6 +7,10 @@
 #include <cmath>
 #include <utility>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace meshlog {
 
 Vec3 closest_point_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
@@ -83,6 +87,47 @@ TriangleTree::TriangleTree(std::span<const Vec3> positions,
   }
   triangles_ = std::move(triangles_by_slot);
   boxes_ = std::move(boxes_by_slot);
+  root_lo_ = nodes_[0].lo;
+  root_hi_ = nodes_[0].hi;
+  wide_.reserve(nodes_.size() / 3 + 1);
+  if (nodes_[0].leaf) {
+    wide_.emplace_back();
+    add_child(0, 0);
+  } else {
+    fold(0);
+  }
+  nodes_ = {};
+  // A sliver's computed normal can point anywhere (its cross product is mostly rounding), so only
+  // a triangle with no angle at its first corner below ~0.06° (1e-3 radians) gets a plane: its
+  // normal is then off by ~1e-12 radians at most, which the slack of 1e-9 of its longest edge
+  // covers many times over.
+  planes_.resize(n);
+  for (uint32_t slot = 0; slot < n; ++slot) {
+    const auto& t = triangles_[slot];
+    const Vec3 ab = t[1] - t[0], ac = t[2] - t[0];
+    const Vec3 cross = ab.cross(ac);
+    const double ab2 = ab.squaredNorm(), ac2 = ac.squaredNorm();
+    const double length2 = cross.squaredNorm();
+    const double longest2 = std::max({ab2, ac2, (t[2] - t[1]).squaredNorm()});
+    if (!(length2 >= 1e-6 * ab2 * ac2) || !(length2 > 0) || !std::isfinite(longest2)) {
+      planes_[slot] = {0, 0, 0, 0};  // bounds nothing
+      continue;
+    }
+    const Vec3 unit = cross / std::sqrt(length2);
+    planes_[slot] = {unit.x(), unit.y(), unit.z(), 1e-9 * std::sqrt(longest2)};
+  }
+}
+
+// A lower bound on the squared distance of p to the triangle in `slot`: its distance to the
+// triangle's plane, less the slack and 1e-9 of itself for rounding (the exact test is never
+// skipped for a triangle it would find within reach).
+[[gnu::always_inline]] inline double TriangleTree::plane_bound(const Vec3& p, uint32_t slot) const {
+  const auto& e = planes_[slot];
+  const Vec3& a = triangles_[slot][0];
+  const double d =
+      std::abs(e[0] * (p.x() - a.x()) + e[1] * (p.y() - a.y()) + e[2] * (p.z() - a.z()));
+  const double bound = d * (1 - 1e-9) - e[3];
+  return bound > 0 ? bound * bound : 0;
 }
 
 // Fills the node at the back of nodes_ with slots [begin, end) and returns its index. Runs
@@ -126,6 +171,74 @@ uint32_t TriangleTree::build(uint32_t begin, uint32_t end, std::vector<Vec3>& ce
   return self;
 }
 
+TriangleTree::Wide::Wide() {
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k < 4; ++k) {
+      lo[a][k] = std::numeric_limits<double>::infinity();
+      hi[a][k] = -std::numeric_limits<double>::infinity();
+    }
+}
+
+// Binary node `node` as the next child of Wide node `wide`: a leaf as it is, an inner node
+// folded in turn.
+void TriangleTree::add_child(uint32_t wide, uint32_t node) {
+  const uint32_t k = wide_[wide].children++;
+  for (int a = 0; a < 3; ++a) {
+    wide_[wide].lo[a][k] = nodes_[node].lo[a];
+    wide_[wide].hi[a][k] = nodes_[node].hi[a];
+  }
+  const bool leaf = nodes_[node].leaf;
+  const uint32_t ref = leaf ? nodes_[node].a : fold(node);  // fold may move wide_
+  wide_[wide].ref[k] = ref;
+  wide_[wide].count[k] = leaf ? nodes_[node].b : 0;
+}
+
+// The Wide node of inner binary node `node`, whose children are the node's children's children
+// (a leaf child stays itself). Runs after build(), on nodes_.
+uint32_t TriangleTree::fold(uint32_t node) {
+  const uint32_t self = static_cast<uint32_t>(wide_.size());
+  wide_.emplace_back();
+  for (uint32_t child : {nodes_[node].a, nodes_[node].b}) {
+    if (nodes_[child].leaf) {
+      add_child(self, child);
+    } else {
+      add_child(self, nodes_[child].a);
+      add_child(self, nodes_[child].b);
+    }
+  }
+  return self;
+}
+
+// The squared distances of `query` to the four child boxes of `node`. A NaN coordinate gives NaN
+// distances, which no search takes.
+[[gnu::always_inline]] inline void TriangleTree::child_distances(const Wide& node,
+                                                                 const Vec3& query, double* out) {
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd();
+  __m128d sum01 = zero, sum23 = zero;
+  for (int a = 0; a < 3; ++a) {
+    const __m128d p = _mm_set1_pd(query[a]);
+    // _mm_max_pd(x, y) is y when either is NaN: the NaN goes second.
+    const __m128d d01 = _mm_max_pd(zero, _mm_max_pd(_mm_sub_pd(p, _mm_loadu_pd(&node.hi[a][0])),
+                                                    _mm_sub_pd(_mm_loadu_pd(&node.lo[a][0]), p)));
+    const __m128d d23 = _mm_max_pd(zero, _mm_max_pd(_mm_sub_pd(p, _mm_loadu_pd(&node.hi[a][2])),
+                                                    _mm_sub_pd(_mm_loadu_pd(&node.lo[a][2]), p)));
+    sum01 = _mm_add_pd(sum01, _mm_mul_pd(d01, d01));
+    sum23 = _mm_add_pd(sum23, _mm_mul_pd(d23, d23));
+  }
+  _mm_storeu_pd(out, sum01);
+  _mm_storeu_pd(out + 2, sum23);
+#else
+  for (int k = 0; k < 4; ++k) out[k] = 0;
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k < 4; ++k) {
+      const double x = std::max(node.lo[a][k] - query[a], query[a] - node.hi[a][k]);
+      const double d = x != x ? x : std::max(x, 0.0);
+      out[k] += d * d;
+    }
+#endif
+}
+
 // The innermost test of every search (node and triangle boxes): always inlined.
 [[gnu::always_inline]] static inline double box_distance_squared(const Vec3& p, const Vec3& lo,
                                                                  const Vec3& hi) {
@@ -137,35 +250,45 @@ uint32_t TriangleTree::build(uint32_t begin, uint32_t end, std::vector<Vec3>& ce
   return sum;
 }
 
-// Branch and bound, nearer child first: `leaf` is called for every leaf whose box lies within
-// `limit` (a squared distance it may lower) and stops the search by returning true.
+// Branch and bound, nearer children first: `leaf` is called with the slots of every leaf whose
+// box lies within `limit` (a squared distance it may lower) and stops the search by returning
+// true.
 template <typename Leaf>
 void TriangleTree::search(const Vec3& query, const double& limit, Leaf&& leaf) const {
   struct Entry {
-    uint32_t node;
-    double distance;  // squared, from the query to the node's box
+    uint32_t ref;
+    uint32_t count;   // a leaf's triangles; 0: a Wide node
+    double distance;  // squared, from the query to the box
   };
-  Entry stack[128];  // holds at most depth + 1 entries: median splits keep it logarithmic
+  Entry stack[128];  // at most 3 a level + 1: median splits keep the depth logarithmic
   int top = 0;
-  stack[top++] = {0, box_distance_squared(query, nodes_[0].lo, nodes_[0].hi)};
+  stack[top++] = {0, 0, box_distance_squared(query, root_lo_, root_hi_)};
   while (top > 0) {
     const Entry entry = stack[--top];
     if (entry.distance > limit) continue;
-    const Node& node = nodes_[entry.node];
-    if (node.leaf) {
-      if (leaf(node)) return;
+    if (entry.count > 0) {
+      if (leaf(entry.ref, entry.count)) return;
       continue;
     }
-    Entry a{node.a, box_distance_squared(query, nodes_[node.a].lo, nodes_[node.a].hi)};
-    Entry b{node.b, box_distance_squared(query, nodes_[node.b].lo, nodes_[node.b].hi)};
-    if (a.distance < b.distance) std::swap(a, b);
-    if (a.distance <= limit) stack[top++] = a;  // the farther one, searched last
-    if (b.distance <= limit) stack[top++] = b;
+    const Wide& node = wide_[entry.ref];
+    alignas(16) double distance[4];
+    child_distances(node, query, distance);
+    // The children within reach, farthest first, so that the nearest is searched next.
+    Entry near[4];
+    int n = 0;
+    for (uint32_t k = 0; k < node.children; ++k) {
+      if (!(distance[k] <= limit)) continue;
+      const Entry e{node.ref[k], node.count[k], distance[k]};
+      int i = n++;
+      for (; i > 0 && near[i - 1].distance < e.distance; --i) near[i] = near[i - 1];
+      near[i] = e;
+    }
+    for (int i = 0; i < n; ++i) stack[top++] = near[i];
   }
 }
 
 SurfaceHit TriangleTree::closest(const Vec3& query, uint32_t hint, double max_distance) const {
-  if (nodes_.empty() || hint >= slot_of_.size()) return closest(query, max_distance);
+  if (wide_.empty() || hint >= slot_of_.size()) return closest(query, max_distance);
   const auto& t = triangles_[slot_of_[hint]];
   const double d = (closest_point_on_triangle(query, t[0], t[1], t[2]) - query).norm();
   // The hint's own distance, a little widened so that the hint is found again however the
@@ -175,12 +298,13 @@ SurfaceHit TriangleTree::closest(const Vec3& query, uint32_t hint, double max_di
 
 SurfaceHit TriangleTree::closest(const Vec3& query, double max_distance) const {
   SurfaceHit hit;
-  if (nodes_.empty()) return hit;
+  if (wide_.empty()) return hit;
   double best = max_distance * max_distance;
   if (!std::isfinite(best)) best = std::numeric_limits<double>::infinity();
-  search(query, best, [&](const Node& node) {
-    for (uint32_t s = node.a; s < node.a + node.b; ++s) {
+  search(query, best, [&](uint32_t first, uint32_t count) {
+    for (uint32_t s = first; s < first + count; ++s) {
       if (box_distance_squared(query, boxes_[s][0], boxes_[s][1]) > best) continue;
+      if (plane_bound(query, s) > best) continue;
       const auto& t = triangles_[s];
       const Vec3 q = closest_point_on_triangle(query, t[0], t[1], t[2]);
       const double d = (q - query).squaredNorm();
@@ -203,18 +327,19 @@ bool TriangleTree::within(const Vec3& query, double distance) const {
 }
 
 bool TriangleTree::within(const Vec3& query, double distance, Cursor& cursor) const {
-  if (nodes_.empty() || !(distance >= 0)) return false;
+  if (wide_.empty() || !(distance >= 0)) return false;
   const double limit = distance * distance;
   auto near = [&](uint32_t s) {
     if (box_distance_squared(query, boxes_[s][0], boxes_[s][1]) > limit) return false;
+    if (plane_bound(query, s) > limit) return false;
     const auto& t = triangles_[s];
     return (closest_point_on_triangle(query, t[0], t[1], t[2]) - query).squaredNorm() <= limit;
   };
   for (uint32_t s : cursor.slots)
     if (s < triangles_.size() && near(s)) return true;
   bool found = false;
-  search(query, limit, [&](const Node& node) {
-    for (uint32_t s = node.a; s < node.a + node.b && !found; ++s) {
+  search(query, limit, [&](uint32_t first, uint32_t count) {
+    for (uint32_t s = first; s < first + count && !found; ++s) {
       found = near(s);
       if (found) {
         std::copy_backward(cursor.slots.begin(), cursor.slots.end() - 1, cursor.slots.end());

@@ -66,21 +66,37 @@ class TriangleTree {
   Vec3 normal(uint32_t triangle) const;
 
  private:
-  struct Node {
+  struct Node {      // of the binary tree the build makes
     Vec3 lo, hi;     // bounds of the node's triangles
     uint32_t a = 0;  // leaf: first slot in order_; inner: index of the left child
     uint32_t b = 0;  // leaf: number of triangles; inner: index of the right child
     bool leaf = false;
   };
+  // The tree that is searched: the binary tree with every other level folded in, so that a node
+  // holds up to four children and tests their boxes together, two at a time.
+  struct Wide {
+    Wide();
+    double lo[3][4], hi[3][4];  // the children's boxes, by axis then child; none: empty boxes
+    uint32_t ref[4] = {};       // a leaf child: its first slot; an inner one: its Wide index
+    uint32_t count[4] = {};     // a leaf child: its triangles; an inner one: 0
+    uint32_t children = 0;
+  };
   uint32_t build(uint32_t begin, uint32_t end, std::vector<Vec3>& centres);
+  uint32_t fold(uint32_t node);
+  void add_child(uint32_t wide, uint32_t node);
+  static void child_distances(const Wide& node, const Vec3& query, double* out);
+  double plane_bound(const Vec3& p, uint32_t slot) const;
   template <typename Leaf>
   void search(const Vec3& query, const double& limit, Leaf&& leaf) const;
 
   std::vector<std::array<Vec3, 3>> triangles_;  // corners, by slot (leaf order)
   std::vector<std::array<Vec3, 2>> boxes_;      // each triangle's own box, by slot
+  std::vector<std::array<double, 4>> planes_;   // unit normal and slack, by slot (zero: none)
   std::vector<uint32_t> order_;    // slot -> input triangle index
   std::vector<uint32_t> slot_of_;  // input triangle index -> slot
-  std::vector<Node> nodes_;
+  std::vector<Node> nodes_;        // only while building
+  std::vector<Wide> wide_;         // [0] is the root
+  Vec3 root_lo_ = Vec3::Zero(), root_hi_ = Vec3::Zero();
 };
 
 }  // namespace meshlog

@@ -112,3 +112,39 @@ TEST_CASE("TriangleTree: within through a cursor gives within's answer, near or 
   TriangleTree::Cursor fresh;
   CHECK(!TriangleTree().within(Vec3::Zero(), 1e9, fresh));
 }
+
+TEST_CASE("TriangleTree: trees of every small size, degenerate triangles and NaN queries",
+          "[util]") {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto draw = [&] { return unit(rng); };
+  // From one leaf alone up to nodes of two, three and four children, some levels down.
+  for (uint32_t count = 1; count <= 40; ++count) {
+    auto [positions, triangles] = random_soup(rng, count);
+    // Every fifth triangle degenerate: a point, or three corners on a line (no plane of its own).
+    for (uint32_t f = 0; f < count; f += 5) {
+      Vec3& b = positions[3 * f + 1];
+      Vec3& c = positions[3 * f + 2];
+      const Vec3 a = positions[3 * f];
+      if (f % 10 == 0) {
+        b = a;
+        c = a;
+      } else {
+        c = a + 2 * (b - a);
+      }
+    }
+    const TriangleTree tree(positions, triangles);
+    TriangleTree::Cursor cursor;
+    for (int i = 0; i < 60; ++i) {
+      const Vec3 q = 1.5 * draw_vec3(draw);
+      const double truth = brute_distance(q, positions, triangles);
+      INFO("triangles " << count << ", query " << i);
+      REQUIRE(tree.closest(q).distance == Approx(truth).margin(1e-12));
+      CHECK(tree.within(q, truth * (1 + 1e-12), cursor));
+      CHECK(!tree.within(q, 0.99 * truth, cursor));
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    CHECK(!tree.within(Vec3(nan, 0, 0), 1e9));
+    CHECK(!std::isfinite(tree.closest(Vec3(0, 0, nan)).distance));
+  }
+}
