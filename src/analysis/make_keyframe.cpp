@@ -5,13 +5,16 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <optional>
+#include <span>
 #include <tuple>
 
 #include "analysis/connected_components.hpp"
 #include "analysis/part_hierarchy.hpp"
 #include "analysis/pca_box.hpp"
 #include "analysis/self_similarity_groups.hpp"
+#include "analysis/surface_pool.hpp"
 #include "analysis/unit_exponent.hpp"
 #include "analysis/weld_positions.hpp"
 #include "util/hash.hpp"
@@ -29,8 +32,8 @@ constexpr size_t kParallelTriangles = 100000;
 // of the vertices (an exporter that writes the same facets in another order makes the same
 // hash): the sum of one hash per triangle, each taken from its smallest corner on in winding
 // order, over the exact bit patterns (-0.0 as 0.0).
-uint64_t surface_hash(const std::vector<Vec3>& points,
-                      const std::vector<std::array<uint32_t, 3>>& triangles) {
+uint64_t surface_hash(std::span<const Vec3> points,
+                      std::span<const std::array<uint32_t, 3>> triangles) {
   const PartSurface surface{points, triangles};
   uint64_t sum = 0;
   for (size_t t = 0; t < triangles.size(); ++t) {
@@ -39,6 +42,49 @@ uint64_t surface_hash(const std::vector<Vec3>& points,
   }
   return hash_bytes(&sum, sizeof sum, triangles.size());
 }
+
+// Room for the parts one thread builds: each part's points and triangles one after the other in
+// one block, so that a big model's parts take their memory 2 MB pages at a time
+// (util/huge_pages.hpp) instead of a fault for every few KB of thousands of small arrays. A part
+// whose surface the pool has already gives its room to the next one, so the block's pages that
+// are ever touched are those of the parts kept, and one part more.
+class PartRoom {
+ public:
+  using Triangle = std::array<uint32_t, 3>;
+  static size_t bytes_for(size_t points, size_t triangles) {
+    const size_t bytes = points * sizeof(Vec3) + triangles * sizeof(Triangle);
+    return (bytes + 7) & ~size_t{7};  // the next part's points start 8-aligned
+  }
+  // bytes: the sum of bytes_for over the parts to come.
+  explicit PartRoom(size_t bytes) : block_(std::make_shared<Block>(bytes)) {}
+
+  // Room for the next part, after the parts kept; valid until the next call.
+  void take(size_t points, size_t triangles) {
+    std::byte* at = block_->bytes.get() + used_;
+    points_ = std::span<Vec3>(reinterpret_cast<Vec3*>(at), points);
+    triangles_ =
+        std::span<Triangle>(reinterpret_cast<Triangle*>(at + points * sizeof(Vec3)), triangles);
+    pending_ = bytes_for(points, triangles);
+  }
+  std::span<Vec3> points() const { return points_; }
+  std::span<Triangle> triangles() const { return triangles_; }
+  // The last part's room stays its own, kept alive by the surface.
+  SurfaceData keep() {
+    used_ += pending_;
+    pending_ = 0;
+    return SurfaceData(block_, points_, triangles_);
+  }
+
+ private:
+  struct Block {
+    explicit Block(size_t size) : bytes(new std::byte[std::max<size_t>(size, 1)]) {}  // not zeroed
+    std::unique_ptr<std::byte[]> bytes;
+  };
+  std::shared_ptr<Block> block_;
+  size_t used_ = 0, pending_ = 0;
+  std::span<Vec3> points_;
+  std::span<Triangle> triangles_;
+};
 
 }  // namespace
 
@@ -140,25 +186,34 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, Surface
   frame.components.resize(count);
   frame.surfaces.resize(count);
   const size_t slices = triangles.size() >= kParallelTriangles ? max_threads() : 1;
+  // Each part's vertices numbered in the order its triangles first name them, and counted.
+  std::vector<uint32_t> point_count(count, 0);
   parallel_for(slices, [&](size_t slice) {
-    std::vector<uint32_t> name_count(named ? mesh.names.size() : 0, 0);
     for (size_t c = slice; c < count; c += slices) {
-      // Numbered in the order the part's triangles first name them, then sized exactly: the
-      // points are kept for the whole history, so they are neither grown nor shrunk to fit.
       uint32_t used = 0;
       for (uint32_t i = start[c]; i < start[c + 1]; ++i)
         for (uint32_t v : triangles[order[i]])
           if (local[v] == kOutOfRange) local[v] = used++;
-      std::vector<Vec3> points(used);
-      std::vector<std::array<uint32_t, 3>> part_triangles;
-      part_triangles.reserve(start[c + 1] - start[c]);
+      point_count[c] = used;
+    }
+  });
+  parallel_for(slices, [&](size_t slice) {
+    std::vector<uint32_t> name_count(named ? mesh.names.size() : 0, 0);
+    size_t bytes = 0;
+    for (size_t c = slice; c < count; c += slices)
+      bytes += PartRoom::bytes_for(point_count[c], start[c + 1] - start[c]);
+    PartRoom room(bytes);
+    for (size_t c = slice; c < count; c += slices) {
+      room.take(point_count[c], start[c + 1] - start[c]);
+      const std::span<Vec3> points = room.points();
+      const std::span<std::array<uint32_t, 3>> part_triangles = room.triangles();
       for (uint32_t i = start[c]; i < start[c + 1]; ++i) {
         std::array<uint32_t, 3> t = triangles[order[i]];
         for (uint32_t& v : t) {
           points[local[v]] = positions[v];
           v = local[v];
         }
-        part_triangles.push_back(t);
+        part_triangles[i - start[c]] = t;
       }
       const PcaBox box = pca_box(points, part_triangles);
       Component& part = frame.components[c];
@@ -176,9 +231,17 @@ Keyframe make_keyframe(const Mesh& mesh, const AnalysisOptions& options, Surface
         part.bounds_max = part.bounds_max.cwiseMax(p);
       }
       part.hash = surface_hash(points, part_triangles);
-      SurfaceData surface(std::move(points), std::move(part_triangles));
-      frame.surfaces[c] = pool ? pool->intern(std::move(surface))
-                               : std::make_shared<const SurfaceData>(std::move(surface));
+      if (!pool) {
+        frame.surfaces[c] = std::make_shared<const SurfaceData>(room.keep());
+      } else {
+        // Unchanged parts are kept once over a history: the pool's, when it has this one.
+        const PartSurface probe{points, part_triangles, surface_content(points, part_triangles)};
+        if (!(frame.surfaces[c] = pool->find_equal(probe))) {
+          SurfaceData surface = room.keep();
+          surface.content = probe.content;
+          frame.surfaces[c] = pool->intern(std::move(surface));
+        }
+      }
       if (named) {
         // The name with most triangles; ties go to the lowest name index.
         for (uint32_t i = start[c]; i < start[c + 1]; ++i) {

@@ -16,22 +16,41 @@ bool same_bytes(std::span<const T> a, std::span<const T> b) {
 
 }  // namespace
 
-uint64_t surface_content(const SurfaceData& surface) {
-  const uint64_t hash =
-      hash_bytes(surface.triangles().data(), surface.triangles().size_bytes(),
-                 hash_bytes(surface.positions().data(), surface.positions().size_bytes()));
+uint64_t surface_content(std::span<const Vec3> positions,
+                         std::span<const std::array<uint32_t, 3>> triangles) {
+  const uint64_t hash = hash_bytes(triangles.data(), triangles.size_bytes(),
+                                   hash_bytes(positions.data(), positions.size_bytes()));
   return hash != 0 ? hash : 1;  // 0 means "not hashed"
+}
+
+uint64_t surface_content(const SurfaceData& surface) {
+  return surface_content(surface.positions(), surface.triangles());
+}
+
+std::shared_ptr<const SurfaceData> SurfacePool::find_locked(const PartSurface& surface,
+                                                            uint64_t hash) const {
+  auto [first, last] = by_hash_.equal_range(hash);
+  for (auto it = first; it != last; ++it)
+    if (same_bytes(it->second->positions(), surface.positions) &&
+        same_bytes(it->second->triangles(), surface.triangles))
+      return it->second;
+  return nullptr;
+}
+
+std::shared_ptr<const SurfaceData> SurfacePool::find_equal(const PartSurface& surface) {
+  const uint64_t hash = surface.content != 0
+                            ? surface.content
+                            : surface_content(surface.positions, surface.triangles);
+  std::lock_guard lock(mutex_);
+  return find_locked(surface, hash);
 }
 
 std::shared_ptr<const SurfaceData> SurfacePool::intern(SurfaceData&& surface) {
   const uint64_t hash = surface.content != 0 ? surface.content : surface_content(surface);
   surface.content = hash;
   std::lock_guard lock(mutex_);
-  auto [first, last] = by_hash_.equal_range(hash);
-  for (auto it = first; it != last; ++it)
-    if (same_bytes(it->second->positions(), surface.positions()) &&
-        same_bytes(it->second->triangles(), surface.triangles()))
-      return it->second;
+  const PartSurface probe{surface.positions(), surface.triangles(), hash};
+  if (std::shared_ptr<const SurfaceData> known = find_locked(probe, hash)) return known;
   auto shared = std::make_shared<const SurfaceData>(std::move(surface));
   by_hash_.emplace(hash, shared);
   return shared;

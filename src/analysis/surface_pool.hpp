@@ -14,6 +14,8 @@ namespace meshlog {
 // The content hash a pool gives a surface (SurfaceData::content): of its positions' and
 // triangles' bytes, never 0.
 uint64_t surface_content(const SurfaceData& surface);
+uint64_t surface_content(std::span<const Vec3> positions,
+                         std::span<const std::array<uint32_t, 3>> triangles);
 
 class SurfacePool {
  public:
@@ -22,6 +24,9 @@ class SurfacePool {
   // a surface read back from the cache has it). Surfaces with equal hashes are compared in full,
   // so a collision costs a comparison, never a wrong surface. Safe from several threads.
   std::shared_ptr<const SurfaceData> intern(SurfaceData&& surface);
+  // The pool's surface equal to `surface` byte for byte, or null; nothing is added. Its content
+  // hash is taken as set when it is not 0.
+  std::shared_ptr<const SurfaceData> find_equal(const PartSurface& surface);
 
   // The pool's surface with content hash `content` and these counts of positions and triangles,
   // or null: a surface read back from the cache is found without reading it again. The hash
@@ -29,6 +34,8 @@ class SurfacePool {
   std::shared_ptr<const SurfaceData> find(uint64_t content, uint64_t positions, uint64_t triangles);
 
  private:
+  std::shared_ptr<const SurfaceData> find_locked(const PartSurface& surface, uint64_t hash) const;
+
   std::mutex mutex_;
   std::unordered_multimap<uint64_t, std::shared_ptr<const SurfaceData>> by_hash_;
 };

@@ -186,3 +186,36 @@ TEST_CASE("make_keyframe: a big indexed model that repeats a vertex welds it on 
   }
   set_max_threads(0);
 }
+
+TEST_CASE("make_keyframe: through a pool, a version's unchanged parts are the earlier version's",
+          "[analysis]") {
+  // Two versions of six boxes, the second with box 2 moved: built through one pool, the second
+  // shares the five unchanged surfaces (the very objects) and holds its own moved one, and both
+  // are the keyframes made without a pool. Big enough for several threads, small enough for one.
+  for (int spheres : {0, 24}) {
+    auto model = [&](double shift) {
+      Mesh mesh;
+      for (int i = 0; i < 6; ++i)
+        test::append(mesh, test::box({3.0 * i + (i == 2 ? shift : 0), 0, 0}, {1, 0.5, 0.25}));
+      for (int i = 0; i < spheres; ++i)
+        test::append(mesh, test::icosphere({3.0 * (i % 6), 5 + 3.0 * (i / 6), 0}, 1, 4));
+      return mesh;
+    };
+    const Mesh before = model(0), after = model(0.5);
+    SurfacePool pool;
+    const Keyframe first = make_keyframe(before, {}, &pool);
+    const Keyframe second = make_keyframe(after, {}, &pool);
+    CHECK(keyframe_bytes(first) == keyframe_bytes(make_keyframe(before)));
+    CHECK(keyframe_bytes(second) == keyframe_bytes(make_keyframe(after)));
+    REQUIRE(first.components.size() == second.components.size());
+    for (size_t c = 0; c < first.components.size(); ++c) {
+      INFO("part " << c << ", spheres " << spheres);
+      if (c == 2) {
+        CHECK(second.surfaces[c] != first.surfaces[c]);
+        CHECK(second.surface(c).positions[0].x() == first.surface(c).positions[0].x() + 0.5);
+      } else {
+        CHECK(second.surfaces[c] == first.surfaces[c]);
+      }
+    }
+  }
+}
