@@ -120,8 +120,13 @@ class Pool {
       return nullptr;
     };
     pthread_t thread;
-    const int failed = pthread_create(&thread, &attr, body, start);
+    int failed = pthread_create(&thread, &attr, body, start);
     pthread_attr_destroy(&attr);
+    if (failed &&
+        start->pinned) {  // the affinity refused (a cpuset that changed): start it plainly
+      start->pinned = false;
+      failed = pthread_create(&thread, nullptr, body, start);
+    }
     if (failed) {
       delete start;
       throw std::system_error(failed, std::generic_category(), "starting a thread");
