@@ -75,7 +75,7 @@ TriangleTree::TriangleTree(std::span<const Vec3> positions,
   if (n == 0) return;
   nodes_.reserve(2 * n / 4 + 2);
   nodes_.emplace_back();
-  build(0, static_cast<uint32_t>(n), centres);
+  build(0, static_cast<uint32_t>(n), centres, 0);
   // Triangles and their boxes in leaf order, so a leaf's are next to each other in memory.
   std::vector<std::array<Vec3, 3>> triangles_by_slot(n);
   std::vector<std::array<Vec3, 2>> boxes_by_slot(n);
@@ -132,7 +132,7 @@ TriangleTree::TriangleTree(std::span<const Vec3> positions,
 
 // Fills the node at the back of nodes_ with slots [begin, end) and returns its index. Runs
 // before the triangles are put in slot order: triangles_, boxes_ and centres by input index.
-uint32_t TriangleTree::build(uint32_t begin, uint32_t end, std::vector<Vec3>& centres) {
+uint32_t TriangleTree::build(uint32_t begin, uint32_t end, std::vector<Vec3>& centres, int depth) {
   constexpr uint32_t kLeaf = 4;
   const uint32_t self = static_cast<uint32_t>(nodes_.size() - 1);
   const Vec3 infinity = Vec3::Constant(std::numeric_limits<double>::infinity());
@@ -157,13 +157,77 @@ uint32_t TriangleTree::build(uint32_t begin, uint32_t end, std::vector<Vec3>& ce
   }
   int axis = 0;
   (chi - clo).maxCoeff(&axis);
-  const uint32_t mid = begin + (end - begin) / 2;
-  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
-                   [&](uint32_t a, uint32_t b) { return centres[a][axis] < centres[b][axis]; });
+  uint32_t mid = begin + (end - begin) / 2;
+  const double extent = chi[axis] - clo[axis];
+  bool split = false;
+  if (depth < kMaxSahDepth && extent > 0 && std::isfinite(extent)) {
+    // Binned surface-area heuristic over the centres along the longest axis.
+    constexpr int kBins = 16;
+    struct Bin {
+      Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+      Vec3 hi = Vec3::Constant(-std::numeric_limits<double>::infinity());
+      uint32_t count = 0;
+    };
+    Bin bins[kBins];
+    const double scale = kBins / extent;
+    auto bin_of = [&](uint32_t t) {  // clamped before the conversion: no NaN or inf reaches it
+      const double at = (centres[t][axis] - clo[axis]) * scale;
+      return at >= kBins - 1 ? kBins - 1 : at > 0 ? static_cast<int>(at) : 0;
+    };
+    for (uint32_t s = begin; s < end; ++s) {
+      Bin& b = bins[bin_of(order_[s])];
+      b.lo = b.lo.cwiseMin(boxes_[order_[s]][0]);
+      b.hi = b.hi.cwiseMax(boxes_[order_[s]][1]);
+      ++b.count;
+    }
+    auto area = [](const Vec3& lo, const Vec3& hi) {
+      const Vec3 d = (hi - lo).cwiseMax(0.0);
+      return d.x() * d.y() + d.y() * d.z() + d.z() * d.x();
+    };
+    double right_area[kBins];
+    uint32_t right_count[kBins];
+    {
+      Vec3 lo = bins[kBins - 1].lo, hi = bins[kBins - 1].hi;
+      uint32_t count = 0;
+      for (int b = kBins - 1; b > 0; --b) {
+        lo = lo.cwiseMin(bins[b].lo);
+        hi = hi.cwiseMax(bins[b].hi);
+        count += bins[b].count;
+        right_area[b] = count ? area(lo, hi) : 0;
+        right_count[b] = count;
+      }
+    }
+    Vec3 lo = bins[0].lo, hi = bins[0].hi;
+    uint32_t count = 0;
+    double best = std::numeric_limits<double>::infinity();
+    int best_bin = -1;
+    for (int b = 0; b + 1 < kBins; ++b) {
+      lo = lo.cwiseMin(bins[b].lo);
+      hi = hi.cwiseMax(bins[b].hi);
+      count += bins[b].count;
+      if (count == 0 || right_count[b + 1] == 0) continue;
+      const double cost = count * area(lo, hi) + right_count[b + 1] * right_area[b + 1];
+      if (cost < best) {
+        best = cost;
+        best_bin = b;
+      }
+    }
+    if (best_bin >= 0) {
+      auto left_end = std::partition(order_.begin() + begin, order_.begin() + end,
+                                     [&](uint32_t t) { return bin_of(t) <= best_bin; });
+      mid = static_cast<uint32_t>(left_end - order_.begin());
+      split = mid > begin && mid < end;
+    }
+  }
+  if (!split) {
+    mid = begin + (end - begin) / 2;
+    std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+                     [&](uint32_t a, uint32_t b) { return centres[a][axis] < centres[b][axis]; });
+  }
   nodes_.emplace_back();
-  const uint32_t left = build(begin, mid, centres);
+  const uint32_t left = build(begin, mid, centres, depth + 1);
   nodes_.emplace_back();
-  const uint32_t right = build(mid, end, centres);
+  const uint32_t right = build(mid, end, centres, depth + 1);
   nodes_[self].a = left;
   nodes_[self].b = right;
   nodes_[self].lo = nodes_[left].lo.cwiseMin(nodes_[right].lo);
@@ -260,7 +324,10 @@ void TriangleTree::search(const Vec3& query, const double& limit, Leaf&& leaf) c
     uint32_t count;   // a leaf's triangles; 0: a Wide node
     double distance;  // squared, from the query to the box
   };
-  Entry stack[128];  // at most 3 a level + 1: median splits keep the depth logarithmic
+  // At most 3 entries a level of the folded tree, + 1: the heuristic splits to depth
+  // kMaxSahDepth, the median from there (at most 30 levels more for 2^32 triangles), so the
+  // folded tree is at most 35 deep.
+  Entry stack[128];
   int top = 0;
   stack[top++] = {0, 0, box_distance_squared(query, root_lo_, root_hi_)};
   while (top > 0) {
@@ -308,7 +375,8 @@ SurfaceHit TriangleTree::closest(const Vec3& query, double max_distance) const {
       const auto& t = triangles_[s];
       const Vec3 q = closest_point_on_triangle(query, t[0], t[1], t[2]);
       const double d = (q - query).squaredNorm();
-      if (d <= best) {
+      // Equally close triangles: the lowest input index, whatever the tree's shape.
+      if (d < best || (d == best && (!(hit.distance <= best) || order_[s] < hit.triangle))) {
         best = d;
         hit.triangle = order_[s];
         hit.point = q;

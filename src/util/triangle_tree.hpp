@@ -30,7 +30,8 @@ class TriangleTree {
 
   // positions: #V points; triangles: #F index triples, each < #V (the caller's own data, not
   // untrusted input: keyframes only hold checked parts). The tree copies what it needs.
-  // Build: O(F log F), median splits on the longest axis of the triangle centres, 4 per leaf.
+  // Build: O(F log F), splits along the longest axis of the triangle centres where a binned
+  // surface-area heuristic puts them (the median where it cannot, or too deep), 4 per leaf.
   TriangleTree(std::span<const Vec3> positions, std::span<const std::array<uint32_t, 3>> triangles);
 
   bool empty() const { return triangles_.empty(); }
@@ -81,7 +82,9 @@ class TriangleTree {
     uint32_t count[4] = {};     // a leaf child: its triangles; an inner one: 0
     uint32_t children = 0;
   };
-  uint32_t build(uint32_t begin, uint32_t end, std::vector<Vec3>& centres);
+  uint32_t build(uint32_t begin, uint32_t end, std::vector<Vec3>& centres, int depth);
+  // Above this depth the heuristic splits, from it on the median (search()'s stack is sized so).
+  static constexpr int kMaxSahDepth = 40;
   uint32_t fold(uint32_t node);
   void add_child(uint32_t wide, uint32_t node);
   static void child_distances(const Wide& node, const Vec3& query, double* out);

@@ -148,3 +148,56 @@ TEST_CASE("TriangleTree: trees of every small size, degenerate triangles and NaN
     CHECK(!std::isfinite(tree.closest(Vec3(0, 0, nan)).distance));
   }
 }
+
+TEST_CASE("TriangleTree: of equally close triangles, closest names the lowest index", "[util]") {
+  // Every triangle twice (a doubled face, as exporters write), the copy 60 indices later: the
+  // closest point is the same on both, and the answer must not depend on which one the tree's
+  // shape visits last.
+  std::mt19937 rng(31);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto draw = [&] { return unit(rng); };
+  auto [positions, triangles] = random_soup(rng, 60);
+  for (uint32_t f = 0; f < 60; ++f) triangles.push_back(triangles[f]);
+  const TriangleTree tree(positions, triangles);
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 q = 1.5 * draw_vec3(draw);
+    const SurfaceHit hit = tree.closest(q);
+    REQUIRE(std::isfinite(hit.distance));
+    CHECK(hit.triangle < 60);
+    CHECK(tree.closest(q, hit.triangle + 60, std::numeric_limits<double>::infinity()).triangle ==
+          hit.triangle);
+  }
+}
+
+TEST_CASE("TriangleTree: soups the split heuristic cannot cut, or would cut one at a time",
+          "[util]") {
+  // 30 copies of one triangle (every centre the same: the median split takes over), and 600
+  // triangles whose centres grow 3-fold each (the heuristic would peel one a level, 600 deep,
+  // past the search's stack: from depth 40 on the median splits instead).
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto draw = [&] { return unit(rng); };
+  Soup same, comb;
+  for (uint32_t f = 0; f < 30; ++f) {
+    for (const Vec3& p : {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}) same.positions.push_back(p);
+    same.triangles.push_back({3 * f, 3 * f + 1, 3 * f + 2});
+  }
+  double x = 1;
+  for (uint32_t f = 0; f < 600; ++f, x *= 3) {
+    for (const Vec3& p : {Vec3(x, 0, 0), Vec3(x, 1, 0), Vec3(x, 0, 1)}) comb.positions.push_back(p);
+    comb.triangles.push_back({3 * f, 3 * f + 1, 3 * f + 2});
+  }
+  for (const Soup* soup : {&same, &comb}) {
+    const TriangleTree tree(soup->positions, soup->triangles);
+    for (int i = 0; i < 200; ++i) {
+      const Vec3& corner = soup->positions[3 * (i % soup->triangles.size())];
+      const Vec3 q = corner + Vec3(draw(), draw(), draw());
+      const double truth = brute_distance(q, soup->positions, soup->triangles);
+      REQUIRE(tree.closest(q).distance == Approx(truth).margin(1e-12));
+      CHECK(tree.within(q, truth * (1 + 1e-12)));
+      // Far out on the comb the query's offset along x rounds away: it may lie on a triangle.
+      if (truth > 0) CHECK(!tree.within(q, 0.99 * truth));
+    }
+    if (soup == &same) CHECK(tree.closest(Vec3(0.2, 0.2, 1)).triangle == 0);
+  }
+}
