@@ -18,6 +18,7 @@
 #include "analysis/unit_exponent.hpp"
 #include "analysis/weld_positions.hpp"
 #include "util/hash.hpp"
+#include "util/keep_freed_memory.hpp"
 #include "util/parallel.hpp"
 
 namespace meshlog {
@@ -43,11 +44,13 @@ uint64_t surface_hash(std::span<const Vec3> points,
   return hash_bytes(&sum, sizeof sum, triangles.size());
 }
 
-// Room for the parts one thread builds: each part's points and triangles one after the other in
-// one block, so that a big model's parts take their memory 2 MB pages at a time
-// (util/huge_pages.hpp) instead of a fault for every few KB of thousands of small arrays. A part
-// whose surface the pool has already gives its room to the next one, so the block's pages that
-// are ever touched are those of the parts kept, and one part more.
+// Room for the parts one thread builds: each part's points and triangles one after the other. A
+// big model's parts go into one block, which has a mapping of its own on 2 MB pages
+// (util/huge_pages.hpp): thousands of small arrays took fresh pages one fault at a time. A
+// smaller model's parts each get a block of their own, from glibc's heap: one shared block
+// kept there by a part or two would stay a hole that the next versions' buffers could not use.
+// A part whose surface the pool has already gives its room to the next one, so a block's pages
+// that are ever touched are those of the parts kept, and one part more.
 class PartRoom {
  public:
   using Triangle = std::array<uint32_t, 3>;
@@ -56,30 +59,40 @@ class PartRoom {
     return (bytes + 7) & ~size_t{7};  // the next part's points start 8-aligned
   }
   // bytes: the sum of bytes_for over the parts to come.
-  explicit PartRoom(size_t bytes) : block_(std::make_shared<Block>(bytes)) {}
+  explicit PartRoom(size_t bytes) : shared_(bytes >= kOwnMappingBytes) {
+    if (shared_) block_ = std::make_shared<Block>(bytes);
+  }
 
   // Room for the next part, after the parts kept; valid until the next call.
   void take(size_t points, size_t triangles) {
+    const size_t need = bytes_for(points, triangles);
+    if (!shared_ && (!block_ || block_->size < need)) block_ = std::make_shared<Block>(need);
     std::byte* at = block_->bytes.get() + used_;
     points_ = std::span<Vec3>(reinterpret_cast<Vec3*>(at), points);
     triangles_ =
         std::span<Triangle>(reinterpret_cast<Triangle*>(at + points * sizeof(Vec3)), triangles);
-    pending_ = bytes_for(points, triangles);
+    pending_ = need;
   }
   std::span<Vec3> points() const { return points_; }
   std::span<Triangle> triangles() const { return triangles_; }
   // The last part's room stays its own, kept alive by the surface.
   SurfaceData keep() {
-    used_ += pending_;
+    SurfaceData surface(block_, points_, triangles_);
+    if (shared_)
+      used_ += pending_;
+    else
+      block_.reset();
     pending_ = 0;
-    return SurfaceData(block_, points_, triangles_);
+    return surface;
   }
 
  private:
   struct Block {
-    explicit Block(size_t size) : bytes(new std::byte[std::max<size_t>(size, 1)]) {}  // not zeroed
-    std::unique_ptr<std::byte[]> bytes;
+    explicit Block(size_t size) : bytes(new std::byte[std::max<size_t>(size, 1)]), size(size) {}
+    std::unique_ptr<std::byte[]> bytes;  // not zeroed
+    size_t size;
   };
+  bool shared_;
   std::shared_ptr<Block> block_;
   size_t used_ = 0, pending_ = 0;
   std::span<Vec3> points_;

@@ -191,14 +191,17 @@ TEST_CASE("make_keyframe: through a pool, a version's unchanged parts are the ea
           "[analysis]") {
   // Two versions of six boxes, the second with box 2 moved: built through one pool, the second
   // shares the five unchanged surfaces (the very objects) and holds its own moved one, and both
-  // are the keyframes made without a pool. Big enough for several threads, small enough for one.
-  for (int spheres : {0, 24}) {
+  // are the keyframes made without a pool. On one thread; with 24 spheres of 5,120 triangles on
+  // several, each part in a block of its own; with 24 of 20,480, a thread's parts in one block
+  // (past 4 MB: make_keyframe's PartRoom).
+  for (int level : {0, 4, 5}) {
+    const int spheres = level > 0 ? 24 : 0;
     auto model = [&](double shift) {
       Mesh mesh;
       for (int i = 0; i < 6; ++i)
         test::append(mesh, test::box({3.0 * i + (i == 2 ? shift : 0), 0, 0}, {1, 0.5, 0.25}));
       for (int i = 0; i < spheres; ++i)
-        test::append(mesh, test::icosphere({3.0 * (i % 6), 5 + 3.0 * (i / 6), 0}, 1, 4));
+        test::append(mesh, test::icosphere({3.0 * (i % 6), 5 + 3.0 * (i / 6), 0}, 1, level));
       return mesh;
     };
     const Mesh before = model(0), after = model(0.5);
@@ -209,7 +212,7 @@ TEST_CASE("make_keyframe: through a pool, a version's unchanged parts are the ea
     CHECK(keyframe_bytes(second) == keyframe_bytes(make_keyframe(after)));
     REQUIRE(first.components.size() == second.components.size());
     for (size_t c = 0; c < first.components.size(); ++c) {
-      INFO("part " << c << ", spheres " << spheres);
+      INFO("part " << c << ", sphere level " << level);
       if (c == 2) {
         CHECK(second.surfaces[c] != first.surfaces[c]);
         CHECK(second.surface(c).positions[0].x() == first.surface(c).positions[0].x() + 0.5);
