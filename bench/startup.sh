@@ -49,6 +49,8 @@ for s in git_mbedtls_stream_global_init git_mbedtls_stream_new git_mbedtls_strea
 g++ -O2 -std=c++20 -DMESHLOG_LIBGIT2_STATIC=1 -Isrc "$tmp/git.cpp" src/git/libgit2_stand_ins.cpp \
   -o "$tmp/git_static" "${wraps[@]}" -Wl,-Bstatic -lgit2 -lmbedcrypto -lhttp_parser -lpcre2-8 -lz \
   -Wl,-Bdynamic -lrt
+# The C++ run-time alone (OpenMesh needs it, git-meshlog links it anyway), then with OpenMesh.
+g++ -O2 "$tmp/empty.cpp" -o "$tmp/cxx" -Wl,--no-as-needed -lstdc++ -lm
 g++ -O2 "$tmp/empty.cpp" -o "$tmp/openmesh" -Wl,--no-as-needed -lOpenMeshCore
 mean_ms() {  # command...: mean wall ms over $runs runs
   local start end
@@ -64,7 +66,8 @@ printf '%-48s %8s\n' "linking libgit2" "$(mean_ms "$tmp/git")"
 printf '%-48s %8s\n' "linking libgit2, git_libgit2_init" "$(mean_ms "$tmp/git" x)"
 printf '%-48s %8s\n' "linking libgit2, git_libgit2_init, no CA file" "$(mean_ms "$tmp/git_no_ca" x)"
 printf '%-48s %8s\n' "libgit2 archives and stand-ins, git_libgit2_init" "$(mean_ms "$tmp/git_static" x)"
-printf '%-48s %8s\n' "linking OpenMesh" "$(mean_ms "$tmp/openmesh")"
+printf '%-48s %8s\n' "linking the C++ run-time" "$(mean_ms "$tmp/cxx")"
+printf '%-48s %8s\n' "linking OpenMesh (and the C++ run-time)" "$(mean_ms "$tmp/openmesh")"
 printf '%-48s %8s\n' "linking libgit2 and Assimp" "$(mean_ms "$tmp/assimp")"
 printf '%-48s %8s\n' "linking libgit2 and Assimp, git_libgit2_init" "$(mean_ms "$tmp/assimp" x)"
 if [ -x build/git-meshlog ]; then
