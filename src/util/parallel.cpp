@@ -122,8 +122,8 @@ class Pool {
     pthread_t thread;
     int failed = pthread_create(&thread, &attr, body, start);
     pthread_attr_destroy(&attr);
-    if (failed &&
-        start->pinned) {  // the affinity refused (a cpuset that changed): start it plainly
+    if (failed && start->pinned) {
+      // The affinity refused (a cpuset that changed since it was read): start it plainly.
       start->pinned = false;
       failed = pthread_create(&thread, nullptr, body, start);
     }
