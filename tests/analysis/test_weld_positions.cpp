@@ -1,8 +1,13 @@
+#include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <map>
+#include <random>
 
 #include "analysis/weld_positions.hpp"
 #include "support/mesh_builders.hpp"
+#include "util/parallel.hpp"
 
 using namespace meshlog;
 
@@ -86,4 +91,70 @@ TEST_CASE("weld_positions: the size hint does not change the weld", "[analysis]"
     CHECK(weld.remap[3001] == 3000);
     CHECK(weld.positions[4999] == points.back());
   }
+}
+
+namespace {
+
+// The weld by definition: each position numbered by its key's first occurrence (a std::map over
+// bit patterns, -0.0 as 0.0).
+std::vector<uint32_t> reference_weld(const std::vector<Vec3>& points) {
+  std::map<std::array<double, 3>, uint32_t> number;
+  std::vector<uint32_t> remap;
+  for (const Vec3& p : points) {
+    const std::array<double, 3> key = {p.x() + 0.0, p.y() + 0.0, p.z() + 0.0};
+    remap.push_back(number.emplace(key, uint32_t(number.size())).first->second);
+  }
+  return remap;
+}
+
+// The first index where two numberings differ, or -1 (Catch would print whole vectors).
+long first_difference(const std::vector<uint32_t>& a, const std::vector<uint32_t>& b) {
+  if (a.size() != b.size()) return 0;
+  const auto at = std::mismatch(a.begin(), a.end(), b.begin());
+  return at.first == a.end() ? -1 : long(at.first - a.begin());
+}
+
+}  // namespace
+
+TEST_CASE("weld_positions: a big soup welds as one table would, on any number of threads",
+          "[analysis]") {
+  // Past 2^18 positions the weld is partitioned by hash; the numbering must still be that of
+  // first occurrence in the file. A shuffled soup of a 300 x 300 grid: every point 2-6 times,
+  // copies far apart in the file, some written as -0.0.
+  std::vector<Vec3> points;
+  std::mt19937 random(7);
+  for (int i = 0; i < 300; ++i)
+    for (int j = 0; j < 300; ++j)
+      for (int copies = 2 + int(random() % 5); copies > 0; --copies)
+        points.emplace_back(i == 0 && copies % 2 ? -0.0 : i * 0.25, j * 0.5, 1);
+  std::shuffle(points.begin(), points.end(), random);
+  REQUIRE(points.size() > (size_t{1} << 18));
+  const std::vector<uint32_t> expected = reference_weld(points);
+  for (size_t threads : {size_t{1}, size_t{2}, size_t{5}}) {
+    set_max_threads(threads);
+    for (size_t hint : {size_t{0}, points.size() / 4, points.size()}) {
+      const Weld weld = weld_positions(points, hint);
+      REQUIRE(!weld.unchanged);
+      CHECK(weld.positions.size() == 300 * 300);
+      CHECK(first_difference(weld.remap, expected) == -1);
+    }
+  }
+  set_max_threads(0);
+}
+
+TEST_CASE("weld_positions: a big indexed mesh with one repeat", "[analysis]") {
+  // 300k distinct points: their own weld; with one of them repeated at the end, that one maps to
+  // its first occurrence.
+  std::vector<Vec3> points;
+  for (int i = 0; i < 300000; ++i) points.emplace_back(i, 0.5 * i, -i);
+  for (size_t threads : {size_t{1}, size_t{2}}) {
+    set_max_threads(threads);
+    CHECK(weld_positions(points, points.size()).unchanged);
+    std::vector<Vec3> repeated = points;
+    repeated.push_back(points[123456]);
+    const Weld weld = weld_positions(repeated, repeated.size());
+    REQUIRE(!weld.unchanged);
+    CHECK(first_difference(weld.remap, reference_weld(repeated)) == -1);
+  }
+  set_max_threads(0);
 }
