@@ -525,8 +525,13 @@ std::vector<Region> regions_of(const Side& side, const RigidMotion& motion, cons
     changed[f] = off[t[0]] || off[t[1]] || off[t[2]] || beyond(centre_of(t));
   }
   const PartSurface surface{moved, side.triangles};
+  // The region (numbered from 1) that last measured each corner: a corner is shared by about six
+  // faces, and measuring it again cannot raise the region's largest deviation.
+  std::vector<uint32_t> measured_in(side.positions.size(), 0);
+  uint32_t region_number = 0;
   for (const FaceRegion& faces : changed_regions(surface, changed)) {
     Region r = region_of_faces(surface, faces);
+    ++region_number;
     // The largest deviation of the region's corners and centres. Every changed face has a point
     // beyond the tolerance; a point within the largest found so far cannot raise it, and the
     // tree says so without a closest-point search.
@@ -538,8 +543,11 @@ std::vector<Region> regions_of(const Side& side, const RigidMotion& motion, cons
     };
     for (uint32_t f : faces.faces) {
       const auto& t = side.triangles[f];
-      for (uint32_t v : t)
-        if (off[v]) measure(moved[v]);
+      for (uint32_t v : t) {
+        if (!off[v] || measured_in[v] == region_number) continue;
+        measured_in[v] = region_number;
+        measure(moved[v]);
+      }
       measure(centre_of(t));
     }
     r.max_deviation = worst;
