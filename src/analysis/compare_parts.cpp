@@ -25,6 +25,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <optional>
@@ -33,6 +34,7 @@
 #include "analysis/box_overlap.hpp"
 #include "analysis/changed_regions.hpp"
 #include "analysis/comparison_memo.hpp"
+#include "util/hash.hpp"
 #include "util/triangle_tree.hpp"
 
 namespace meshlog {
@@ -143,32 +145,65 @@ Side make_side(std::vector<Vec3> positions, const PartSurface& surface, const Ve
   return side;
 }
 
+// A surface's triangles as canonical_triangle, and the faces in a total order of those: by a hash
+// of the triangle's bits, then by the bits themselves. Two surfaces with the same triangles, in
+// any order and from any corner, list them alike. Sorting (hash, face) pairs by the hash first
+// settles nearly every comparison with one integer compare; the triangles themselves, 72 bytes
+// compared coordinate by coordinate, were most of the cost of both uses below.
+struct CanonicalOrder {
+  std::vector<std::array<uint64_t, 9>> triangles;    // #F: the bits of canonical_triangle
+  std::vector<std::pair<uint64_t, uint32_t>> order;  // (hash, face), sorted
+};
+
+CanonicalOrder canonical_order(std::span<const Vec3> positions,
+                               std::span<const std::array<uint32_t, 3>> triangles) {
+  const PartSurface surface{positions, triangles};
+  CanonicalOrder out;
+  out.triangles.resize(triangles.size());
+  out.order.resize(triangles.size());
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    out.triangles[t] = std::bit_cast<std::array<uint64_t, 9>>(canonical_triangle(surface, t));
+    out.order[t] = {hash_bytes(out.triangles[t].data(), sizeof out.triangles[t]), uint32_t(t)};
+  }
+  std::sort(out.order.begin(), out.order.end(), [&](const auto& x, const auto& y) {
+    return x.first != y.first ? x.first < y.first
+                              : out.triangles[x.second] < out.triangles[y.second];
+  });
+  return out;
+}
+
+// -1, 0 or 1 as the k-th of a's order comes before, with or after the l-th of b's.
+int compare_canonical(const CanonicalOrder& a, size_t k, const CanonicalOrder& b, size_t l) {
+  const auto& [ha, fa] = a.order[k];
+  const auto& [hb, fb] = b.order[l];
+  if (ha != hb) return ha < hb ? -1 : 1;
+  const auto& ta = a.triangles[fa];
+  const auto& tb = b.triangles[fb];
+  return ta < tb ? -1 : tb < ta ? 1 : 0;
+}
+
 // Both sides' shared faces at once: each side's canonical triangles sorted, then walked together
 // (a face both sides have any number of times is shared on both).
 std::pair<SharedFaces, SharedFaces> shared_faces(const Side& a, const Side& b) {
-  using Keyed = std::pair<std::array<double, 9>, uint32_t>;
-  auto sorted = [](const Side& side) {
-    const PartSurface surface{side.positions, side.triangles};
-    std::vector<Keyed> out(side.triangles.size());
-    for (size_t t = 0; t < out.size(); ++t) out[t] = {canonical_triangle(surface, t), uint32_t(t)};
-    std::sort(out.begin(), out.end(),
-              [](const Keyed& x, const Keyed& y) { return x.first < y.first; });
-    return out;
-  };
-  const std::vector<Keyed> x = sorted(a), y = sorted(b);
+  const CanonicalOrder x = canonical_order(a.positions, a.triangles);
+  const CanonicalOrder y = canonical_order(b.positions, b.triangles);
   std::pair<SharedFaces, SharedFaces> out;
   auto& [in_a, in_b] = out;
   in_a.shared.assign(a.triangles.size(), 0);
   in_b.shared.assign(b.triangles.size(), 0);
-  for (size_t i = 0, j = 0; i < x.size() && j < y.size();) {
-    if (x[i].first < y[j].first) {
+  const size_t nx = x.order.size(), ny = y.order.size();
+  for (size_t i = 0, j = 0; i < nx && j < ny;) {
+    const int c = compare_canonical(x, i, y, j);
+    if (c < 0) {
       ++i;
-    } else if (y[j].first < x[i].first) {
+    } else if (c > 0) {
       ++j;
     } else {
-      const std::array<double, 9> key = x[i].first;
-      for (; i < x.size() && !(key < x[i].first); ++i) in_a.shared[x[i].second] = 1;
-      for (; j < y.size() && !(key < y[j].first); ++j) in_b.shared[y[j].second] = 1;
+      const size_t key = i;  // this triangle, in x
+      for (; i < nx && compare_canonical(x, key, x, i) == 0; ++i)
+        in_a.shared[x.order[i].second] = 1;
+      for (; j < ny && compare_canonical(x, key, y, j) == 0; ++j)
+        in_b.shared[y.order[j].second] = 1;
     }
   }
   auto corners = [](const Side& side, SharedFaces& faces) {
@@ -662,14 +697,13 @@ bool same_triangles(const PartSurface& a, const PartSurface& b) {
   if (std::equal(a.positions.begin(), a.positions.end(), b.positions.begin(), b.positions.end()) &&
       std::equal(a.triangles.begin(), a.triangles.end(), b.triangles.begin()))
     return true;
-  std::vector<std::array<double, 9>> x(a.triangles.size()), y(b.triangles.size());
-  for (size_t t = 0; t < x.size(); ++t) {
-    x[t] = canonical_triangle(a, t);
-    y[t] = canonical_triangle(b, t);
-  }
-  std::sort(x.begin(), x.end());
-  std::sort(y.begin(), y.end());
-  return x == y;
+  const CanonicalOrder x = canonical_order(a.positions, a.triangles);
+  const CanonicalOrder y = canonical_order(b.positions, b.triangles);
+  for (size_t k = 0; k < x.order.size(); ++k)
+    if (x.order[k].first != y.order[k].first) return false;
+  for (size_t k = 0; k < x.order.size(); ++k)
+    if (compare_canonical(x, k, y, k) != 0) return false;
+  return true;
 }
 
 }  // namespace
