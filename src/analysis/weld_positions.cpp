@@ -144,15 +144,19 @@ Weld weld_partitioned(std::span<const Vec3> positions, size_t expected_unique) {
     }
     bucket_begin[b + 1] = at;
   }
-  std::vector<uint64_t> hashes(n);
-  std::vector<uint32_t> indices(n);
+  struct Slot {
+    uint64_t hash;
+    uint32_t index;
+  };
+  // One block (with a mapping of its own, given back when freed; two smaller ones stayed in the
+  // heap and raised the big history's peak).
+  std::vector<Slot> entries(n);
   parallel_for(chunks, [&](size_t c) {
     size_t* next = counts.data() + c * buckets;
     for (size_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i) {
       const uint64_t hash = hash_of(key_of(positions[i]));
       const size_t at = next[bucket_of(hash)]++;
-      hashes[at] = hash;
-      indices[at] = static_cast<uint32_t>(i);
+      entries[at] = {hash, static_cast<uint32_t>(i)};
     }
   });
   // first[i]: the first position equal to position i (i itself when it is the first), by
@@ -161,10 +165,6 @@ Weld weld_partitioned(std::span<const Vec3> positions, size_t expected_unique) {
   std::vector<uint32_t>& first = weld.remap;
   first.resize(n);
   std::vector<size_t> unique(chunks, 0);
-  struct Slot {
-    uint64_t hash;
-    uint32_t index;
-  };
   constexpr uint32_t kEmpty = std::numeric_limits<uint32_t>::max();
   const double share = std::clamp(double(expected_unique) / double(n), 1.0 / 64, 1.0);
   parallel_for(chunks, [&](size_t c) {
@@ -180,8 +180,8 @@ Weld weld_partitioned(std::span<const Vec3> positions, size_t expected_unique) {
         slots[at] = slot;
       };
       for (size_t e = begin; e < end; ++e) {
-        const uint64_t hash = hashes[e];
-        const uint32_t i = indices[e];
+        const uint64_t hash = entries[e].hash;
+        const uint32_t i = entries[e].index;
         size_t at = hash & (capacity - 1);
         while (slots[at].index != kEmpty && slots[at].hash != hash) at = (at + 1) & (capacity - 1);
         if (slots[at].index != kEmpty) {
@@ -201,6 +201,7 @@ Weld weld_partitioned(std::span<const Vec3> positions, size_t expected_unique) {
       }
     }
   });
+  entries = {};
   // Equal hashes of different keys (about n^2 / 2^65 likely): the exact weld instead. A soup's
   // repeats are near their first occurrence in the file, so this pass mostly hits the cache.
   std::vector<uint8_t> collided(chunks, 0);
