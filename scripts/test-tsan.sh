@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the tests with ThreadSanitizer (clang 14, -DMESHLOG_TSAN=ON) in ./build-tsan and runs the
 # tests of the analysis that runs on several threads (util/parallel.hpp): the real histories, the
-# thread-count tests and changed_regions from several threads, `runs` times each in a random order, the first run on one core (taskset)
+# thread-count tests, changed_regions from several threads and the weld partitioned over threads,
+# `runs` times each in a random order, the first run on one core (taskset)
 # and the others on all, so that the threads interleave differently. Any data race report fails
 # the run. Extra arguments replace the default Catch2 test spec.
 #
@@ -13,7 +14,7 @@ shift $(( $# > 0 ? 1 : 0 ))
 specs=("$@")
 if [ ${#specs[@]} -eq 0 ]; then
   # Catch2 v2: a comma is "or"; the thread tests' names hold commas, so they are given by prefix.
-  specs=("[real],analyze: the same timeline on one thread*,parallel_for:*,changed_regions:*")
+  specs=("[real],analyze: the same timeline on one thread*,parallel_for:*,changed_regions:*,weld_positions:*")
 fi
 scripts/install-deps.sh --sanitizers
 # RelWithDebInfo at -O1, asserts on, as in scripts/build-sanitizers.sh.

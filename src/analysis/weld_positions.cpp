@@ -169,6 +169,7 @@ Weld weld_partitioned(std::span<const Vec3> positions, size_t expected_unique) {
   const double share = std::clamp(double(expected_unique) / double(n), 1.0 / 64, 1.0);
   parallel_for(chunks, [&](size_t c) {
     std::vector<Slot> slots;
+    size_t found = 0;  // first occurrences, counted here (unique[c] shares a cache line)
     for (size_t b = buckets * c / chunks; b < buckets * (c + 1) / chunks; ++b) {
       const size_t begin = bucket_begin[b], end = bucket_begin[b + 1];
       // Sized for the bucket's share of `expected_unique`, doubled at half full.
@@ -190,7 +191,7 @@ Weld weld_partitioned(std::span<const Vec3> positions, size_t expected_unique) {
         }
         first[i] = i;
         slots[at] = {hash, i};
-        ++unique[c];
+        ++found;
         if (2 * ++filled > capacity) {
           std::vector<Slot> old = std::move(slots);
           capacity *= 2;
@@ -200,6 +201,7 @@ Weld weld_partitioned(std::span<const Vec3> positions, size_t expected_unique) {
         }
       }
     }
+    unique[c] = found;
   });
   entries = {};
   // Equal hashes of different keys (about n^2 / 2^65 likely): the exact weld instead. A soup's
