@@ -151,6 +151,8 @@ Weld weld_partitioned(std::span<const Vec3> positions, size_t expected_unique) {
   // One block (with a mapping of its own, given back when freed; two smaller ones stayed in the
   // heap and raised the big history's peak).
   std::vector<Slot> entries(n);
+  // The hashes are taken again rather than kept from the count: another n words would raise the
+  // peak, and the positions are read in order either way.
   parallel_for(chunks, [&](size_t c) {
     size_t* next = counts.data() + c * buckets;
     for (size_t i = chunk_begin(c); i < chunk_begin(c + 1); ++i) {
@@ -215,7 +217,7 @@ Weld weld_partitioned(std::span<const Vec3> positions, size_t expected_unique) {
       }
   });
   if (std::find(collided.begin(), collided.end(), 1) != collided.end())
-    return weld_in_one_table(positions, n);
+    return weld_in_one_table(positions, expected_unique);
   size_t total = 0;
   for (size_t u : unique) total += u;
   finish(weld, positions, total);
