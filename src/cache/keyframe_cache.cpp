@@ -1,7 +1,6 @@
 #include "cache/keyframe_cache.hpp"
 
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <sys/uio.h>
 #include <unistd.h>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "analysis/engine_id.hpp"
+#include "util/mapped_file.hpp"
 #include "util/read_up_to.hpp"
 #include "util/sha256.hpp"
 
@@ -142,15 +142,17 @@ std::optional<StoredKeyframe> KeyframeCache::find(const std::string& key, Surfac
   RecordReader source;
   source.size = size;
   source.read = [fd](uint64_t offset, void* to, size_t n) { return read_at(fd, offset, to, n); };
-  source.whole = [fd, size = size_t(size)]() -> std::optional<Bytes> {
-    void* mapped = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
-    if (mapped == MAP_FAILED) return std::nullopt;
-    std::shared_ptr<const void> owner(
-        mapped, [size](const void* p) { ::munmap(const_cast<void*>(p), size); });
-    return Bytes(std::move(owner), {static_cast<const char*>(mapped), size});
+  // Mapped with the guard (util/mapped_file): a record someone truncates while it is mapped reads
+  // as zeros past its new end instead of raising SIGBUS, and one damaged while it is decoded is
+  // not used.
+  std::optional<Bytes> whole;
+  source.whole = [fd, size = size_t(size), &whole]() -> std::optional<Bytes> {
+    whole = map_file(fd, size);
+    return whole;
   };
   std::optional<StoredKeyframe> stored = decode_keyframe(source, key, pool);
   ::close(fd);
+  if (stored && whole && whole->damaged()) stored.reset();
   if (stored)
     mark_used(path);
   else

@@ -4,6 +4,7 @@
 #include "git/blob_id.hpp"
 #include "history/disk_source.hpp"
 #include "history/read_disk_file.hpp"
+#include "util/mapped_file.hpp"
 
 namespace meshlog {
 
@@ -17,6 +18,10 @@ DiskKeyframe disk_keyframe(const std::string& path, const ReadLimits& limits) {
   // git hands a textconv driver a temporary file that keeps the extension, so the name picks
   // the reader.
   LoadResult loaded = load_mesh(read.bytes, path, disk_siblings(path, limits), limits);
+  if (std::string why = damage_error(read.bytes); !why.empty()) {
+    loaded = LoadResult{};
+    loaded.error = std::move(why);
+  }
   out.warning = std::move(loaded.warning);
   if (!loaded.ok()) {
     out.error = std::move(loaded.error);

@@ -12,10 +12,15 @@
 #include <memory>
 
 #include "util/errors.hpp"
+#include "util/mapped_file.hpp"
 #include "util/read_up_to.hpp"
 
 namespace meshlog {
 namespace {
+
+// From this size on a file is mapped rather than read (util/mapped_file): below it, clearing the
+// fresh pages costs less than the mapping's system calls and faults.
+constexpr uint64_t kMapBytes = uint64_t{4} << 20;
 
 const char* kind_of(mode_t mode) {
   if (S_ISCHR(mode)) return "a character device";
@@ -63,6 +68,8 @@ FrameBytes read_disk_file(const std::string& path, const ReadLimits& limits) {
   Fd file = open_regular_file(path, size);
   if (std::string why = size_limit_error(size, limits); !why.empty())
     return FrameStatus{FrameStatus::Kind::unreadable, why};
+  if (size >= kMapBytes)
+    if (std::optional<Bytes> mapped = map_file(file.fd, size_t(size))) return std::move(*mapped);
   ReadUpTo got = read_up_to(file.fd, size);
   if (got.error) throw fatal(fmt::format("cannot read '{}': {}", path, std::strerror(got.error)));
   return std::move(got.bytes);
@@ -84,7 +91,9 @@ SiblingReader disk_siblings(const std::string& model_path, const ReadLimits& lim
     try {
       FrameBytes read = read_disk_file(file.string(), limits);
       if (!read.status.ok()) return std::nullopt;
-      return std::move(read.bytes).take();
+      std::string bytes(read.bytes.view());
+      if (read.bytes.damaged()) return std::nullopt;  // it shrank while it was copied
+      return bytes;
     } catch (const FatalError&) {
       return std::nullopt;
     }

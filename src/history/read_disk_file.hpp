@@ -15,7 +15,8 @@ namespace meshlog {
 //     character device)"), since the path is the user's mistake, not a damaged version;
 //   - larger than limits.max_bytes: returns the status unreadable with size_limit_error(...),
 //     so that the frame says which limit and how to raise it.
-// Otherwise returns exactly the bytes that fstat(2) reported.
+// Otherwise returns exactly the bytes that fstat(2) reported: a big file mapped (util/mapped_file),
+// whose reader checks Bytes::damaged once it has read them.
 FrameBytes read_disk_file(const std::string& path, const ReadLimits& limits);
 
 // The checks of read_disk_file that come before reading, for commands that check every path

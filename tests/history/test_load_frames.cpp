@@ -1,7 +1,12 @@
+#include <unistd.h>
+
 #include <atomic>
 #include <catch2/catch.hpp>
+#include <fstream>
 
 #include "history/load_frames.hpp"
+#include "history/read_disk_file.hpp"
+#include "support/git_repo.hpp"
 #include "support/table_model.hpp"
 
 using namespace meshlog;
@@ -86,4 +91,32 @@ TEST_CASE("FrameStatus: each kind keeps the spelling the JSON and text always ha
   CHECK(to_string(K::missing) == "missing");
   CHECK(to_string(K::symlink) == "symlink");
   CHECK(to_string(K::deleted) == "deleted");
+}
+
+TEST_CASE("load_frames: a file that shrinks while it is read is a frame error", "[history]") {
+  // Big enough to be mapped (read_disk_file), cut short after it is read and before it is
+  // parsed: what survives still parses (the model, then zeros where comments were).
+  test::TempDir tmp;
+  const std::string path = tmp.dir() + "/m.obj";
+  std::string bytes = test::table_obj();
+  const size_t model = bytes.size();
+  while (bytes.size() < (size_t{5} << 20)) bytes += "# padding, as an exporter's header may be\n";
+  std::ofstream(path, std::ios::binary) << bytes;
+  std::vector<FrameSource> sources(2);
+  for (size_t i = 0; i < 2; ++i) {
+    sources[i].name = "v" + std::to_string(i);
+    sources[i].file_name = "m.obj";
+  }
+  sources[0].read = [] { return test::table_obj(); };
+  const ReadLimits limits;
+  sources[1].read = [&] {
+    FrameBytes read = read_disk_file(path, limits);
+    REQUIRE(::truncate(path.c_str(), off_t(model + 4096)) == 0);
+    return read;
+  };
+  Report report;
+  load_frames(sources, {}, report);
+  CHECK(report.frames[0].status.ok());
+  CHECK(report.frames[1].status.kind == FrameStatus::Kind::unreadable);
+  CHECK(report.frames[1].status.reason.find("changed while it was read") != std::string::npos);
 }
