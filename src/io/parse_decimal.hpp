@@ -2,8 +2,10 @@
 // path in front, for the short decimals model files are made of.
 #pragma once
 
+#include <bit>
 #include <charconv>
 #include <cstdint>
+#include <cstring>
 
 namespace meshlog {
 
@@ -15,6 +17,60 @@ namespace meshlog {
 // as from_chars does (Clinger 1990, "How to read floating point numbers accurately", §5). Every
 // other spelling (more digits, a larger exponent, inf, nan, a malformed exponent) goes to
 // from_chars. Needs IEEE double arithmetic rounding to nearest (SSE2, no -ffast-math).
+// Whether the 8 bytes in `v` (first byte lowest) are all ASCII digits: a byte below '0' sets its
+// top bit when '0' is subtracted, one above '9' when 0x46 is added (the borrows and carries
+// between bytes start only at a byte that is not a digit, which is caught in any case).
+inline bool eight_digits(uint64_t v) {
+  return (((v + 0x4646464646464646) | (v - 0x3030303030303030)) & 0x8080808080808080) == 0;
+}
+
+// The value of 8 ASCII digits in `v`, first byte lowest (most significant): pairs, then
+// quadruples, then the eight combined by multiplications that each add two lanes at once.
+inline uint64_t eight_digits_value(uint64_t v) {
+  v -= 0x3030303030303030;
+  v = v * 10 + (v >> 8);  // each even byte: its digit pair
+  constexpr uint64_t kLow = 0x000000FF000000FF;
+  constexpr uint64_t kPairs01 = 100 + (uint64_t{1000000} << 32);
+  constexpr uint64_t kPairs23 = 1 + (uint64_t{10000} << 32);
+  return (((v & kLow) * kPairs01) + (((v >> 16) & kLow) * kPairs23)) >> 32;
+}
+
+// The same for 4 bytes: whether they are digits, and their value.
+inline bool four_digits(uint32_t v) {
+  return (((v + 0x46464646) | (v - 0x30303030)) & 0x80808080) == 0;
+}
+inline uint32_t four_digits_value(uint32_t v) {
+  v -= 0x30303030;
+  v = v * 10 + (v >> 8);  // bytes 0 and 2: the two digit pairs
+  return (v & 0xFF) * 100 + ((v >> 16) & 0xFF);
+}
+
+// Reads the digits at p into `digits` (10 * digits + each, wrapping past 19 digits, where the
+// caller no longer uses it) and returns where they end: 8 at a time while 8 are there, then
+// 4 at once when 4 are.
+[[gnu::always_inline]] inline const char* read_digits(const char* p, const char* last,
+                                                      uint64_t& digits) {
+  if constexpr (std::endian::native == std::endian::little) {
+    while (last - p >= 8) {
+      uint64_t v;
+      std::memcpy(&v, p, 8);
+      if (!eight_digits(v)) break;
+      digits = digits * 100000000 + eight_digits_value(v);
+      p += 8;
+    }
+    if (last - p >= 4) {  // the 6 decimals most exporters write: 4 here, then 2
+      uint32_t v;
+      std::memcpy(&v, p, 4);
+      if (four_digits(v)) {
+        digits = digits * 10000 + four_digits_value(v);
+        p += 4;
+      }
+    }
+  }
+  for (; p != last && unsigned(*p - '0') < 10; ++p) digits = 10 * digits + unsigned(*p - '0');
+  return p;
+}
+
 inline std::from_chars_result parse_decimal(const char* first, const char* last, double& value) {
   static constexpr double kPowers[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
@@ -24,13 +80,15 @@ inline std::from_chars_result parse_decimal(const char* first, const char* last,
   const bool negative = p != last && *p == '-';
   if (negative) ++p;
   uint64_t digits = 0;
-  int64_t count = 0;     // digits read, leading zeros included
-  int64_t fraction = 0;  // of which after the point
-  for (; p != last && unsigned(*p - '0') < 10; ++p, ++count) digits = 10 * digits + (*p - '0');
+  const char* whole = p;
+  p = read_digits(p, last, digits);
+  int64_t count = p - whole;  // digits read, leading zeros included
+  int64_t fraction = 0;       // of which after the point
   if (p != last && *p == '.') {
-    ++p;
-    for (; p != last && unsigned(*p - '0') < 10; ++p, ++count, ++fraction)
-      digits = 10 * digits + (*p - '0');
+    const char* after = ++p;
+    p = read_digits(p, last, digits);
+    fraction = p - after;
+    count += fraction;
   }
   int64_t exponent = 0;
   bool simple = count > 0 && count <= 19;  // 19 digits cannot overflow uint64_t

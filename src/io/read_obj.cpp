@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <bit>
 #include <cstring>
 #include <limits>
 #include <string>
@@ -12,6 +13,10 @@
 
 #include "io/text_cursor.hpp"
 #include "util/parallel.hpp"
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace meshlog {
 namespace {
@@ -51,6 +56,38 @@ bool continued(const char* begin, const char* nl) {
 // `\` is not a corner); they can only be too large otherwise, and they come from the bytes
 // themselves, so they never exceed what the file justifies. `named`: some line starts with the
 // word `o` or `g`.
+// The words (runs of non-blanks) that start in [p, stop) before any '#', 16 bytes at a time:
+// leaves `p` at the '#' or within 16 bytes of `stop` (the caller counts the rest byte by byte)
+// and `blank_before` saying whether the byte before `p` is blank.
+size_t count_words(const char*& p, const char* stop, bool& blank_before) {
+  size_t words = 0;
+#if defined(__SSE2__)
+  const __m128i space = _mm_set1_epi8(' '), tab = _mm_set1_epi8('\t'), cr = _mm_set1_epi8('\r'),
+                ff = _mm_set1_epi8('\f'), vt = _mm_set1_epi8('\v'), hash = _mm_set1_epi8('#');
+  while (stop - p >= 16) {
+    const __m128i c = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+    const __m128i blank =
+        _mm_or_si128(_mm_or_si128(_mm_cmpeq_epi8(c, space), _mm_cmpeq_epi8(c, tab)),
+                     _mm_or_si128(_mm_cmpeq_epi8(c, cr),
+                                  _mm_or_si128(_mm_cmpeq_epi8(c, ff), _mm_cmpeq_epi8(c, vt))));
+    const unsigned blanks = unsigned(_mm_movemask_epi8(blank));
+    const unsigned comment = unsigned(_mm_movemask_epi8(_mm_cmpeq_epi8(c, hash)));
+    const unsigned before = comment ? (1u << std::countr_zero(comment)) - 1 : 0xFFFFu;
+    const unsigned starts = ~blanks & ((blanks << 1) | unsigned(blank_before)) & before;
+    words += size_t(std::popcount(starts));
+    if (comment) {
+      p += std::countr_zero(comment);
+      return words;
+    }
+    blank_before = (blanks >> 15) & 1;
+    p += 16;
+  }
+#else
+  (void)p, (void)stop, (void)blank_before;
+#endif
+  return words;
+}
+
 PieceCounts count_statements(Piece piece) {
   PieceCounts counts;
   const char* p = piece.begin;
@@ -73,6 +110,7 @@ PieceCounts count_statements(Piece piece) {
           const char* stop = nl ? static_cast<const char*>(nl) : end;
           const char* examined = p;
           bool blank_before = true;
+          corners += count_words(p, stop, blank_before);
           for (; p < stop && *p != '#'; ++p) {  // a comment ends the face
             const bool blank = is_blank(*p);
             corners += blank_before & !blank;
@@ -130,8 +168,15 @@ std::vector<Piece> cut_pieces(std::string_view bytes, size_t wanted) {
   return pieces;
 }
 
-// A `\` at the end of a line joins the next line to this statement.
-void skip_continuations(TextCursor& in) {
+// A `\` at the end of a line joins the next line to this statement. Before every number: the
+// common case, no `\`, is inlined.
+void skip_continued_lines(TextCursor& in);
+[[gnu::always_inline]] inline void skip_continuations(TextCursor& in) {
+  in.skip_blanks();
+  if (in.p != in.end && *in.p == '\\') skip_continued_lines(in);
+}
+
+void skip_continued_lines(TextCursor& in) {
   while (true) {
     in.skip_blanks();
     if (in.p == in.end || *in.p != '\\') return;

@@ -143,20 +143,39 @@ struct TextCursor {
     return true;
   }
 
-  // Parses a decimal integer (optionally signed) at the cursor, as `number` does.
+  // Parses a decimal integer (optionally signed) at the cursor, as `number` does. Up to 18
+  // digits, which cannot overflow, are read here (a face corner is one of these, and a call to
+  // std::from_chars for each cost more than its digits); longer ones go to from_chars, which
+  // says when they do not fit.
   bool integer(int64_t& out, std::string_view stops = {}) {
     skip_blanks();
     const char* q = p;
     if (q != end && *q == '+') ++q;
-    auto [next, ec] = std::from_chars(q, end, out);
-    if (ec != std::errc() || !ends_token(next, stops)) return false;
+    const char* digits = q != end && *q == '-' ? q + 1 : q;
+    const char* next = digits;
+    int64_t value = 0;
+    while (next != end && next - digits < 18 && unsigned(*next - '0') < 10)
+      value = 10 * value + (*next++ - '0');
+    if (next == digits) return false;
+    if (next != end && unsigned(*next - '0') < 10) {
+      const auto [longer, ec] = std::from_chars(q, end, value);
+      if (ec != std::errc()) return false;
+      next = longer;
+    } else if (digits != q) {
+      value = -value;
+    }
+    if (!ends_token(next, stops)) return false;
+    out = value;
     p = next;
     return true;
   }
 
  private:
   bool ends_token(const char* q, std::string_view stops) const {
-    return q == end || char_class(*q) != 0 || stops.find(*q) != std::string_view::npos;
+    if (q == end || char_class(*q) != 0) return true;
+    for (char stop : stops)  // a character or two: no call to memchr
+      if (*q == stop) return true;
+    return false;
   }
 };
 
