@@ -478,10 +478,23 @@ double motion_size(const RigidMotion& m, const Vec3& centre, double radius) {
   return (m.apply(centre) - centre).norm() + angle * radius;
 }
 
+// Calls `visit` with the side's area samples and vertex samples that do not lie on a face both
+// sides share (`shared`, when the motion is the identity; else empty), until it returns false.
+template <class Visit>
+bool visit_points(const Side& side, const SharedFaces& shared, Visit&& visit) {
+  for (size_t i = 0; i < side.samples.size(); ++i)
+    if (shared.shared.empty() || !shared.shared[side.sample_faces[i]])
+      if (!visit(side.samples[i])) return false;
+  const size_t stride = vertex_stride(side.positions.size());
+  for (size_t i = 0; i < side.vertices.size(); ++i)
+    if (shared.on_shared.empty() || !shared.on_shared[i * stride])
+      if (!visit(side.vertices[i])) return false;
+  return true;
+}
+
 // The largest distance of any sample to the other surface, both ways (a sampled Hausdorff
 // distance). A point within the largest distance found so far cannot raise it, and the tree says
-// so without searching for its closest point; nor can a point on a face both sides share
-// (`shared_*`, when the motion is the identity; else empty).
+// so without searching for its closest point; nor can a point on a face both sides share.
 double largest_distance(const Side& from, const Side& to, const RigidMotion& motion,
                         const SharedFaces& shared_from, const SharedFaces& shared_to) {
   const RigidMotion back = inverse(motion);
@@ -489,19 +502,37 @@ double largest_distance(const Side& from, const Side& to, const RigidMotion& mot
   auto run = [&worst](const Side& side, const TriangleTree& tree, const RigidMotion& m,
                       const SharedFaces& shared) {
     TriangleTree::Cursor cursor;
-    auto measure = [&](const Vec3& p) {
+    visit_points(side, shared, [&](const Vec3& p) {
       const Vec3 q = m.apply(p);
       if (!tree.within(q, worst, cursor)) worst = std::max(worst, tree.closest(q).distance);
-    };
-    for (size_t i = 0; i < side.samples.size(); ++i)
-      if (shared.shared.empty() || !shared.shared[side.sample_faces[i]]) measure(side.samples[i]);
-    const size_t stride = vertex_stride(side.positions.size());
-    for (size_t i = 0; i < side.vertices.size(); ++i)
-      if (shared.on_shared.empty() || !shared.on_shared[i * stride]) measure(side.vertices[i]);
+      return true;
+    });
   };
   run(from, to.tree, motion, shared_from);
   run(to, from.tree, back, shared_to);
   return worst;
+}
+
+// The verdict of largest_distance without its value, which only `check` prints: whether every
+// point it measures lies within `tolerance`. Stops at the first that does not and returns its
+// distance (> tolerance, a lower bound of the largest); 0 when every point does.
+double first_beyond(const Side& from, const Side& to, const RigidMotion& motion,
+                    const SharedFaces& shared_from, const SharedFaces& shared_to,
+                    double tolerance) {
+  const RigidMotion back = inverse(motion);
+  double beyond = 0;
+  auto run = [&](const Side& side, const TriangleTree& tree, const RigidMotion& m,
+                 const SharedFaces& shared) {
+    TriangleTree::Cursor cursor;
+    return visit_points(side, shared, [&](const Vec3& p) {
+      const Vec3 q = m.apply(p);
+      if (tree.within(q, tolerance, cursor)) return true;
+      beyond = tree.closest(q).distance;
+      return false;
+    });
+  };
+  if (run(from, to.tree, motion, shared_from)) run(to, from.tree, back, shared_to);
+  return beyond;
 }
 
 // The box, area-weighted centre and area (as area_added) of some faces of a surface, and their
@@ -979,7 +1010,9 @@ static PartComparison compare_uncached(const PartSurface& before, const Componen
   if (is_identity(motion)) {
     std::tie(shared_from, shared_to) = shared_faces(from, to);
   }
-  out.distance = largest_distance(from, to, motion, shared_from, shared_to);
+  out.distance = options.exact_distance
+                     ? largest_distance(from, to, motion, shared_from, shared_to)
+                     : first_beyond(from, to, motion, shared_from, shared_to, tolerance);
   out.same_shape = out.distance <= tolerance;
   if (!out.same_shape && options.regions) {
     std::vector<Region> regions =

@@ -25,7 +25,10 @@ struct PartComparison {
   Vec3 translation = Vec3::Zero();  // how far the centre moved (zero below tolerance)
   Vec3 axis = Vec3::UnitZ();        // of the turn, unit, right-handed
   double degrees = 0;               // of the turn about `axis`, in [0, 180]; 0 below tolerance
-  double distance = 0;       // symmetric surface distance after the motion (largest sample)
+  // Symmetric surface distance after the motion: the largest sampled one with
+  // CompareOptions::exact_distance (or the same triangulation); otherwise 0 for the same shape
+  // and, for a changed one, the first found beyond the tolerance (a lower bound of the largest).
+  double distance = 0;
   bool same_shape = true;    // distance <= tolerance
   Vec3 size_before = Vec3::Zero();  // axis-aligned extents of the old part turned by the motion
   Vec3 size_after = Vec3::Zero();   // axis-aligned extents of the new part, the model's axes
@@ -35,6 +38,9 @@ struct PartComparison {
 struct CompareOptions {
   double tolerance = 0;  // absolute length; surfaces closer than this are the same
   bool regions = true;   // group the changed surface into regions (costs a pass over all faces)
+  // Measure PartComparison::distance whole when the shape changed (`check` prints it); the
+  // verdict alone stops at the first point beyond the tolerance.
+  bool exact_distance = false;
   // Only the motion, found quickly (fit_model_transform's candidates): the best of the identity,
   // the centroid shift and the PCA frame candidates on a few samples, refined by one short ICP;
   // no verdict (same_shape false, distance infinite), no sizes, no regions.

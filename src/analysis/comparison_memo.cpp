@@ -88,6 +88,7 @@ std::optional<MemoKey> memo_key(const PartSurface& before, const Component& old_
   put<double>(in, options.tolerance);
   put<uint8_t>(in, options.regions);
   put<uint8_t>(in, options.motion_only);
+  put<uint8_t>(in, options.exact_distance);
   put_doubles(in, model.rotation);
   put<double>(in, model.scale);
   put_doubles(in, model.translation);

@@ -24,6 +24,7 @@ PartCheck check_part(const Report& report, uint32_t component, double tolerance,
   CompareOptions options;
   options.tolerance = shape_tolerance(kg.scale, tolerance);
   options.regions = false;
+  options.exact_distance = true;  // "surface off by up to ..."
   check.comparison =
       compare_parts(kg.surface(component), a, kt.surface(*check.now), b, options);
   const PartComparison& cmp = check.comparison;

@@ -159,3 +159,37 @@ TEST_CASE("compare_parts: a part stretched along an axis is a size change, not a
     CHECK(c.degrees == 0);
   }
 }
+
+TEST_CASE(
+    "compare_parts: the verdict stops at the first point beyond the tolerance; check's "
+    "distance is the largest",
+    "[analysis]") {
+  // A sphere redrawn in another triangulation, with a cap pushed out by 0.2: its largest
+  // distance is the cap's tip, at a vertex (every vertex is measured below 4,096).
+  const Mesh before = icosphere({0, 0, 0}, 1, 3);
+  Mesh after = split_in_four(before);
+  for (Vec3& p : after.positions)
+    if (p.x() > 0.9) p.x() += 0.2;
+  const Keyframe a = make_keyframe(before), b = make_keyframe(after),
+                 same = make_keyframe(split_in_four(before));
+  CompareOptions quick;
+  quick.tolerance = 1e-3;
+  quick.regions = false;
+  CompareOptions exact = quick;
+  exact.exact_distance = true;
+  auto run = [&](const Keyframe& to, const CompareOptions& options) {
+    return compare_parts(a.surface(0), a.components[0], to.surface(0), to.components[0], options);
+  };
+  const PartComparison whole = run(b, exact), first = run(b, quick);
+  CHECK(!whole.same_shape);
+  CHECK(!first.same_shape);
+  CHECK(whole.distance == Approx(0.2).margin(0.01));
+  CHECK(first.distance > quick.tolerance);
+  CHECK(first.distance <= whole.distance);
+  // The same surface: within the tolerance either way; the verdict alone measures nothing.
+  const PartComparison same_whole = run(same, exact), same_first = run(same, quick);
+  CHECK(same_whole.same_shape);
+  CHECK(same_first.same_shape);
+  CHECK(same_whole.distance <= quick.tolerance);
+  CHECK(same_first.distance == 0);
+}
