@@ -46,29 +46,39 @@ inline uint32_t four_digits_value(uint32_t v) {
 }
 
 // Reads the digits at p into `digits` (10 * digits + each, wrapping past 19 digits, where the
-// caller no longer uses it) and returns where they end: 8 at a time while 8 are there, then
-// 4 at once when 4 are.
-[[gnu::always_inline]] inline const char* read_digits(const char* p, const char* last,
-                                                      uint64_t& digits) {
+// caller no longer uses it) and returns where they end.
+[[gnu::always_inline]] inline const char* digits_one_by_one(const char* p, const char* last,
+                                                            uint64_t& digits) {
+  for (; p != last && unsigned(*p - '0') < 10; ++p) digits = 10 * digits + unsigned(*p - '0');
+  return p;
+}
+
+// The same for the digits after the point: 4 at once when 4 are there, then 8 at a time, then
+// one by one. Exporters write 1 to 4 decimals (the shared STL histories), 6 (Blender's OBJ) or
+// up to 17 (a double's round trip). Callgrind of read_stl in snappy's cold log: 259.4M
+// instructions one by one, 270.1M testing 8 first, 262.8M so; of read_obj on the first 500,000
+// vertex lines of the 17-digit fixture: 722.8M one by one, 651.1M so. Before the point numbers
+// have one to three digits: one by one there.
+[[gnu::always_inline]] inline const char* fraction_digits(const char* p, const char* last,
+                                                          uint64_t& digits) {
   if constexpr (std::endian::native == std::endian::little) {
-    while (last - p >= 8) {
-      uint64_t v;
-      std::memcpy(&v, p, 8);
-      if (!eight_digits(v)) break;
-      digits = digits * 100000000 + eight_digits_value(v);
-      p += 8;
-    }
-    if (last - p >= 4) {  // the 6 decimals most exporters write: 4 here, then 2
-      uint32_t v;
-      std::memcpy(&v, p, 4);
-      if (four_digits(v)) {
-        digits = digits * 10000 + four_digits_value(v);
+    if (last - p >= 4) {
+      uint32_t v4;
+      std::memcpy(&v4, p, 4);
+      if (four_digits(v4)) {
+        digits = digits * 10000 + four_digits_value(v4);
         p += 4;
+        while (last - p >= 8) {
+          uint64_t v;
+          std::memcpy(&v, p, 8);
+          if (!eight_digits(v)) break;
+          digits = digits * 100000000 + eight_digits_value(v);
+          p += 8;
+        }
       }
     }
   }
-  for (; p != last && unsigned(*p - '0') < 10; ++p) digits = 10 * digits + unsigned(*p - '0');
-  return p;
+  return digits_one_by_one(p, last, digits);
 }
 
 inline std::from_chars_result parse_decimal(const char* first, const char* last, double& value) {
@@ -81,12 +91,12 @@ inline std::from_chars_result parse_decimal(const char* first, const char* last,
   if (negative) ++p;
   uint64_t digits = 0;
   const char* whole = p;
-  p = read_digits(p, last, digits);
+  p = digits_one_by_one(p, last, digits);
   int64_t count = p - whole;  // digits read, leading zeros included
   int64_t fraction = 0;       // of which after the point
   if (p != last && *p == '.') {
     const char* after = ++p;
-    p = read_digits(p, last, digits);
+    p = fraction_digits(p, last, digits);
     fraction = p - after;
     count += fraction;
   }
