@@ -1,8 +1,8 @@
 // mapped_file: the bytes of a big regular file mapped read-only instead of read into a fresh
 // buffer. read() fills new memory the kernel must clear first; a read-only mapping uses the page
-// cache's own pages. On the measured virtual machines reading a 76 MB model took 44–52 ms into
-// 4 KB pages and 17–253 ms into 2 MB pages, while mapping it and walking it took 8 ms
-// (bench/read_file.cpp).
+// cache's own pages. bench-read_file, the 80 MB OBJ fixture read and walked once: 55–60 ms into
+// 4 KB pages, 18–22 ms into 2 MB pages (and up to 250 ms when the kernel is slow to clear
+// them), 12–13 ms mapped.
 //
 // A mapped file that shrinks while it is mapped makes every read of its lost pages raise SIGBUS.
 // A guard catches that for the mappings made here: it maps zeros over the lost pages, so the
