@@ -2,8 +2,10 @@
 // path in front, for the short decimals model files are made of.
 #pragma once
 
+#include <array>
 #include <bit>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -17,6 +19,47 @@ namespace meshlog {
 // as from_chars does (Clinger 1990, "How to read floating point numbers accurately", §5). Every
 // other spelling (more digits, a larger exponent, inf, nan, a malformed exponent) goes to
 // from_chars. Needs IEEE double arithmetic rounding to nearest (SSE2, no -ffast-math).
+// Digits past 2^53 (17 to 19 of them, as a double's round trip writes) with the same exponents
+// are rounded here too, in exact integer arithmetic (wide_scaled).
+
+// w * 10^e rounded to the nearest double (ties to even), for 2^53 < w < 2^64 and |e| <= 22.
+// 10^e = 5^e 2^e with 5^22 < 2^52: w 5^e (< 2^116) for e >= 0, and floor(w 2^64 / 5^-e) with
+// a sticky bit for its remainder for e < 0, are exact 128-bit integers of at least 54 bits,
+// rounded to 53 here; the power of two is exact.
+inline double wide_scaled(uint64_t w, int64_t e) {
+  using u128 = unsigned __int128;
+  static constexpr std::array<uint64_t, 23> kFives = [] {
+    std::array<uint64_t, 23> fives{1};
+    for (size_t k = 1; k < fives.size(); ++k) fives[k] = 5 * fives[k - 1];
+    return fives;
+  }();
+  u128 m;
+  int shift;  // the value is m (and a bit more when sticky) times 2^shift
+  bool sticky = false;
+  if (e >= 0) {
+    m = u128(w) * kFives[size_t(e)];
+    shift = int(e);
+  } else {
+    const uint64_t five = kFives[size_t(-e)];
+    const u128 scaled = u128(w) << 64;
+    m = scaled / five;
+    sticky = scaled % five != 0;
+    shift = int(e) - 64;
+  }
+  const uint64_t high = uint64_t(m >> 64);
+  const int bits = high ? 128 - std::countl_zero(high) : 64 - std::countl_zero(uint64_t(m));
+  int drop = bits - 53;  // >= 1: m > 2^53
+  u128 kept = m >> drop;
+  const u128 rest = m & ((u128(1) << drop) - 1), half = u128(1) << (drop - 1);
+  if (rest > half || (rest == half && (sticky || (kept & 1)))) ++kept;
+  if (kept == (u128(1) << 53)) {  // rounded up to the next power of two
+    kept >>= 1;
+    ++drop;
+  }
+  // kept < 2^53 and the value's exponent is within ±100 here: both conversions are exact.
+  return std::ldexp(double(uint64_t(kept)), drop + shift);
+}
+
 // Whether the 8 bytes in `v` (first byte lowest) are all ASCII digits: a byte below '0' sets its
 // top bit when '0' is subtracted, one above '9' when 0x46 is added (the borrows and carries
 // between bytes start only at a byte that is not a digit, which is caught in any case).
@@ -115,9 +158,14 @@ inline std::from_chars_result parse_decimal(const char* first, const char* last,
     p = q;
   }
   exponent -= fraction;
-  if (simple && digits <= kExact && exponent >= -22 && exponent <= 22) {
-    double v = static_cast<double>(digits);
-    v = exponent < 0 ? v / kPowers[-exponent] : v * kPowers[exponent];
+  if (simple && exponent >= -22 && exponent <= 22) {
+    double v;
+    if (digits <= kExact) {
+      v = static_cast<double>(digits);
+      v = exponent < 0 ? v / kPowers[-exponent] : v * kPowers[exponent];
+    } else {
+      v = wide_scaled(digits, exponent);
+    }
     value = negative ? -v : v;
     return {p, std::errc()};
   }
