@@ -239,8 +239,8 @@ PieceResult parse_piece(Piece piece, size_t first_line, Slots& out) {
     if (keyword == "v") {
       double xyz[3];
       for (double& c : xyz) {
-        skip_continuations(in);
-        if (!in.number(c, "\\")) return fail(line, "vertex needs three numbers x y z");
+        skip_continuations(in);  // and the blanks
+        if (!in.number_here(c, "\\")) return fail(line, "vertex needs three numbers x y z");
       }
       if (!all_finite(xyz[0], xyz[1], xyz[2])) return fail(line, "non-finite vertex coordinate");
       if (out.vertex_base + result.vertices >= std::numeric_limits<uint32_t>::max()) {
@@ -259,10 +259,10 @@ PieceResult parse_piece(Piece piece, size_t first_line, Slots& out) {
       uint32_t first = 0, previous = 0;
       size_t corners = 0;
       while (true) {
-        skip_continuations(in);
-        if (in.at_eol() || *in.p == '#') break;  // a trailing comment ends the face
+        skip_continuations(in);                                   // and the blanks
+        if (in.at_end() || *in.p == '\n' || *in.p == '#') break;  // a comment ends the face
         int64_t index;
-        if (!in.integer(index, "/\\")) {
+        if (!in.integer_here(index, "/\\")) {
           return fail(line, fmt::format("bad face corner '{}'", in.word().substr(0, 40)));
         }
         // Only the position index matters; "/vt/vn" after it is skipped.

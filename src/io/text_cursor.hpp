@@ -135,6 +135,11 @@ struct TextCursor {
   // decide whether to accept them.
   bool number(double& out, std::string_view stops = {}) {
     skip_blanks();
+    return number_here(out, stops);
+  }
+
+  // number() where the cursor already stands past the blanks.
+  bool number_here(double& out, std::string_view stops = {}) {
     const char* q = p;
     if (q != end && *q == '+') ++q;
     auto [next, ec] = parse_decimal(q, end, out);
@@ -149,6 +154,11 @@ struct TextCursor {
   // says when they do not fit.
   bool integer(int64_t& out, std::string_view stops = {}) {
     skip_blanks();
+    return integer_here(out, stops);
+  }
+
+  // integer() where the cursor already stands past the blanks.
+  bool integer_here(int64_t& out, std::string_view stops = {}) {
     const char* q = p;
     if (q != end && *q == '+') ++q;
     const char* digits = q != end && *q == '-' ? q + 1 : q;
