@@ -25,8 +25,9 @@ namespace meshlog {
 // w * 10^e rounded to the nearest double (ties to even), for 2^53 < w < 2^64 and |e| <= 22.
 // 10^e = 5^e 2^e with 5^22 < 2^52: w 5^e (< 2^116) for e >= 0, and floor(w 2^64 / 5^-e) with
 // a sticky bit for its remainder for e < 0, are exact 128-bit integers of at least 54 bits,
-// rounded to 53 here; the power of two is exact.
-inline double wide_scaled(uint64_t w, int64_t e) {
+// rounded to 53 here; the power of two is exact. Not inlined: in parse_decimal, its 128-bit
+// division made every reader's number parse a call (ASCII STL's reading took 9% longer).
+[[gnu::noinline]] inline double wide_scaled(uint64_t w, int64_t e) {
   using u128 = unsigned __int128;
   static constexpr std::array<uint64_t, 23> kFives = [] {
     std::array<uint64_t, 23> fives{1};
