@@ -20,7 +20,9 @@ struct Slot {
   std::atomic<uintptr_t> end{0};
   std::atomic<std::atomic<bool>*> damaged{nullptr};
 };
-constexpr size_t kSlots = 64;
+// Enough for every version of a long history whose cache records stay mapped (their surfaces
+// are used where they lie); past it, map_file declines and the caller reads.
+constexpr size_t kSlots = 4096;
 Slot g_slots[kSlots];
 std::mutex g_taking;  // between threads taking slots (the handler never takes it)
 struct sigaction g_previous;
