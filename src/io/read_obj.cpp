@@ -49,13 +49,6 @@ bool continued(const char* begin, const char* nl) {
   return q != begin && q[-1] == '\\';
 }
 
-// A quick pass that counts `v` lines and face corners, so the parse writes into buffers sized
-// once: growing vectors by doubling would cost up to 3x the final size at the moment of copying,
-// and the pieces read in parallel need to know where their vertices and triangles go. The counts
-// are exact for every file the parse accepts whose continuations end a line with `\` (a standalone
-// `\` is not a corner); they can only be too large otherwise, and they come from the bytes
-// themselves, so they never exceed what the file justifies. `named`: some line starts with the
-// word `o` or `g`.
 // The words (runs of non-blanks) that start in [p, stop) before any '#', 16 bytes at a time:
 // leaves `p` at the '#' or within 16 bytes of `stop` (the caller counts the rest byte by byte)
 // and `blank_before` saying whether the byte before `p` is blank.
@@ -88,6 +81,13 @@ size_t count_words(const char*& p, const char* stop, bool& blank_before) {
   return words;
 }
 
+// A quick pass that counts `v` lines and face corners, so the parse writes into buffers sized
+// once: growing vectors by doubling would cost up to 3x the final size at the moment of copying,
+// and the pieces read in parallel need to know where their vertices and triangles go. The counts
+// are exact for every file the parse accepts whose continuations end a line with `\` (a standalone
+// `\` is not a corner); they can only be too large otherwise, and they come from the bytes
+// themselves, so they never exceed what the file justifies. `named`: some line starts with the
+// word `o` or `g`.
 PieceCounts count_statements(Piece piece) {
   PieceCounts counts;
   const char* p = piece.begin;
