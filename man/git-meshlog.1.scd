@@ -42,8 +42,8 @@ oldest version says that the history is cut there. In a partial clone (a blob-le
 clone*) the blobs of the versions are fetched from the promisor remote in one
 batch, with git's own lazy-fetch command; a blob that still cannot be had is a frame with status
 *missing*, and the exit status stays 0. A version that cannot be read (a truncated export, a
-Git LFS pointer whose object is not in the local LFS store) is shown with the reason and the
-analysis goes on around it. Models in Git LFS are read from the local LFS store; see GIT LFS.
+Git LFS pointer whose object is not in the local LFS store, a file on disk that got shorter
+while it was read) is shown with the reason and the analysis goes on around it. Models in Git LFS are read from the local LFS store; see GIT LFS.
 
 With *--no-index*, the keyframes are files given on the command line, oldest first (the "disk
 full of models" case); no repository is needed. *--oneline*, *--stat*, *-n*, *--reverse*
