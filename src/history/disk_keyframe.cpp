@@ -4,7 +4,6 @@
 #include "git/blob_id.hpp"
 #include "history/disk_source.hpp"
 #include "history/read_disk_file.hpp"
-#include "util/mapped_file.hpp"
 
 namespace meshlog {
 
@@ -17,11 +16,7 @@ DiskKeyframe disk_keyframe(const std::string& path, const ReadLimits& limits) {
   if (!read.status.ok()) return out;
   // git hands a textconv driver a temporary file that keeps the extension, so the name picks
   // the reader.
-  LoadResult loaded = load_mesh(read.bytes, path, disk_siblings(path, limits), limits);
-  if (std::string why = damage_error(read.bytes); !why.empty()) {
-    loaded = LoadResult{};
-    loaded.error = std::move(why);
-  }
+  LoadResult loaded = load_mesh_from(read.bytes, path, disk_siblings(path, limits), limits);
   out.warning = std::move(loaded.warning);
   if (!loaded.ok()) {
     out.error = std::move(loaded.error);

@@ -11,7 +11,6 @@
 #include "io/load_mesh.hpp"
 #include "util/byte_budget.hpp"
 #include "util/errors.hpp"
-#include "util/mapped_file.hpp"
 #include "util/parallel.hpp"
 
 namespace meshlog {
@@ -117,11 +116,7 @@ void load_frames(const std::vector<FrameSource>& sources, const AnalysisOptions&
         return;
       }
       ByteBudget::Hold mesh_hold = building.take(sizes[i]);
-      LoadResult loaded = load_mesh(read.bytes, src.file_name, read_sibling, limits);
-      if (std::string why = damage_error(read.bytes); !why.empty()) {
-        f.status = {FrameStatus::Kind::unreadable, why};
-        return;
-      }
+      LoadResult loaded = load_mesh_from(read.bytes, src.file_name, read_sibling, limits);
       read.bytes = Bytes();
       hold.release();
       if (!loaded.ok()) {

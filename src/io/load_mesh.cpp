@@ -12,6 +12,7 @@
 #include "io/read_stl.hpp"
 #include "io/text_cursor.hpp"
 #include "util/format_bytes.hpp"
+#include "util/mapped_file.hpp"
 
 namespace meshlog {
 namespace {
@@ -134,6 +135,16 @@ LoadResult load_mesh(std::string_view bytes, std::string_view name,
     result.mesh.format = std::move(format);
   }
   return result;
+}
+
+LoadResult load_mesh_from(const Bytes& bytes, std::string_view name,
+                          const SiblingReader& read_sibling, const ReadLimits& limits) {
+  LoadResult loaded = load_mesh(bytes, name, read_sibling, limits);
+  if (std::string why = damage_error(bytes); !why.empty()) {
+    loaded = LoadResult{};
+    loaded.error = std::move(why);
+  }
+  return loaded;
 }
 
 }  // namespace meshlog

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "io/mesh.hpp"
+#include "util/bytes.hpp"
 
 namespace meshlog {
 
@@ -50,5 +51,11 @@ struct LoadResult {
 // every reader. Never throws for bad input; never allocates more than the bytes present justify.
 LoadResult load_mesh(std::string_view bytes, std::string_view name,
                      const SiblingReader& read_sibling = {}, const ReadLimits& limits = {});
+
+// load_mesh over bytes a reader gave: when some were lost while they were parsed
+// (Bytes::damaged, a mapped file that got shorter), the error that says so instead of what the
+// zeros in their place parsed to.
+LoadResult load_mesh_from(const Bytes& bytes, std::string_view name,
+                          const SiblingReader& read_sibling, const ReadLimits& limits);
 
 }  // namespace meshlog
