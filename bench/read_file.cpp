@@ -35,15 +35,6 @@ unsigned walk(const char* p, size_t n) {
   return sum;
 }
 
-bool read_into(int fd, char* to, size_t n) {
-  for (size_t got = 0; got < n;) {
-    const ssize_t r = ::pread(fd, to + got, n - got, off_t(got));
-    if (r <= 0) return false;
-    got += size_t(r);
-  }
-  return true;
-}
-
 void report(const char* what, std::vector<double> ms) {
   std::sort(ms.begin(), ms.end());
   std::printf("%-44s best %7.1f   median %7.1f\n", what, ms.front(), ms[ms.size() / 2]);
@@ -89,12 +80,12 @@ int main(int argc, char** argv) {
   };
   report("read() into 4 KB pages, then a walk", time([&] {
            char* p = static_cast<char*>(std::malloc(n));
-           if (p && read_into(fd, p, n)) sink += walk(p, n);
+           if (p && meshlog::read_at(fd, 0, p, n)) sink += walk(p, n);
            std::free(p);
          }));
   report("read() into 2 MB pages, then a walk", time([&] {
            char* p = static_cast<char*>(meshlog::allocate_advised(n));
-           if (p && read_into(fd, p, n)) sink += walk(p, n);
+           if (p && meshlog::read_at(fd, 0, p, n)) sink += walk(p, n);
            std::free(p);
          }));
   report("mapped (map_file), then a walk", time([&] {
