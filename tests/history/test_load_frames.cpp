@@ -2,11 +2,11 @@
 
 #include <atomic>
 #include <catch2/catch.hpp>
-#include <fstream>
 
 #include "history/load_frames.hpp"
 #include "history/read_disk_file.hpp"
 #include "support/git_repo.hpp"
+#include "support/meshlog_runner.hpp"
 #include "support/table_model.hpp"
 
 using namespace meshlog;
@@ -97,11 +97,10 @@ TEST_CASE("load_frames: a file that shrinks while it is read is a frame error", 
   // Big enough to be mapped (read_disk_file), cut short after it is read and before it is
   // parsed: what survives still parses (the model, then zeros where comments were).
   test::TempDir tmp;
-  const std::string path = tmp.dir() + "/m.obj";
   std::string bytes = test::table_obj();
   const size_t model = bytes.size();
   while (bytes.size() < (size_t{5} << 20)) bytes += "# padding, as an exporter's header may be\n";
-  std::ofstream(path, std::ios::binary) << bytes;
+  const std::string path = test::write_file(tmp, "m.obj", bytes);
   std::vector<FrameSource> sources(2);
   for (size_t i = 0; i < 2; ++i) {
     sources[i].name = "v" + std::to_string(i);

@@ -5,19 +5,14 @@
 
 #include <catch2/catch.hpp>
 #include <csignal>
-#include <fstream>
 #include <string>
 
 #include "support/git_repo.hpp"
+#include "support/meshlog_runner.hpp"
 #include "util/mapped_file.hpp"
 
 namespace meshlog {
 namespace {
-
-std::string write_file(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-  return path;
-}
 
 std::string pattern(size_t n) {
   std::string s(n, '\0');
@@ -28,7 +23,7 @@ std::string pattern(size_t n) {
 TEST_CASE("map_file: the file's bytes, where the page cache has them", "[util]") {
   test::TempDir tmp;
   const std::string bytes = pattern(3 * 4096 + 17);
-  const int fd = ::open(write_file(tmp.dir() + "/m.obj", bytes).c_str(), O_RDONLY | O_CLOEXEC);
+  const int fd = ::open(test::write_file(tmp, "m.obj", bytes).c_str(), O_RDONLY | O_CLOEXEC);
   REQUIRE(fd >= 0);
   std::optional<Bytes> mapped = map_file(fd, bytes.size());
   ::close(fd);  // the mapping keeps the file
@@ -48,7 +43,7 @@ TEST_CASE("map_file: a file that shrinks while mapped reads as zeros past its en
   test::TempDir tmp;
   const size_t page = size_t(::sysconf(_SC_PAGESIZE));
   const std::string bytes = pattern(8 * page);
-  const std::string path = write_file(tmp.dir() + "/m.obj", bytes);
+  const std::string path = test::write_file(tmp, "m.obj", bytes);
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   REQUIRE(fd >= 0);
   std::optional<Bytes> mapped = map_file(fd, bytes.size());
@@ -67,7 +62,7 @@ TEST_CASE("map_file: a file that shrinks while mapped reads as zeros past its en
 TEST_CASE("map_file: a SIGBUS outside its mappings still ends the process", "[util]") {
   test::TempDir tmp;
   const size_t page = size_t(::sysconf(_SC_PAGESIZE));
-  const std::string path = write_file(tmp.dir() + "/m.obj", pattern(4 * page));
+  const std::string path = test::write_file(tmp, "m.obj", pattern(4 * page));
   {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     REQUIRE(fd >= 0);
